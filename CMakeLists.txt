@@ -1,0 +1,58 @@
+cmake_minimum_required(VERSION 3.25)
+project(granudrag VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+
+option(GRANUDRAG_NATIVE "Tune for the build machine's CPU (-march=native)" ON)
+option(GRANUDRAG_TESTS "Build the tests" ON)
+option(GRANUDRAG_BENCH "Build the benchmarks" ON)
+
+find_package(OpenMP REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+
+add_library(granudrag_warnings INTERFACE)
+target_compile_options(granudrag_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow)
+# sqrt and rint never need to set errno here; without this GCC guards every sqrt with a branch.
+target_compile_options(granudrag_warnings INTERFACE -fno-math-errno)
+if(GRANUDRAG_NATIVE)
+  # -ffp-contract=fast (GCC's default) fuses multiply-adds: results are bitwise
+  # reproducible for one binary, not between builds with different flags.
+  target_compile_options(granudrag_warnings INTERFACE -march=native)
+endif()
+
+# The hot loops: no I/O, no allocation in a step.
+add_library(granudrag_kernels STATIC
+  kernels/particles.cpp kernels/cell_list.cpp kernels/neighbor_list.cpp
+  kernels/forces.cpp kernels/integrate.cpp kernels/state_hash.cpp)
+target_include_directories(granudrag_kernels PUBLIC kernels)
+target_link_libraries(granudrag_kernels PUBLIC OpenMP::OpenMP_CXX PRIVATE granudrag_warnings)
+
+# Everything the time loop stands on: state, observables, initial states.
+add_library(granudrag_core STATIC
+  src/sim/system.cpp src/sim/observables.cpp src/setup/packing.cpp)
+target_include_directories(granudrag_core PUBLIC src/sim src/setup)
+target_link_libraries(granudrag_core PUBLIC granudrag_kernels PRIVATE granudrag_warnings)
+
+add_executable(granudrag src/cli/main.cpp src/cli/demo.cpp)
+target_include_directories(granudrag PRIVATE src/cli)
+target_link_libraries(granudrag PRIVATE granudrag_core CLI11::CLI11 fmt::fmt granudrag_warnings)
+target_compile_definitions(granudrag PRIVATE GRANUDRAG_VERSION="${PROJECT_VERSION}")
+
+if(GRANUDRAG_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(GRANUDRAG_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,64 @@
+// kernels/cell_list.hpp: the cell grid over the cylinder's bounding box and the cell list
+// built as count -> exclusive scan -> scatter. Cells are numbered in Morton (Z-order) so
+// that particles sorted by cell are close in memory when they are close in space.
+// The permutation is kept apart from the particle data; the caller applies it.
+#pragma once
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "geometry.hpp"
+#include "particles.hpp"
+
+namespace gd {
+
+class CellGrid {
+ public:
+  // Cells at least `range` wide in every direction; needs Lx >= 3 * range so that the
+  // 27 neighbour cells of a cell are distinct under the periodic wrap in x.
+  CellGrid(const Cylinder& cyl, double range);
+
+  int cell_count() const { return nx_ * ny_ * nz_; }
+  int nx() const { return nx_; }
+  int ny() const { return ny_; }
+  int nz() const { return nz_; }
+  // Morton rank of the cell holding a point with x in [0, Lx); y, z are clamped to the
+  // grid, so a point outside the cylinder still lands in a valid (edge) cell.
+  int cell_of(double x, double y, double z) const {
+    return rank_[linear(clampi(int(x * inv_w_[0]), nx_), clampi(int((y - lo_) * inv_w_[1]), ny_),
+                        clampi(int((z - lo_) * inv_w_[2]), nz_))];
+  }
+  // Ranks of the cells adjacent to (and including) cell c, in a fixed order.
+  std::span<const int> neighbours(int c) const {
+    return {nbr_.data() + nbr_start_[c], nbr_.data() + nbr_start_[c + 1]};
+  }
+  // Morton code of integer cell coordinates (10 bits each), exposed for tests.
+  static std::uint32_t morton(std::uint32_t ix, std::uint32_t iy, std::uint32_t iz);
+
+ private:
+  static int clampi(int i, int n) { return i < 0 ? 0 : (i >= n ? n - 1 : i); }
+  int linear(int ix, int iy, int iz) const { return (ix * ny_ + iy) * nz_ + iz; }
+
+  int nx_, ny_, nz_;
+  double lo_;
+  double inv_w_[3];
+  std::vector<int> rank_;  // linear cell index -> Morton rank
+  std::vector<int> nbr_start_, nbr_;
+};
+
+// Particles binned by cell. After build(), order[s] is the current slot of the grain that
+// belongs in sorted slot s: sorted by cell rank, ties by grain id, so the order never
+// depends on the order the grains arrived in.
+class CellList {
+ public:
+  void build(const CellGrid& grid, const Grains& g);
+  std::span<const int> order() const { return order_; }
+  // Sorted slots [cell_start(c), cell_start(c + 1)) hold the grains of cell c.
+  int cell_start(int c) const { return start_[c]; }
+  std::span<const int> starts() const { return start_; }
+
+ private:
+  std::vector<int> cell_, start_, order_;
+};
+
+}  // namespace gd

@@ -1,0 +1,228 @@
+#include "forces.hpp"
+
+#include <omp.h>
+
+#include <cmath>
+
+namespace gd {
+
+namespace {
+constexpr double kGrainContact = 1.0;  // d_ij of two grains of diameter 1
+}
+
+void pair_forces_full(const ContactLaw& law, const Cylinder& cyl, const NeighborList& nl,
+                      Grains& g) {
+  const int n = int(g.size());
+  const int* __restrict start = nl.start().data();
+  const int* __restrict idx = nl.index().data();
+  const double* __restrict x = g.x.data();
+  const double* __restrict y = g.y.data();
+  const double* __restrict z = g.z.data();
+  const double* __restrict vx = g.vx.data();
+  const double* __restrict vy = g.vy.data();
+  const double* __restrict vz = g.vz.data();
+  double* __restrict fx = g.fx.data();
+  double* __restrict fy = g.fy.data();
+  double* __restrict fz = g.fz.data();
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < n; ++i) {
+    const double xi = x[i], yi = y[i], zi = z[i], vxi = vx[i], vyi = vy[i], vzi = vz[i];
+    double sx = 0, sy = 0, sz = 0;
+#pragma omp simd reduction(+ : sx, sy, sz)
+    for (int p = start[i]; p < start[i + 1]; ++p) {
+      const int j = idx[p];
+      const double dx = cyl.min_image(xi - x[j]), dy = yi - y[j], dz = zi - z[j];
+      const double s =
+          contact_scale(law, kGrainContact, dx, dy, dz, vxi - vx[j], vyi - vy[j], vzi - vz[j]);
+      sx += s * dx;
+      sy += s * dy;
+      sz += s * dz;
+    }
+    fx[i] = sx;
+    fy[i] = sy;
+    fz[i] = sz;
+  }
+}
+
+void pair_forces_half(const ContactLaw& law, const Cylinder& cyl, const NeighborList& nl,
+                      ThreadForces& buf, Grains& g) {
+  const int n = int(g.size());
+  const int nt = omp_get_max_threads();
+  buf.fx.resize(nt);
+  buf.fy.resize(nt);
+  buf.fz.resize(nt);
+  const int* __restrict start = nl.start().data();
+  const int* __restrict idx = nl.index().data();
+  const double* __restrict x = g.x.data();
+  const double* __restrict y = g.y.data();
+  const double* __restrict z = g.z.data();
+  const double* __restrict vx = g.vx.data();
+  const double* __restrict vy = g.vy.data();
+  const double* __restrict vz = g.vz.data();
+#pragma omp parallel num_threads(nt)
+  {
+    const int t = omp_get_thread_num();
+    buf.fx[t].assign(n, 0.0);
+    buf.fy[t].assign(n, 0.0);
+    buf.fz[t].assign(n, 0.0);
+    double* __restrict bx = buf.fx[t].data();
+    double* __restrict by = buf.fy[t].data();
+    double* __restrict bz = buf.fz[t].data();
+#pragma omp for schedule(static)
+    for (int i = 0; i < n; ++i) {
+      const double xi = x[i], yi = y[i], zi = z[i], vxi = vx[i], vyi = vy[i], vzi = vz[i];
+      double sx = 0, sy = 0, sz = 0;
+      // The j of one row are distinct, so the scattered updates of one row never collide.
+#pragma omp simd reduction(+ : sx, sy, sz)
+      for (int p = start[i]; p < start[i + 1]; ++p) {
+        const int j = idx[p];
+        const double dx = cyl.min_image(xi - x[j]), dy = yi - y[j], dz = zi - z[j];
+        const double s =
+            contact_scale(law, kGrainContact, dx, dy, dz, vxi - vx[j], vyi - vy[j], vzi - vz[j]);
+        sx += s * dx;
+        sy += s * dy;
+        sz += s * dz;
+        bx[j] -= s * dx;
+        by[j] -= s * dy;
+        bz[j] -= s * dz;
+      }
+      bx[i] += sx;
+      by[i] += sy;
+      bz[i] += sz;
+    }
+    // implicit barrier: every buffer is complete before the reduction reads it
+    double* __restrict fx = g.fx.data();
+    double* __restrict fy = g.fy.data();
+    double* __restrict fz = g.fz.data();
+#pragma omp for schedule(static)
+    for (int i = 0; i < n; ++i) {
+      double sx = 0, sy = 0, sz = 0;
+      for (int u = 0; u < nt; ++u) {
+        sx += buf.fx[u][i];
+        sy += buf.fy[u][i];
+        sz += buf.fz[u][i];
+      }
+      fx[i] = sx;
+      fy[i] = sy;
+      fz[i] = sz;
+    }
+  }
+}
+
+void pair_forces_stored(const ContactLaw& law, const Cylinder& cyl, const NeighborList& nl,
+                        PairForces& pf, Grains& g) {
+  const int n = int(g.size());
+  const int m = int(nl.pairs());
+  pf.fx.resize(m);
+  pf.fy.resize(m);
+  pf.fz.resize(m);
+  const int* __restrict start = nl.start().data();
+  const int* __restrict idx = nl.index().data();
+  const int* __restrict row = nl.pair_row().data();
+  const int* __restrict cstart = nl.col_start().data();
+  const int* __restrict cpairs = nl.col_pairs().data();
+  const double* __restrict x = g.x.data();
+  const double* __restrict y = g.y.data();
+  const double* __restrict z = g.z.data();
+  const double* __restrict vx = g.vx.data();
+  const double* __restrict vy = g.vy.data();
+  const double* __restrict vz = g.vz.data();
+  double* __restrict px = pf.fx.data();
+  double* __restrict py = pf.fy.data();
+  double* __restrict pz = pf.fz.data();
+  double* __restrict fx = g.fx.data();
+  double* __restrict fy = g.fy.data();
+  double* __restrict fz = g.fz.data();
+#pragma omp parallel
+  {
+#pragma omp for simd schedule(static)
+    for (int p = 0; p < m; ++p) {
+      const int i = row[p], j = idx[p];
+      const double dx = cyl.min_image(x[i] - x[j]), dy = y[i] - y[j], dz = z[i] - z[j];
+      const double s =
+          contact_scale(law, kGrainContact, dx, dy, dz, vx[i] - vx[j], vy[i] - vy[j], vz[i] - vz[j]);
+      px[p] = s * dx;
+      py[p] = s * dy;
+      pz[p] = s * dz;
+    }
+    // implicit barrier: every pair force is stored before any grain gathers
+#pragma omp for schedule(static)
+    for (int i = 0; i < n; ++i) {
+      double sx = 0, sy = 0, sz = 0;
+      for (int p = start[i]; p < start[i + 1]; ++p) {
+        sx += px[p];
+        sy += py[p];
+        sz += pz[p];
+      }
+      for (int q = cstart[i]; q < cstart[i + 1]; ++q) {
+        const int p = cpairs[q];
+        sx -= px[p];
+        sy -= py[p];
+        sz -= pz[p];
+      }
+      fx[i] = sx;
+      fy[i] = sy;
+      fz[i] = sz;
+    }
+  }
+}
+
+namespace {
+// Force on a particle of radius a from the wall, added to (fy, fz). The inward normal
+// is -(y, z) / rho; the wall is at rest.
+inline void wall_contact(const ContactLaw& law, double radius, double a, double y, double z,
+                         double vy, double vz, double& fy, double& fz) {
+  const double rho = std::sqrt(y * y + z * z);
+  const double delta = rho + a - radius;
+  const double inv = 1.0 / rho;
+  const double vn = -(vy * y + vz * z) * inv;  // velocity along the inward normal
+  const double f = law.k * delta - law.zeta * vn;
+  // The select also discards the NaN of a particle on the axis (rho = 0), never in contact.
+  const double s = delta > 0.0 ? f * inv : 0.0;
+  fy -= s * y;
+  fz -= s * z;
+}
+}  // namespace
+
+void wall_forces(const ContactLaw& law, const Cylinder& cyl, std::span<const int> near,
+                 Grains& g) {
+  const int m = int(near.size());
+  const int* __restrict list = near.data();
+  double* __restrict y = g.y.data();
+  double* __restrict z = g.z.data();
+  double* __restrict vy = g.vy.data();
+  double* __restrict vz = g.vz.data();
+  double* __restrict fy = g.fy.data();
+  double* __restrict fz = g.fz.data();
+#pragma omp parallel for simd schedule(static)
+  for (int p = 0; p < m; ++p) {
+    const int j = list[p];
+    wall_contact(law, cyl.radius, 0.5, y[j], z[j], vy[j], vz[j], fy[j], fz[j]);
+  }
+}
+
+void wall_force_intruder(const ContactLaw& law, const Cylinder& cyl, Intruder& in) {
+  wall_contact(law, cyl.radius, 0.5 * in.diameter, in.y, in.z, in.vy, in.vz, in.fy, in.fz);
+}
+
+void intruder_forces(const ContactLaw& law, const Cylinder& cyl, std::span<const int> near,
+                     Grains& g, Intruder& in) {
+  const double dij = 0.5 * (in.diameter + 1.0);
+  double sx = 0, sy = 0, sz = 0;
+  for (int j : near) {
+    const double dx = cyl.min_image(in.x - g.x[j]), dy = in.y - g.y[j], dz = in.z - g.z[j];
+    const double s =
+        contact_scale(law, dij, dx, dy, dz, in.vx - g.vx[j], in.vy - g.vy[j], in.vz - g.vz[j]);
+    sx += s * dx;
+    sy += s * dy;
+    sz += s * dz;
+    g.fx[j] -= s * dx;
+    g.fy[j] -= s * dy;
+    g.fz[j] -= s * dz;
+  }
+  in.fx += sx;
+  in.fy += sy;
+  in.fz += sz;
+}
+
+}  // namespace gd

@@ -1,0 +1,53 @@
+// kernels/forces.hpp: the force kernels. Every kernel evaluates contact_scale() from
+// contact.hpp; none uses atomics. Pair kernels overwrite the grain forces; the wall
+// and intruder kernels add to them, so the order of a force evaluation is
+// pairs -> wall -> intruder.
+#pragma once
+#include <span>
+#include <vector>
+
+#include "aligned.hpp"
+#include "contact.hpp"
+#include "geometry.hpp"
+#include "neighbor_list.hpp"
+#include "particles.hpp"
+
+namespace gd {
+
+// Full list: thread owns rows i and writes only f_i. Bitwise the same for any thread count.
+void pair_forces_full(const ContactLaw& law, const Cylinder& cyl, const NeighborList& nl,
+                      Grains& g);
+
+// Per-thread force buffers for the half-list kernel, reused between steps.
+struct ThreadForces {
+  std::vector<Doubles> fx, fy, fz;
+};
+
+// Half list: each pair once; thread t accumulates into its own buffer, then the buffers
+// are summed slot by slot in thread order. Bitwise the same for a fixed thread count.
+void pair_forces_half(const ContactLaw& law, const Cylinder& cyl, const NeighborList& nl,
+                      ThreadForces& buf, Grains& g);
+
+// Per-pair force storage for the stored-pair kernel, reused between steps.
+struct PairForces {
+  Doubles fx, fy, fz;
+};
+
+// Half list, pair-parallel: one vectorised loop over all pairs stores f_ij, then each
+// grain gathers its row (+) and its column (-) in a fixed order. Bitwise the same for
+// any thread count; each pair is evaluated once. Needs the list's transpose.
+void pair_forces_stored(const ContactLaw& law, const Cylinder& cyl, const NeighborList& nl,
+                        PairForces& pf, Grains& g);
+
+// Smooth cylindrical wall, an infinite-mass partner at radius R. A particle of radius a
+// at distance rho from the axis overlaps it by rho + a - R; the wall pushes back however
+// deep the overlap. `near` lists the grains that can touch the wall.
+void wall_forces(const ContactLaw& law, const Cylinder& cyl, std::span<const int> near, Grains& g);
+void wall_force_intruder(const ContactLaw& law, const Cylinder& cyl, Intruder& in);
+
+// Intruder-grain contacts over the grains in `near` (serial, in list order). Adds -f to
+// each grain and the sum of f to the intruder's force.
+void intruder_forces(const ContactLaw& law, const Cylinder& cyl, std::span<const int> near,
+                     Grains& g, Intruder& in);
+
+}  // namespace gd

@@ -1,0 +1,19 @@
+// kernels/integrate.hpp: velocity Verlet for the grains (mass 1) and the intruder.
+// Forces are evaluated with the half-step velocities, as LAMMPS's fix nve does, so the
+// dashpot sees v(t + dt/2).
+#pragma once
+#include "aligned.hpp"
+#include "particles.hpp"
+
+namespace gd {
+
+// v += h f; x += dt v. Returns the largest squared displacement from (rx, ry, rz).
+double kick_drift(Grains& g, double h, double dt, const Doubles& rx, const Doubles& ry,
+                  const Doubles& rz);
+// v += h f.
+void kick(Grains& g, double h);
+
+void kick_drift(Intruder& in, double h, double dt);
+void kick(Intruder& in, double h);
+
+}  // namespace gd

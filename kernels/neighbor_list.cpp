@@ -1,0 +1,92 @@
+#include "neighbor_list.hpp"
+
+#include <omp.h>
+
+namespace gd {
+
+void NeighborList::build(ListKind kind, double range, const Cylinder& cyl, const CellGrid& grid,
+                         const CellList& cells, const Grains& g) {
+  kind_ = kind;
+  const int n = int(g.size());
+  const double r2max = range * range;
+  const int nt = omp_get_max_threads();
+  part_index_.resize(nt);
+  part_count_.resize(nt);
+  start_.resize(n + 1);
+
+  // Each thread lists a contiguous block of rows; blocks are concatenated in thread
+  // order, so the list is the same for any thread count.
+#pragma omp parallel num_threads(nt)
+  {
+    const int t = omp_get_thread_num();
+    const int lo = int((long long)n * t / nt), hi = int((long long)n * (t + 1) / nt);
+    auto& idx = part_index_[t];
+    auto& cnt = part_count_[t];
+    idx.clear();
+    cnt.assign(hi - lo, 0);
+    const double* x = g.x.data();
+    const double* y = g.y.data();
+    const double* z = g.z.data();
+    for (int i = lo; i < hi; ++i) {
+      const int ci = grid.cell_of(cyl.wrap(x[i]), y[i], z[i]);
+      const std::size_t before = idx.size();
+      for (int c : grid.neighbours(ci)) {
+        const int b = cells.cell_start(c), e = cells.cell_start(c + 1);
+        for (int j = (kind == ListKind::Half && b <= i) ? i + 1 : b; j < e; ++j) {
+          if (j == i) continue;
+          const double dx = cyl.min_image(x[i] - x[j]), dy = y[i] - y[j], dz = z[i] - z[j];
+          if (dx * dx + dy * dy + dz * dz < r2max) idx.push_back(j);
+        }
+      }
+      cnt[i - lo] = int(idx.size() - before);
+    }
+#pragma omp barrier
+#pragma omp single
+    {
+      start_[0] = 0;
+      int s = 0;
+      for (int u = 0; u < nt; ++u)
+        for (int c : part_count_[u]) start_[s + 1] = start_[s] + c, ++s;
+      index_.resize(start_[n]);
+    }
+    const int off = start_[lo];
+    std::copy(idx.begin(), idx.end(), index_.begin() + off);
+  }
+  if (kind == ListKind::Half) build_transpose();
+}
+
+void NeighborList::build_transpose() {
+  const int n = int(rows());
+  const int m = int(index_.size());
+  pair_row_.resize(m);
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < n; ++i)
+    for (int p = start_[i]; p < start_[i + 1]; ++p) pair_row_[p] = i;
+  col_start_.assign(n + 1, 0);
+  for (int p = 0; p < m; ++p) ++col_start_[index_[p] + 1];
+  for (int j = 0; j < n; ++j) col_start_[j + 1] += col_start_[j];
+  col_pairs_.resize(m);
+  std::vector<int> fill(col_start_.begin(), col_start_.end() - 1);
+  for (int p = 0; p < m; ++p) col_pairs_[fill[index_[p]]++] = p;
+}
+
+void build_intruder_list(const Intruder& in, double range, const Cylinder& cyl, const Grains& g,
+                         std::vector<int>& out) {
+  out.clear();
+  const double r2max = range * range;
+  const int n = int(g.size());
+  for (int j = 0; j < n; ++j) {
+    const double dx = cyl.min_image(g.x[j] - in.x), dy = g.y[j] - in.y, dz = g.z[j] - in.z;
+    if (dx * dx + dy * dy + dz * dz < r2max) out.push_back(j);
+  }
+}
+
+void build_wall_list(double inner, const Grains& g, std::vector<int>& out) {
+  out.clear();
+  const double r2min = inner > 0 ? inner * inner : 0.0;
+  const int n = int(g.size());
+  for (int j = 0; j < n; ++j)
+    if (g.y[j] * g.y[j] + g.z[j] * g.z[j] > r2min) out.push_back(j);
+}
+
+}  // namespace gd

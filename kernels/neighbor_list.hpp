@@ -1,0 +1,57 @@
+// kernels/neighbor_list.hpp: Verlet lists in CSR form, built from a cell list over grains
+// already permuted into cell order, plus the two short lists of the grains near the
+// intruder and near the wall. All lists use the same skin: they stay valid while no two
+// particles have together moved more than the skin since the build.
+#pragma once
+#include <span>
+#include <vector>
+
+#include "cell_list.hpp"
+#include "geometry.hpp"
+#include "particles.hpp"
+
+namespace gd {
+
+enum class ListKind {
+  Full,  // every pair twice (i's row holds j and j's row holds i)
+  Half,  // every pair once, in the row of the lower slot
+};
+
+class NeighborList {
+ public:
+  // Pairs of grains closer than `range`. grains must be in the order of `cells`.
+  void build(ListKind kind, double range, const Cylinder& cyl, const CellGrid& grid,
+             const CellList& cells, const Grains& g);
+
+  ListKind kind() const { return kind_; }
+  std::size_t rows() const { return start_.empty() ? 0 : start_.size() - 1; }
+  std::size_t pairs() const { return index_.size(); }
+  std::span<const int> start() const { return start_; }
+  std::span<const int> index() const { return index_; }
+  std::span<const int> row(int i) const {
+    return {index_.data() + start_[i], index_.data() + start_[i + 1]};
+  }
+  // Half lists only: the row of each stored pair, and the transpose (for each grain j,
+  // the pairs (i, j) with j in row i, in ascending pair order).
+  std::span<const int> pair_row() const { return pair_row_; }
+  std::span<const int> col_start() const { return col_start_; }
+  std::span<const int> col_pairs() const { return col_pairs_; }
+
+ private:
+  ListKind kind_ = ListKind::Full;
+  void build_transpose();
+
+  std::vector<int> start_, index_;
+  std::vector<int> pair_row_, col_start_, col_pairs_;
+  std::vector<std::vector<int>> part_index_;  // per-thread pieces, kept to avoid reallocation
+  std::vector<std::vector<int>> part_count_;
+};
+
+// Slots of the grains whose centre is within `range` of the intruder's centre, ascending.
+void build_intruder_list(const Intruder& in, double range, const Cylinder& cyl, const Grains& g,
+                         std::vector<int>& out);
+
+// Slots of the grains whose centre lies farther than `inner` from the axis, ascending.
+void build_wall_list(double inner, const Grains& g, std::vector<int>& out);
+
+}  // namespace gd

@@ -1,0 +1,16 @@
+// kernels/state_hash.hpp: a 64-bit hash of the dynamical state (positions with x wrapped
+// into [0, Lx), velocities), intruder first, then grains in id order. Two states with
+// the same hash are, for all practical purposes, bit-identical.
+#pragma once
+#include <cstdint>
+#include <string>
+
+#include "geometry.hpp"
+#include "particles.hpp"
+
+namespace gd {
+
+std::uint64_t state_hash(const Cylinder& cyl, const Grains& g, const Intruder& in);
+std::string hash_hex(std::uint64_t h);
+
+}  // namespace gd

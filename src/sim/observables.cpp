@@ -1,0 +1,88 @@
+#include "observables.hpp"
+
+#include <cmath>
+
+#include "reduce.hpp"
+
+namespace gd {
+
+namespace {
+// Sum of (k delta^2 / 2, 1) over grain pairs in contact.
+std::array<double, 2> pair_terms(const System& s) {
+  const Grains& g = s.grains();
+  const NeighborList& nl = s.neighbors();
+  const Cylinder& cyl = s.params().cylinder;
+  const double k = s.params().law.k;
+  const double w = nl.kind() == ListKind::Full ? 0.5 : 1.0;
+  return ordered_sum<2>(int(g.size()), [&](int i) {
+    std::array<double, 2> t{};
+    for (int j : nl.row(i)) {
+      const double d = overlap(1.0, cyl.min_image(g.x[i] - g.x[j]), g.y[i] - g.y[j], g.z[i] - g.z[j]);
+      if (d > 0) {
+        t[0] += w * 0.5 * k * d * d;
+        t[1] += w;
+      }
+    }
+    return t;
+  });
+}
+}  // namespace
+
+Energies energies(const System& s) {
+  const Grains& g = s.grains();
+  const Intruder& in = s.intruder();
+  const Cylinder& cyl = s.params().cylinder;
+  const double k = s.params().law.k;
+  Energies e;
+  e.kinetic = ordered_sum<1>(int(g.size()), [&](int i) {
+                return std::array<double, 1>{
+                    0.5 * (g.vx[i] * g.vx[i] + g.vy[i] * g.vy[i] + g.vz[i] * g.vz[i])};
+              })[0] +
+              0.5 * in.mass * (in.vx * in.vx + in.vy * in.vy + in.vz * in.vz);
+  e.pair = pair_terms(s)[0];
+  auto wall_energy = [&](double y, double z, double a) {
+    const double d = std::sqrt(y * y + z * z) + a - cyl.radius;
+    return d > 0 ? 0.5 * k * d * d : 0.0;
+  };
+  for (int j : s.wall_near()) e.wall += wall_energy(g.y[j], g.z[j], 0.5);
+  e.wall += wall_energy(in.y, in.z, 0.5 * in.diameter);
+  const double dij = 0.5 * (in.diameter + 1.0);
+  for (int j : s.intruder_near()) {
+    const double d = overlap(dij, cyl.min_image(g.x[j] - in.x), g.y[j] - in.y, g.z[j] - in.z);
+    if (d > 0) e.intruder += 0.5 * k * d * d;
+  }
+  return e;
+}
+
+std::array<double, 3> momentum(const System& s) {
+  const Grains& g = s.grains();
+  const Intruder& in = s.intruder();
+  auto p = ordered_sum<3>(int(g.size()), [&](int i) {
+    return std::array<double, 3>{g.vx[i], g.vy[i], g.vz[i]};
+  });
+  p[0] += in.mass * in.vx;
+  p[1] += in.mass * in.vy;
+  p[2] += in.mass * in.vz;
+  return p;
+}
+
+int grain_contacts(const System& s) { return int(std::lround(pair_terms(s)[1])); }
+
+IntruderContacts intruder_contacts(const System& s) {
+  const Grains& g = s.grains();
+  const Intruder& in = s.intruder();
+  const Cylinder& cyl = s.params().cylinder;
+  const double dij = 0.5 * (in.diameter + 1.0);
+  IntruderContacts c;
+  for (int j : s.intruder_near()) {
+    const double dx = cyl.min_image(g.x[j] - in.x), dy = g.y[j] - in.y, dz = g.z[j] - in.z;
+    const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
+    if (r < dij) {
+      ++c.count;
+      c.fc += s.params().law.k * (dij - r) * dx / r;
+    }
+  }
+  return c;
+}
+
+}  // namespace gd

@@ -1,0 +1,27 @@
+// src/sim/observables.hpp: quantities measured on a System: energies, momentum, contact
+// counts and the intruder's contact force F_c = sum k delta cos(theta) (SPEC.md).
+// Sums are taken in a fixed order (kernels/reduce.hpp).
+#pragma once
+#include <array>
+
+#include "system.hpp"
+
+namespace gd {
+
+struct Energies {
+  double kinetic = 0, pair = 0, wall = 0, intruder = 0;
+  double potential() const { return pair + wall + intruder; }
+  double total() const { return kinetic + potential(); }
+};
+
+struct IntruderContacts {
+  int count = 0;
+  double fc = 0;  // sum over contacts of k delta n_x, n from the intruder to the grain
+};
+
+Energies energies(const System& s);
+std::array<double, 3> momentum(const System& s);
+int grain_contacts(const System& s);  // grain-grain pairs in contact
+IntruderContacts intruder_contacts(const System& s);
+
+}  // namespace gd

@@ -1,0 +1,119 @@
+#include "system.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include "integrate.hpp"
+#include "state_hash.hpp"
+
+namespace gd {
+
+namespace {
+constexpr double kGrainDiameter = 1.0;
+constexpr std::pair<ForceStrategy, const char*> kStrategyNames[] = {
+    {ForceStrategy::FullList, "full"},
+    {ForceStrategy::HalfListBuffers, "half-buffers"},
+    {ForceStrategy::HalfListStored, "half-stored"},
+};
+}  // namespace
+
+ForceStrategy strategy_from_name(std::string_view name) {
+  for (auto [s, n] : kStrategyNames)
+    if (name == n) return s;
+  throw std::invalid_argument("unknown force strategy '" + std::string(name) +
+                              "' (full, half-buffers, half-stored)");
+}
+
+const char* strategy_name(ForceStrategy s) {
+  for (auto [v, n] : kStrategyNames)
+    if (v == s) return n;
+  return "?";
+}
+
+System::System(const EngineParams& params, Grains grains, Intruder intruder)
+    : p_(params),
+      g_(std::move(grains)),
+      in_(intruder),
+      grid_(params.cylinder, kGrainDiameter + params.skin) {
+  if (!(p_.skin > 0.0)) throw std::invalid_argument("neighbour skin must be positive");
+  if (!(p_.dt > 0.0)) throw std::invalid_argument("time step must be positive");
+  rebuild();
+  compute_forces();
+}
+
+void System::step() {
+  const double h = 0.5 * p_.dt;
+  const double worst2 = kick_drift(g_, h, p_.dt, ref_x_, ref_y_, ref_z_);
+  if (!p_.hold_intruder) kick_drift(in_, h, p_.dt);
+
+  // A list stays valid while any two particles have together moved less than the skin.
+  const double dg = std::sqrt(worst2);
+  const double di = std::hypot(in_.x - ref_in_[0], in_.y - ref_in_[1], in_.z - ref_in_[2]);
+  if (dg + std::max(dg, di) > p_.skin) rebuild();
+
+  compute_forces();
+  kick(g_, h);
+  if (!p_.hold_intruder) kick(in_, h);
+  ++steps_;
+}
+
+void System::compute_forces() {
+  switch (p_.strategy) {
+    case ForceStrategy::FullList: pair_forces_full(p_.law, p_.cylinder, nl_, g_); break;
+    case ForceStrategy::HalfListBuffers: pair_forces_half(p_.law, p_.cylinder, nl_, buffers_, g_); break;
+    case ForceStrategy::HalfListStored: pair_forces_stored(p_.law, p_.cylinder, nl_, pair_forces_, g_); break;
+  }
+  wall_forces(p_.law, p_.cylinder, wall_near_, g_);
+  in_.fx = p_.external_force;
+  in_.fy = in_.fz = 0.0;
+  wall_force_intruder(p_.law, p_.cylinder, in_);
+  intruder_forces(p_.law, p_.cylinder, intruder_near_, g_, in_);
+}
+
+void System::rebuild() {
+  const Cylinder& cyl = p_.cylinder;
+  const int n = int(g_.size());
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < n; ++i) g_.x[i] = cyl.wrap(g_.x[i]);
+  const double w = cyl.wrap(in_.x);
+  in_.image += std::llround((in_.x - w) / cyl.length);
+  in_.x = w;
+
+  cells_.build(grid_, g_);
+  g_.permute(cells_.order(), scratch_, iscratch_);
+  const ListKind kind =
+      p_.strategy == ForceStrategy::FullList ? ListKind::Full : ListKind::Half;
+  const double range = kGrainDiameter + p_.skin;
+  nl_.build(kind, range, cyl, grid_, cells_, g_);
+  build_intruder_list(in_, 0.5 * (in_.diameter + kGrainDiameter) + p_.skin, cyl, g_,
+                      intruder_near_);
+  build_wall_list(cyl.radius - 0.5 * kGrainDiameter - p_.skin, g_, wall_near_);
+
+  ref_x_ = g_.x;
+  ref_y_ = g_.y;
+  ref_z_ = g_.z;
+  ref_in_[0] = in_.x;
+  ref_in_[1] = in_.y;
+  ref_in_[2] = in_.z;
+  ++rebuilds_;
+}
+
+void System::scale_velocities(double factor) {
+  const int n = int(g_.size());
+#pragma omp parallel for simd schedule(static)
+  for (int i = 0; i < n; ++i) {
+    g_.vx[i] *= factor;
+    g_.vy[i] *= factor;
+    g_.vz[i] *= factor;
+  }
+  in_.vx *= factor;
+  in_.vy *= factor;
+  in_.vz *= factor;
+}
+
+std::uint64_t System::hash() const { return state_hash(p_.cylinder, g_, in_); }
+
+}  // namespace gd

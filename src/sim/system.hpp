@@ -1,0 +1,84 @@
+// src/sim/system.hpp: the state of one simulation (grains, intruder, the lists derived
+// from them) and its time step. The step reads like DESIGN.md's data flow; the kernels
+// in kernels/ do the work.
+#pragma once
+#include <cstdint>
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include "cell_list.hpp"
+#include "contact.hpp"
+#include "forces.hpp"
+#include "geometry.hpp"
+#include "neighbor_list.hpp"
+#include "particles.hpp"
+
+namespace gd {
+
+enum class ForceStrategy {
+  FullList,         // each pair twice, each thread writes its own rows
+  HalfListBuffers,  // each pair once, per-thread buffers summed in thread order
+  HalfListStored,   // each pair once into a pair array, gathered per grain in fixed order
+};
+
+// Names used on the command line and in config files: "full", "half-buffers", "half-stored".
+ForceStrategy strategy_from_name(std::string_view name);  // throws std::invalid_argument
+const char* strategy_name(ForceStrategy s);
+
+struct EngineParams {
+  Cylinder cylinder;
+  ContactLaw law;
+  double dt = 1e-3;
+  double skin = 0.1;
+  double external_force = 0.0;  // along +x, on the intruder only
+  bool hold_intruder = false;   // intruder fixed in place (packing preparation)
+  ForceStrategy strategy = ForceStrategy::HalfListStored;  // see ARCHITECTURE.md
+};
+
+class System {
+ public:
+  System(const EngineParams& params, Grains grains, Intruder intruder);
+
+  void step();
+  void advance(long steps) {
+    for (long s = 0; s < steps; ++s) step();
+  }
+  // Multiply all velocities by `factor` (damped relaxation).
+  void scale_velocities(double factor);
+
+  const EngineParams& params() const { return p_; }
+  const Grains& grains() const { return g_; }
+  const Intruder& intruder() const { return in_; }
+  // Intruder x without the periodic wrap.
+  double intruder_unwrapped_x() const { return in_.x + double(in_.image) * p_.cylinder.length; }
+  long steps() const { return steps_; }
+  double time() const { return double(steps_) * p_.dt; }
+  long rebuilds() const { return rebuilds_; }
+  std::uint64_t hash() const;
+
+  const NeighborList& neighbors() const { return nl_; }
+  std::span<const int> intruder_near() const { return intruder_near_; }
+  std::span<const int> wall_near() const { return wall_near_; }
+
+ private:
+  void rebuild();
+  void compute_forces();
+
+  EngineParams p_;
+  Grains g_;
+  Intruder in_;
+  CellGrid grid_;
+  CellList cells_;
+  NeighborList nl_;
+  ThreadForces buffers_;
+  PairForces pair_forces_;
+  std::vector<int> intruder_near_, wall_near_;
+  Doubles ref_x_, ref_y_, ref_z_;  // positions at the last rebuild
+  double ref_in_[3] = {0, 0, 0};
+  Doubles scratch_;
+  Ints iscratch_;
+  long steps_ = 0, rebuilds_ = 0;
+};
+
+}  // namespace gd

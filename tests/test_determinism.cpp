@@ -1,0 +1,62 @@
+// Bitwise reproducibility: same inputs and thread count give the same state hash; the
+// full-list and stored-pair strategies also give the same bits for 1 and 2 threads.
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include "state_hash.hpp"
+#include "support.hpp"
+
+namespace gd {
+namespace {
+
+std::uint64_t run(ForceStrategy st, int threads) {
+  omp_set_num_threads(threads);
+  EngineParams p;
+  p.cylinder = Cylinder{4.0, 16.0};
+  p.external_force = 0.2;
+  p.strategy = st;
+  System s = test::relaxed_system(p, 0.62, 3.0, 0.05, 21);
+  s.advance(3000);
+  EXPECT_GT(s.rebuilds(), 2);
+  return s.hash();
+}
+
+class Determinism : public ::testing::TestWithParam<ForceStrategy> {};
+
+TEST_P(Determinism, SameInputsSameThreadsSameHash) {
+  EXPECT_EQ(run(GetParam(), 2), run(GetParam(), 2));
+  EXPECT_EQ(run(GetParam(), 1), run(GetParam(), 1));
+}
+
+TEST_P(Determinism, OneAndTwoThreads) {
+  const std::uint64_t a = run(GetParam(), 1), b = run(GetParam(), 2);
+  std::printf("%s: 1 thread %s, 2 threads %s: %s\n", strategy_name(GetParam()),
+              hash_hex(a).c_str(), hash_hex(b).c_str(), a == b ? "identical" : "differ");
+  // The per-thread buffers sum in thread order, so only that strategy may differ.
+  if (GetParam() != ForceStrategy::HalfListBuffers) {
+    EXPECT_EQ(a, b);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Strategies, Determinism,
+                         ::testing::Values(ForceStrategy::FullList, ForceStrategy::HalfListBuffers,
+                                           ForceStrategy::HalfListStored));
+
+TEST(StateHash, IndependentOfMemoryOrder) {
+  const Cylinder cyl{4.0, 10.0};
+  Grains g = test::random_grains(cyl, 200, 0.1, 4);
+  const Intruder in = test::make_intruder(2.0, 5.0);
+  const auto h = state_hash(cyl, g, in);
+  Grains r = g;
+  std::vector<int> rev(g.size());
+  for (std::size_t i = 0; i < g.size(); ++i) rev[i] = int(g.size() - 1 - i);
+  Doubles sc;
+  Ints isc;
+  r.permute(rev, sc, isc);
+  EXPECT_EQ(state_hash(cyl, r, in), h);
+  r.vx[7] = std::nextafter(r.vx[7], 1.0);  // one ulp anywhere changes it
+  EXPECT_NE(state_hash(cyl, r, in), h);
+}
+
+}  // namespace
+}  // namespace gd

@@ -1,0 +1,133 @@
+// Verlet lists against an O(N^2) brute force on random configurations: pairs across
+// the periodic boundary, grains beyond the wall, the intruder's and the wall's lists.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <set>
+#include <utility>
+
+#include "cell_list.hpp"
+#include "neighbor_list.hpp"
+#include "support.hpp"
+
+namespace gd {
+namespace {
+
+using PairSet = std::multiset<std::pair<int, int>>;  // (id, id), a multiset so duplicates show
+
+struct Sorted {
+  Grains g;
+  CellGrid grid;
+  CellList cells;
+};
+
+Sorted sorted_random(const Cylinder& cyl, int n, double range, std::uint64_t seed) {
+  Sorted s{test::random_grains(cyl, n, 0, seed), CellGrid(cyl, range), {}};
+  s.cells.build(s.grid, s.g);
+  Doubles scratch;
+  Ints iscratch;
+  s.g.permute(s.cells.order(), scratch, iscratch);
+  return s;
+}
+
+PairSet brute_force(const Cylinder& cyl, const Grains& g, double range, bool both_ways) {
+  PairSet out;
+  for (std::size_t i = 0; i < g.size(); ++i)
+    for (std::size_t j = i + 1; j < g.size(); ++j) {
+      const double dx = cyl.min_image(g.x[i] - g.x[j]), dy = g.y[i] - g.y[j], dz = g.z[i] - g.z[j];
+      if (dx * dx + dy * dy + dz * dz < range * range) {
+        out.insert({std::min(g.id[i], g.id[j]), std::max(g.id[i], g.id[j])});
+        if (both_ways) out.insert({std::max(g.id[i], g.id[j]), std::min(g.id[i], g.id[j])});
+      }
+    }
+  return out;
+}
+
+PairSet listed(const NeighborList& nl, const Grains& g, bool ordered) {
+  PairSet out;
+  for (std::size_t i = 0; i < nl.rows(); ++i)
+    for (int j : nl.row(int(i))) {
+      const int a = g.id[i], b = g.id[j];
+      out.insert(ordered ? std::make_pair(a, b) : std::make_pair(std::min(a, b), std::max(a, b)));
+    }
+  return out;
+}
+
+class ListVsBruteForce : public ::testing::TestWithParam<std::uint64_t> {};
+
+TEST_P(ListVsBruteForce, FullAndHalfListsHoldExactlyThePairsInRange) {
+  const Cylinder cyl{4.0, 9.0};  // short in x: many pairs cross the periodic boundary
+  const double range = 1.25;
+  Sorted s = sorted_random(cyl, 700, range, GetParam());
+  NeighborList full, half;
+  full.build(ListKind::Full, range, cyl, s.grid, s.cells, s.g);
+  half.build(ListKind::Half, range, cyl, s.grid, s.cells, s.g);
+
+  const PairSet ref_once = brute_force(cyl, s.g, range, false);
+  const PairSet ref_twice = brute_force(cyl, s.g, range, true);
+  // Pairs in range only through the periodic image.
+  const PairSet direct = brute_force(Cylinder{cyl.radius, 1e9}, s.g, range, false);
+  ASSERT_GT(ref_once.size(), direct.size() + 50) << "the configuration must test the boundary";
+  ASSERT_GT(ref_once.size(), 1000u);
+
+  EXPECT_EQ(listed(full, s.g, true), ref_twice);
+  EXPECT_EQ(listed(half, s.g, false), ref_once);
+  EXPECT_EQ(half.pairs() * 2, full.pairs());
+}
+
+TEST_P(ListVsBruteForce, HalfListTransposeMatchesTheRows) {
+  const Cylinder cyl{3.5, 8.0};
+  Sorted s = sorted_random(cyl, 400, 1.1, GetParam());
+  NeighborList half;
+  half.build(ListKind::Half, 1.1, cyl, s.grid, s.cells, s.g);
+  std::multiset<std::pair<int, int>> rows, cols;  // (pair index, slot)
+  for (std::size_t i = 0; i < half.rows(); ++i)
+    for (int p = half.start()[i]; p < half.start()[i + 1]; ++p) {
+      EXPECT_EQ(half.pair_row()[p], int(i));
+      rows.insert({p, half.index()[p]});
+    }
+  for (std::size_t j = 0; j < half.rows(); ++j)
+    for (int q = half.col_start()[j]; q < half.col_start()[j + 1]; ++q) {
+      cols.insert({half.col_pairs()[q], int(j)});
+      if (q > half.col_start()[j]) {
+        EXPECT_LT(half.col_pairs()[q - 1], half.col_pairs()[q]);
+      }
+    }
+  EXPECT_EQ(rows, cols);
+}
+
+TEST_P(ListVsBruteForce, IntruderAndWallListsMatchBruteForce) {
+  const Cylinder cyl{6.0, 12.0};
+  Sorted s = sorted_random(cyl, 1500, 1.1, GetParam());
+  // Intruder near the periodic boundary so that its list wraps too.
+  const Intruder in = test::make_intruder(5.0, 0.8, 0.3, -0.2);
+  const double range = 0.5 * (in.diameter + 1) + 0.1;
+  std::vector<int> near;
+  build_intruder_list(in, range, cyl, s.g, near);
+  std::set<int> ref;
+  bool wraps = false;
+  for (std::size_t j = 0; j < s.g.size(); ++j) {
+    const double dx = cyl.min_image(s.g.x[j] - in.x), dy = s.g.y[j] - in.y, dz = s.g.z[j] - in.z;
+    if (dx * dx + dy * dy + dz * dz < range * range) {
+      ref.insert(int(j));
+      wraps |= s.g.x[j] > cyl.length / 2;
+    }
+  }
+  EXPECT_TRUE(wraps);
+  EXPECT_EQ(std::set<int>(near.begin(), near.end()), ref);
+  EXPECT_EQ(near.size(), ref.size());
+
+  std::vector<int> wall;
+  const double inner = cyl.radius - 0.6;
+  build_wall_list(inner, s.g, wall);
+  std::set<int> wref;
+  for (std::size_t j = 0; j < s.g.size(); ++j)
+    if (std::hypot(s.g.y[j], s.g.z[j]) > inner) wref.insert(int(j));
+  EXPECT_EQ(std::set<int>(wall.begin(), wall.end()), wref);
+  EXPECT_EQ(wall.size(), wref.size());
+}
+
+INSTANTIATE_TEST_SUITE_P(Seeds, ListVsBruteForce, ::testing::Values(1u, 2u, 3u));
+
+}  // namespace
+}  // namespace gd
