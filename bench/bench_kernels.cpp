@@ -1,0 +1,162 @@
+// bench/bench_kernels.cpp: the engine's kernels on relaxed packings at phi = 0.62:
+//   small: R = 7.5, Lx = 60, D = 5 (the paper's cylinder), N = 12,478
+//   large: R = 15, Lx = 120, D = 10 (the paper's D = 10 cylinder), N = 99,820
+// Arguments: /size (0 small, 1 large)/threads. Counters: ns per particle (per step for
+// the step benchmark) and steps/s. Packings are made once per process, seed 1.
+#include <benchmark/benchmark.h>
+#include <omp.h>
+
+#include <map>
+#include <memory>
+
+#include "cell_list.hpp"
+#include "forces.hpp"
+#include "neighbor_list.hpp"
+#include "packing.hpp"
+#include "system.hpp"
+
+namespace gd {
+namespace {
+
+struct Packing {
+  Cylinder cyl;
+  Grains grains;
+  Intruder intruder;
+};
+
+const Packing& packing(int size) {
+  static std::map<int, std::unique_ptr<Packing>> cache;
+  auto& p = cache[size];
+  if (!p) {
+    const double R = size == 0 ? 7.5 : 15.0, L = size == 0 ? 60.0 : 120.0, D = size == 0 ? 5 : 10;
+    p = std::make_unique<Packing>();
+    p->cyl = Cylinder{R, L};
+    auto [g, in] = random_placement(p->cyl, grain_count(0.62, R, L, D), D, 1);
+    relax_damped(p->cyl, g, in, 3000, 1e-4);
+    p->grains = std::move(g);
+    p->intruder = in;
+  }
+  return *p;
+}
+
+// A packing sorted into cell order with its lists, ready for the kernels.
+struct Lists {
+  Packing pk;
+  CellGrid grid;
+  CellList cells;
+  NeighborList nl;
+  std::vector<int> wall, near;
+  Lists(const Packing& p, ListKind kind, double skin)
+      : pk(p), grid(p.cyl, 1.0 + skin) {
+    cells.build(grid, pk.grains);
+    Doubles s;
+    Ints is;
+    pk.grains.permute(cells.order(), s, is);
+    nl.build(kind, 1.0 + skin, pk.cyl, grid, cells, pk.grains);
+    build_wall_list(pk.cyl.radius - 0.5 - skin, pk.grains, wall);
+    build_intruder_list(pk.intruder, 0.5 * (pk.intruder.diameter + 1) + skin, pk.cyl, pk.grains,
+                        near);
+  }
+};
+
+void per_particle(benchmark::State& st, std::size_t n) {
+  st.counters["ns_per_particle"] = benchmark::Counter(
+      double(n) * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  st.counters["threads"] = omp_get_max_threads();
+}
+
+constexpr double kSkin = 0.1;
+const ContactLaw kLaw{1.0, 0.1};
+
+void BM_PairForces(benchmark::State& st, ForceStrategy strategy) {
+  omp_set_num_threads(int(st.range(1)));
+  const ListKind kind = strategy == ForceStrategy::FullList ? ListKind::Full : ListKind::Half;
+  Lists l(packing(int(st.range(0))), kind, kSkin);
+  ThreadForces tf;
+  PairForces pf;
+  for (auto _ : st) {
+    switch (strategy) {
+      case ForceStrategy::FullList: pair_forces_full(kLaw, l.pk.cyl, l.nl, l.pk.grains); break;
+      case ForceStrategy::HalfListBuffers: pair_forces_half(kLaw, l.pk.cyl, l.nl, tf, l.pk.grains); break;
+      case ForceStrategy::HalfListStored: pair_forces_stored(kLaw, l.pk.cyl, l.nl, pf, l.pk.grains); break;
+    }
+    benchmark::ClobberMemory();
+  }
+  per_particle(st, l.pk.grains.size());
+  st.counters["pairs_per_particle"] = double(l.nl.pairs()) / double(l.pk.grains.size());
+}
+
+void BM_MortonSort(benchmark::State& st) {
+  omp_set_num_threads(int(st.range(1)));
+  const Packing& p = packing(int(st.range(0)));
+  const CellGrid grid(p.cyl, 1.0 + kSkin);
+  Grains g = p.grains;
+  CellList cells;
+  Doubles s;
+  Ints is;
+  for (auto _ : st) {
+    cells.build(grid, g);
+    g.permute(cells.order(), s, is);
+    benchmark::ClobberMemory();
+  }
+  per_particle(st, g.size());
+}
+
+void BM_ListBuild(benchmark::State& st, ListKind kind) {
+  omp_set_num_threads(int(st.range(1)));
+  Lists l(packing(int(st.range(0))), kind, kSkin);
+  for (auto _ : st) {
+    l.nl.build(kind, 1.0 + kSkin, l.pk.cyl, l.grid, l.cells, l.pk.grains);
+    benchmark::ClobberMemory();
+  }
+  per_particle(st, l.pk.grains.size());
+}
+
+void BM_WallForces(benchmark::State& st) {
+  omp_set_num_threads(int(st.range(1)));
+  Lists l(packing(int(st.range(0))), ListKind::Half, kSkin);
+  for (auto _ : st) {
+    wall_forces(kLaw, l.pk.cyl, l.wall, l.pk.grains);
+    benchmark::ClobberMemory();
+  }
+  per_particle(st, l.pk.grains.size());
+  st.counters["near_wall"] = double(l.wall.size());
+}
+
+void BM_Step(benchmark::State& st, ForceStrategy strategy) {
+  omp_set_num_threads(int(st.range(1)));
+  const Packing& p = packing(int(st.range(0)));
+  EngineParams ep;
+  ep.cylinder = p.cyl;
+  ep.law = kLaw;
+  ep.skin = kSkin;
+  ep.external_force = 0.5;
+  ep.strategy = strategy;
+  System s(ep, p.grains, p.intruder);
+  for (auto _ : st) s.step();
+  per_particle(st, p.grains.size() + 1);
+  st.counters["steps_per_s"] = benchmark::Counter(1, benchmark::Counter::kIsIterationInvariantRate);
+  st.counters["rebuild_every"] = double(s.steps()) / double(s.rebuilds());
+}
+
+void sizes_and_threads(benchmark::internal::Benchmark* b) {
+  for (int size : {0, 1})
+    for (int t : {1, 2}) b->Args({size, t});
+  b->ArgNames({"large", "threads"})->Unit(benchmark::kMicrosecond)->UseRealTime();
+}
+
+BENCHMARK_CAPTURE(BM_PairForces, full, ForceStrategy::FullList)->Apply(sizes_and_threads);
+BENCHMARK_CAPTURE(BM_PairForces, half_buffers, ForceStrategy::HalfListBuffers)->Apply(sizes_and_threads);
+BENCHMARK_CAPTURE(BM_PairForces, half_stored, ForceStrategy::HalfListStored)->Apply(sizes_and_threads);
+BENCHMARK(BM_MortonSort)->Apply(sizes_and_threads);
+BENCHMARK_CAPTURE(BM_ListBuild, full, ListKind::Full)->Apply(sizes_and_threads);
+BENCHMARK_CAPTURE(BM_ListBuild, half, ListKind::Half)->Apply(sizes_and_threads);
+BENCHMARK(BM_WallForces)->Apply(sizes_and_threads);
+BENCHMARK_CAPTURE(BM_Step, full, ForceStrategy::FullList)->Apply(sizes_and_threads);
+BENCHMARK_CAPTURE(BM_Step, half_buffers, ForceStrategy::HalfListBuffers)->Apply(sizes_and_threads);
+BENCHMARK_CAPTURE(BM_Step, half_stored, ForceStrategy::HalfListStored)->Apply(sizes_and_threads);
+
+}  // namespace
+}  // namespace gd
+
+BENCHMARK_MAIN();
