@@ -8,32 +8,41 @@ namespace gd {
 
 namespace {
 constexpr double kGrainContact = 1.0;  // d_ij of two grains of diameter 1
-}
+
+// What the pair law reads of two grains, as plain pointers for the inner loops.
+struct PairReader {
+  const double *x, *y, *z, *vx, *vy, *vz;
+  explicit PairReader(const Grains& g)
+      : x(g.x.data()), y(g.y.data()), z(g.z.data()),
+        vx(g.vx.data()), vy(g.vy.data()), vz(g.vz.data()) {}
+  // f_ij = s r_ij; returns s and r_ij = (dx, dy, dz), minimum image in x.
+  double scale(const ContactLaw& law, const Cylinder& cyl, int i, int j, double& dx, double& dy,
+               double& dz) const {
+    dx = cyl.min_image(x[i] - x[j]);
+    dy = y[i] - y[j];
+    dz = z[i] - z[j];
+    return contact_scale(law, kGrainContact, dx, dy, dz, vx[i] - vx[j], vy[i] - vy[j],
+                         vz[i] - vz[j]);
+  }
+};
+}  // namespace
 
 void pair_forces_full(const ContactLaw& law, const Cylinder& cyl, const NeighborList& nl,
                       Grains& g) {
   const int n = int(g.size());
   const int* __restrict start = nl.start().data();
   const int* __restrict idx = nl.index().data();
-  const double* __restrict x = g.x.data();
-  const double* __restrict y = g.y.data();
-  const double* __restrict z = g.z.data();
-  const double* __restrict vx = g.vx.data();
-  const double* __restrict vy = g.vy.data();
-  const double* __restrict vz = g.vz.data();
+  const PairReader pr(g);
   double* __restrict fx = g.fx.data();
   double* __restrict fy = g.fy.data();
   double* __restrict fz = g.fz.data();
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < n; ++i) {
-    const double xi = x[i], yi = y[i], zi = z[i], vxi = vx[i], vyi = vy[i], vzi = vz[i];
     double sx = 0, sy = 0, sz = 0;
 #pragma omp simd reduction(+ : sx, sy, sz)
     for (int p = start[i]; p < start[i + 1]; ++p) {
-      const int j = idx[p];
-      const double dx = cyl.min_image(xi - x[j]), dy = yi - y[j], dz = zi - z[j];
-      const double s =
-          contact_scale(law, kGrainContact, dx, dy, dz, vxi - vx[j], vyi - vy[j], vzi - vz[j]);
+      double dx, dy, dz;
+      const double s = pr.scale(law, cyl, i, idx[p], dx, dy, dz);
       sx += s * dx;
       sy += s * dy;
       sz += s * dz;
@@ -53,12 +62,7 @@ void pair_forces_half(const ContactLaw& law, const Cylinder& cyl, const Neighbor
   buf.fz.resize(nt);
   const int* __restrict start = nl.start().data();
   const int* __restrict idx = nl.index().data();
-  const double* __restrict x = g.x.data();
-  const double* __restrict y = g.y.data();
-  const double* __restrict z = g.z.data();
-  const double* __restrict vx = g.vx.data();
-  const double* __restrict vy = g.vy.data();
-  const double* __restrict vz = g.vz.data();
+  const PairReader pr(g);
 #pragma omp parallel num_threads(nt)
   {
     const int t = omp_get_thread_num();
@@ -70,15 +74,13 @@ void pair_forces_half(const ContactLaw& law, const Cylinder& cyl, const Neighbor
     double* __restrict bz = buf.fz[t].data();
 #pragma omp for schedule(static)
     for (int i = 0; i < n; ++i) {
-      const double xi = x[i], yi = y[i], zi = z[i], vxi = vx[i], vyi = vy[i], vzi = vz[i];
       double sx = 0, sy = 0, sz = 0;
       // The j of one row are distinct, so the scattered updates of one row never collide.
 #pragma omp simd reduction(+ : sx, sy, sz)
       for (int p = start[i]; p < start[i + 1]; ++p) {
         const int j = idx[p];
-        const double dx = cyl.min_image(xi - x[j]), dy = yi - y[j], dz = zi - z[j];
-        const double s =
-            contact_scale(law, kGrainContact, dx, dy, dz, vxi - vx[j], vyi - vy[j], vzi - vz[j]);
+        double dx, dy, dz;
+        const double s = pr.scale(law, cyl, i, j, dx, dy, dz);
         sx += s * dx;
         sy += s * dy;
         sz += s * dz;
@@ -121,12 +123,7 @@ void pair_forces_stored(const ContactLaw& law, const Cylinder& cyl, const Neighb
   const int* __restrict row = nl.pair_row().data();
   const int* __restrict cstart = nl.col_start().data();
   const int* __restrict cpairs = nl.col_pairs().data();
-  const double* __restrict x = g.x.data();
-  const double* __restrict y = g.y.data();
-  const double* __restrict z = g.z.data();
-  const double* __restrict vx = g.vx.data();
-  const double* __restrict vy = g.vy.data();
-  const double* __restrict vz = g.vz.data();
+  const PairReader pr(g);
   double* __restrict px = pf.fx.data();
   double* __restrict py = pf.fy.data();
   double* __restrict pz = pf.fz.data();
@@ -137,10 +134,8 @@ void pair_forces_stored(const ContactLaw& law, const Cylinder& cyl, const Neighb
   {
 #pragma omp for simd schedule(static)
     for (int p = 0; p < m; ++p) {
-      const int i = row[p], j = idx[p];
-      const double dx = cyl.min_image(x[i] - x[j]), dy = y[i] - y[j], dz = z[i] - z[j];
-      const double s =
-          contact_scale(law, kGrainContact, dx, dy, dz, vx[i] - vx[j], vy[i] - vy[j], vz[i] - vz[j]);
+      double dx, dy, dz;
+      const double s = pr.scale(law, cyl, row[p], idx[p], dx, dy, dz);
       px[p] = s * dx;
       py[p] = s * dy;
       pz[p] = s * dz;
