@@ -20,6 +20,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
+find_package(tomlplusplus REQUIRED)
 
 add_library(granudrag_warnings INTERFACE)
 target_compile_options(granudrag_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow)
@@ -44,9 +45,14 @@ add_library(granudrag_core STATIC
 target_include_directories(granudrag_core PUBLIC src/sim src/setup)
 target_link_libraries(granudrag_core PUBLIC granudrag_kernels PRIVATE granudrag_warnings)
 
+# The run configuration: TOML file + --set overrides, validated.
+add_library(granudrag_config STATIC src/config/config.cpp)
+target_include_directories(granudrag_config PUBLIC src/config)
+target_link_libraries(granudrag_config PUBLIC granudrag_core PRIVATE tomlplusplus::tomlplusplus granudrag_warnings)
+
 add_executable(granudrag src/cli/main.cpp src/cli/demo.cpp)
 target_include_directories(granudrag PRIVATE src/cli)
-target_link_libraries(granudrag PRIVATE granudrag_core CLI11::CLI11 fmt::fmt granudrag_warnings)
+target_link_libraries(granudrag PRIVATE granudrag_config CLI11::CLI11 fmt::fmt granudrag_warnings)
 target_compile_definitions(granudrag PRIVATE GRANUDRAG_VERSION="${PROJECT_VERSION}")
 
 if(GRANUDRAG_TESTS)

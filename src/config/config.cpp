@@ -1,0 +1,242 @@
+#include "config.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <toml++/toml.h>
+#include <type_traits>
+#include <variant>
+
+namespace gd {
+
+namespace {
+
+using Slot = std::variant<double*, long*, std::string*>;
+
+struct Field {
+  std::string_view section, name;
+  bool required;
+  Slot (*bind)(Config&);
+};
+
+// Every key the file may hold; the order is the order of to_toml().
+const Field kFields[] = {
+    {"system", "phi", true, [](Config& c) -> Slot { return &c.system.phi; }},
+    {"system", "intruder_diameter", false, [](Config& c) -> Slot { return &c.system.intruder_diameter; }},
+    {"system", "radius", false, [](Config& c) -> Slot { return &c.system.radius; }},
+    {"system", "length", false, [](Config& c) -> Slot { return &c.system.length; }},
+    {"system", "wall", false, [](Config& c) -> Slot { return &c.system.wall; }},
+    {"contact", "k", false, [](Config& c) -> Slot { return &c.contact.k; }},
+    {"contact", "zeta", false, [](Config& c) -> Slot { return &c.contact.zeta; }},
+    {"drive", "force", true, [](Config& c) -> Slot { return &c.drive.force; }},
+    {"run", "dt", false, [](Config& c) -> Slot { return &c.run.dt; }},
+    {"run", "steps", false, [](Config& c) -> Slot { return &c.run.steps; }},
+    {"run", "duration", false, [](Config& c) -> Slot { return &c.run.duration; }},
+    {"run", "seed", false, [](Config& c) -> Slot { return &c.run.seed; }},
+    {"run", "threads", false, [](Config& c) -> Slot { return &c.run.threads; }},
+    {"output", "sample_every", false, [](Config& c) -> Slot { return &c.output.sample_every; }},
+    {"output", "snapshot_every", false, [](Config& c) -> Slot { return &c.output.snapshot_every; }},
+    {"output", "checkpoint_every", false, [](Config& c) -> Slot { return &c.output.checkpoint_every; }},
+    {"packing", "tolerance", false, [](Config& c) -> Slot { return &c.packing.tolerance; }},
+    {"packing", "max_iterations", false, [](Config& c) -> Slot { return &c.packing.max_iterations; }},
+    {"packing", "from", false, [](Config& c) -> Slot { return &c.packing.from; }},
+    {"engine", "skin", false, [](Config& c) -> Slot { return &c.engine.skin; }},
+    {"engine", "strategy", false, [](Config& c) -> Slot { return &c.engine.strategy; }},
+};
+
+[[noreturn]] void fail(const std::string& source, std::string_view key, const std::string& what) {
+  throw ConfigError(source + ": " + (key.empty() ? "" : "key '" + std::string(key) + "': ") + what);
+}
+
+const Field* find_field(std::string_view section, std::string_view name) {
+  for (const Field& f : kFields)
+    if (f.section == section && f.name == name) return &f;
+  return nullptr;
+}
+
+bool known_section(std::string_view section) {
+  for (const Field& f : kFields)
+    if (f.section == section) return true;
+  return false;
+}
+
+// Store a TOML value into its slot, checking the type. Integers are accepted where a
+// real is expected; reals are never truncated into integers.
+void assign(const Field& f, Config& c, const toml::node& v, const std::string& where) {
+  const std::string key = std::string(f.section) + "." + std::string(f.name);
+  auto expect = [&](bool ok, const char* wanted) {
+    if (ok) return;
+    std::ostringstream got;
+    got << v.type();
+    fail(where, key, std::string("expected ") + wanted + ", got " + got.str());
+  };
+  std::visit(
+      [&](auto* slot) {
+        using T = std::remove_pointer_t<decltype(slot)>;
+        if constexpr (std::is_same_v<T, double>) {
+          expect(v.is_number(), "a number");
+          *slot = v.value<double>().value();
+        } else if constexpr (std::is_same_v<T, long>) {
+          expect(v.is_integer(), "an integer");
+          *slot = long(v.value<std::int64_t>().value());
+        } else {
+          expect(v.is_string(), "a string");
+          *slot = v.value<std::string>().value();
+        }
+      },
+      f.bind(c));
+}
+
+// `overridden` lists the keys set with --set, so a message points at where a value came from.
+void check(const Config& c, const std::vector<std::string>& overridden) {
+  const std::string& s = c.source;
+  auto require = [&](bool ok, std::string_view key, const std::string& what) {
+    if (ok) return;
+    const bool from_set =
+        std::find(overridden.begin(), overridden.end(), std::string(key)) != overridden.end();
+    fail(from_set ? "--set" : s, key, what);
+  };
+  auto finite = [](double v) { return std::isfinite(v); };
+  const auto& sy = c.system;
+  require(finite(sy.phi) && sy.phi > 0 && sy.phi < 0.74, "system.phi",
+          "must lie in (0, 0.74), got " + std::to_string(sy.phi));
+  require(finite(sy.intruder_diameter) && sy.intruder_diameter > 0, "system.intruder_diameter",
+          "must be positive");
+  require(finite(sy.radius) && sy.radius >= 0.5 * sy.intruder_diameter + 1.0, "system.radius",
+          "must be at least intruder_diameter / 2 + 1 (the intruder and a grain beside it)");
+  require(finite(sy.length) && sy.length >= 3.0 * (1.0 + c.engine.skin) &&
+              sy.length >= sy.intruder_diameter + 1.0,
+          "system.length", "must be at least 3 (1 + skin) and intruder_diameter + 1");
+  require(sy.wall == "smooth", "system.wall",
+          "only \"smooth\" is available (a bumpy wall is planned), got \"" + sy.wall + "\"");
+  require(finite(c.contact.k) && c.contact.k > 0, "contact.k", "must be positive");
+  require(finite(c.contact.zeta) && c.contact.zeta >= 0, "contact.zeta", "must be >= 0");
+  require(finite(c.drive.force), "drive.force", "must be a finite number");
+  require(finite(c.run.dt) && c.run.dt > 0, "run.dt", "must be positive");
+  // The stiffest contact is a grain pair (mu = 1/2): t_c >= pi sqrt(mu / k).
+  const double t_contact = M_PI * std::sqrt(0.5 / c.contact.k);
+  require(t_contact / c.run.dt >= 20, "run.dt",
+          "too large: a grain contact (t_c = " + std::to_string(t_contact) + ") would last " +
+              std::to_string(t_contact / c.run.dt) + " steps, fewer than 20");
+  require((c.run.steps > 0) != (c.run.duration > 0), "run.steps",
+          "give exactly one of run.steps and run.duration, positive");
+  require(c.run.steps >= 0, "run.steps", "must be >= 0");
+  require(finite(c.run.duration) && c.run.duration >= 0, "run.duration", "must be >= 0");
+  require(c.run.seed >= 0, "run.seed", "must be >= 0");
+  require(c.run.threads >= 0 && c.run.threads <= 4096, "run.threads", "must be in [0, 4096]");
+  require(c.output.sample_every >= 1, "output.sample_every", "must be >= 1");
+  require(c.output.snapshot_every >= 0, "output.snapshot_every", "must be >= 0 (0: none)");
+  require(c.output.checkpoint_every >= 0, "output.checkpoint_every", "must be >= 0 (0: none)");
+  require(finite(c.packing.tolerance) && c.packing.tolerance > 0, "packing.tolerance",
+          "must be positive");
+  require(c.packing.max_iterations > 0, "packing.max_iterations", "must be positive");
+  require(finite(c.engine.skin) && c.engine.skin > 0 && c.engine.skin <= 1.0, "engine.skin",
+          "must lie in (0, 1]");
+  try {
+    strategy_from_name(c.engine.strategy);
+  } catch (const std::invalid_argument& e) {
+    require(false, "engine.strategy", e.what());
+  }
+}
+
+}  // namespace
+
+Config parse_config(std::string_view text, const std::string& source,
+                    const std::vector<std::string>& overrides) {
+  toml::table doc;
+  try {
+    doc = toml::parse(text, source);
+  } catch (const toml::parse_error& e) {
+    const auto& b = e.source().begin;
+    throw ConfigError(source + ":" + std::to_string(b.line) + ":" + std::to_string(b.column) +
+                      ": malformed TOML: " + std::string(e.description()));
+  }
+  Config c;
+  c.source = source;
+  for (auto&& [sname, snode] : doc) {
+    const std::string sec(sname.str());
+    if (!known_section(sec)) fail(source, sec, "unknown section [" + sec + "]");
+    const toml::table* t = snode.as_table();
+    if (!t) fail(source, sec, "expected a [" + sec + "] table");
+    for (auto&& [kname, knode] : *t) {
+      const Field* f = find_field(sec, kname.str());
+      if (!f) fail(source, sec + "." + std::string(kname.str()), "unknown key");
+      assign(*f, c, knode, source);
+    }
+  }
+  std::vector<std::string> given;
+  for (const std::string& o : overrides) {
+    const auto eq = o.find('='), dot = o.find('.');
+    if (eq == std::string::npos || dot == std::string::npos || dot > eq)
+      throw ConfigError("--set " + o + ": expected section.key=value");
+    const std::string sec = o.substr(0, dot), key = o.substr(dot + 1, eq - dot - 1);
+    const Field* f = find_field(sec, key);
+    if (!f) fail("--set", sec + "." + key, "unknown key");
+    const std::string value = o.substr(eq + 1);
+    toml::table one;
+    try {
+      one = toml::parse("v = " + value);
+    } catch (const toml::parse_error&) {
+      one = toml::table{{"v", value}};  // a bare word: a string
+    }
+    assign(*f, c, *one.get("v"), "--set");
+    given.push_back(sec + "." + key);
+  }
+  for (const Field& f : kFields) {
+    if (!f.required) continue;
+    const std::string key = std::string(f.section) + "." + std::string(f.name);
+    const bool in_file = doc.at_path(key).node() != nullptr;
+    if (!in_file && std::find(given.begin(), given.end(), key) == given.end())
+      fail(source, key, "required key missing");
+  }
+  check(c, given);
+  return c;
+}
+
+Config load_config(const std::string& path, const std::vector<std::string>& overrides) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError(path + ": cannot open config file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parse_config(ss.str(), path, overrides);
+}
+
+long Config::total_steps() const {
+  return run.steps > 0 ? run.steps : std::lround(run.duration / run.dt);
+}
+
+EngineParams Config::engine_params() const {
+  EngineParams p;
+  p.cylinder = Cylinder{system.radius, system.length};
+  p.law = ContactLaw{contact.k, contact.zeta};
+  p.dt = run.dt;
+  p.skin = engine.skin;
+  p.external_force = drive.force;
+  p.strategy = strategy_from_name(engine.strategy);
+  return p;
+}
+
+std::string Config::to_toml() const {
+  toml::table root;
+  Config copy = *this;
+  for (const Field& f : kFields) {
+    const std::string sec(f.section);
+    if (!root.contains(sec)) root.insert(sec, toml::table{});
+    toml::table& t = *root[sec].as_table();
+    std::visit(
+        [&](auto* slot) {
+          using T = std::remove_pointer_t<decltype(slot)>;
+          if constexpr (std::is_same_v<T, long>)
+            t.insert(f.name, std::int64_t(*slot));
+          else
+            t.insert(f.name, *slot);
+        },
+        f.bind(copy));
+  }
+  std::ostringstream os;
+  os << root << "\n";
+  return os.str();
+}
+
+}  // namespace gd

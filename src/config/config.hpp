@@ -1,0 +1,70 @@
+// src/config/config.hpp: the run configuration. A TOML file with the sections and keys
+// of DESIGN.md, overridden by `--set section.key=value`, checked completely before
+// anything runs: an unknown key, a wrong type or a value out of range is a ConfigError
+// that names the file and the key.
+#pragma once
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "system.hpp"
+
+namespace gd {
+
+struct ConfigError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct Config {
+  struct System {
+    double phi = 0;  // required
+    double intruder_diameter = 5.0;
+    double radius = 7.5;
+    double length = 60.0;
+    std::string wall = "smooth";
+  } system;
+  struct Contact {
+    double k = 1.0;
+    double zeta = 0.1;
+  } contact;
+  struct Drive {
+    double force = 0;  // required
+  } drive;
+  struct Run {
+    double dt = 1e-3;
+    long steps = 0;       // steps or duration, exactly one
+    double duration = 0;
+    long seed = 1;
+    long threads = 0;     // 0: OMP_NUM_THREADS or all cores
+  } run;
+  struct Output {
+    long sample_every = 100;
+    long snapshot_every = 0;    // 0: no snapshots
+    long checkpoint_every = 0;  // 0: no checkpoints
+  } output;
+  struct Packing {
+    double tolerance = 1e-9;  // largest residual force on a grain
+    long max_iterations = 200000;
+    std::string from;         // a packing HDF5 file or a LAMMPS data file
+  } packing;
+  struct Engine {
+    double skin = 0.1;
+    std::string strategy = "half-stored";
+  } engine;
+
+  std::string source;  // where it was read from, for messages
+
+  long total_steps() const;
+  EngineParams engine_params() const;
+  std::string to_toml() const;  // every key, resolved
+};
+
+// `text` is the file's content, `source` its name for messages; each override is
+// "section.key=value" with value in TOML syntax (a bare word is taken as a string).
+Config parse_config(std::string_view text, const std::string& source,
+                    const std::vector<std::string>& overrides = {});
+Config load_config(const std::string& path, const std::vector<std::string>& overrides = {});
+
+}  // namespace gd
