@@ -24,52 +24,48 @@ double seconds_since(Clock::time_point t0) {
 struct Models {
   double collision, linear, e;
 };
-Models predictions(double D, double phi, double zeta, double V) {
-  const double m0 = D * D * D, mr = m0 / (m0 + 1.0);
-  const double w0 = std::sqrt(1.0 / mr), g = zeta / (2.0 * mr);
+Models predictions(double D, double phi, const ContactLaw& law, double V) {
+  const double m0 = D * D * D, mr = m0 / (m0 + 1.0), zeta = law.zeta;
+  const double w0 = std::sqrt(law.k / mr), g = zeta / (2.0 * mr);
   const double e = g < w0 ? std::exp(-M_PI * g / std::sqrt(w0 * w0 - g * g)) : 0.0;
   const double area = (D + 1.0) * (D + 1.0);
   return {(1.0 + e) * mr * area * phi * V * V, zeta / (1.0 - e) * mr * area * phi * V, e};
 }
 }  // namespace
 
-int run_demo(const DemoOptions& o) {
-  if (o.threads > 0) omp_set_num_threads(o.threads);
-  const Cylinder cyl{o.radius, o.length};
-  const long n = grain_count(o.phi, o.radius, o.length, o.intruder_diameter);
-  fmt::print("granudrag demo: phi = {}, D = {}, R = {}, Lx = {}: N = {} grains, {} threads\n",
-             o.phi, o.intruder_diameter, o.radius, o.length, n, omp_get_max_threads());
+int run_demo(const Config& c, long relax_steps) {
+  if (c.run.threads > 0) omp_set_num_threads(int(c.run.threads));
+  const EngineParams p = c.engine_params();
+  const Cylinder& cyl = p.cylinder;
+  const double D = c.system.intruder_diameter, phi = c.system.phi;
+  const long n = grain_count(phi, cyl.radius, cyl.length, D);
+  const long steps = c.total_steps();
+  fmt::print("granudrag demo ({}): phi = {}, D = {}, R = {}, Lx = {}: N = {} grains, {} threads\n",
+             c.source, phi, D, cyl.radius, cyl.length, n, omp_get_max_threads());
 
   auto t0 = Clock::now();
-  auto [grains, intruder] = random_placement(cyl, n, o.intruder_diameter, o.seed);
-  const RelaxReport rr = relax_damped(cyl, grains, intruder, o.relax_steps, 1e-4);
+  auto [grains, intruder] = random_placement(cyl, n, D, std::uint64_t(c.run.seed));
+  const RelaxReport rr = relax_damped(cyl, grains, intruder, relax_steps, 1e-4);
   fmt::print("relaxed in {} steps ({:.1f} s): max force {:.2e}, max overlap {:.2e}, "
              "energy/grain {:.2e}\n",
              rr.steps, seconds_since(t0), rr.max_force, rr.max_overlap, rr.energy_per_grain);
 
-  EngineParams p;
-  p.cylinder = cyl;
-  p.law = ContactLaw{1.0, o.zeta};
-  p.dt = o.dt;
-  p.skin = o.skin;
-  p.external_force = o.force;
-  p.strategy = strategy_from_name(o.strategy);
   System s(p, std::move(grains), intruder);
 
   const bool tty = isatty(fileno(stdout));
-  const long chunk = 500, log_every = tty ? chunk : std::max(chunk, o.steps / 10);
+  const long chunk = 500, log_every = tty ? chunk : std::max(chunk, steps / 10);
   const double x_start = s.intruder_unwrapped_x();
   double x_half = x_start, t_half = 0;
   t0 = Clock::now();
-  for (long done = 0; done < o.steps;) {
-    const long m = std::min(chunk, o.steps - done);
+  for (long done = 0; done < steps;) {
+    const long m = std::min(chunk, steps - done);
     s.advance(m);
     done += m;
-    if (done == o.steps / 2) x_half = s.intruder_unwrapped_x(), t_half = s.time();
-    if (done % log_every == 0 || done == o.steps) {
+    if (done == steps / 2) x_half = s.intruder_unwrapped_x(), t_half = s.time();
+    if (done % log_every == 0 || done == steps) {
       const double el = seconds_since(t0), rate = double(done) / el;
       fmt::print("{}step {:>9}/{}  {:8.0f} steps/s  ETA {:6.1f} s  v_x = {:+.4f}{}", tty ? "\r" : "",
-                 done, o.steps, rate, double(o.steps - done) / rate, s.intruder().vx,
+                 done, steps, rate, double(steps - done) / rate, s.intruder().vx,
                  tty ? "" : "\n");
       std::fflush(stdout);
     }
@@ -78,13 +74,13 @@ int run_demo(const DemoOptions& o) {
   if (tty) fmt::print("\n");
   // The second half of the run stands in for the steady state (analysis comes with `analyze`).
   const double V = (s.intruder_unwrapped_x() - x_half) / (s.time() - t_half);
-  const Models m = predictions(o.intruder_diameter, o.phi, o.zeta, V);
+  const Models m = predictions(D, phi, p.law, V);
   const IntruderContacts ic = intruder_contacts(s);
   fmt::print("time loop: {:.2f} s, {:.0f} steps/s, {:.1f} ns per particle-step, {} rebuilds\n",
-             wall, double(o.steps) / wall, 1e9 * wall / (double(o.steps) * double(n + 1)),
+             wall, double(steps) / wall, 1e9 * wall / (double(steps) * double(n + 1)),
              s.rebuilds());
   fmt::print("V (second half) = {:.5f}; drag F_ex = {}; F_c now = {:.4f} over {} contacts\n", V,
-             o.force, ic.fc, ic.count);
+             p.external_force, ic.fc, ic.count);
   fmt::print("collision model F = {:.4f}, linear law F = {:.4f} (e = {:.3f} for the "
              "intruder-grain pair)\n",
              m.collision, m.linear, m.e);

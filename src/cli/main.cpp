@@ -16,24 +16,17 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("granudrag ") + GRANUDRAG_VERSION);
   app.require_subcommand(1);
 
-  gd::DemoOptions d;
-  auto* demo = app.add_subcommand("demo", "relax a random packing and pull the intruder through it");
-  demo->add_option("--phi", d.phi, "grain volume fraction")->capture_default_str()->check(CLI::Range(0.01, 0.74));
-  demo->add_option("--D", d.intruder_diameter, "intruder diameter")->capture_default_str()->check(CLI::PositiveNumber);
-  demo->add_option("--radius", d.radius, "cylinder radius")->capture_default_str()->check(CLI::PositiveNumber);
-  demo->add_option("--length", d.length, "cylinder length (periodic)")->capture_default_str()->check(CLI::PositiveNumber);
-  demo->add_option("--force", d.force, "external force on the intruder")->capture_default_str();
-  demo->add_option("--zeta", d.zeta, "dashpot coefficient")->capture_default_str()->check(CLI::NonNegativeNumber);
-  demo->add_option("--dt", d.dt, "time step")->capture_default_str()->check(CLI::PositiveNumber);
-  demo->add_option("--skin", d.skin, "neighbour-list skin")->capture_default_str()->check(CLI::PositiveNumber);
-  demo->add_option("--steps", d.steps, "time steps of the pull")->capture_default_str()->check(CLI::PositiveNumber);
-  demo->add_option("--relax-steps", d.relax_steps, "damped relaxation steps at most")->capture_default_str();
-  demo->add_option("--seed", d.seed, "random seed of the packing")->capture_default_str();
-  demo->add_option("--threads", d.threads, "OpenMP threads (0: OMP_NUM_THREADS or all)")->capture_default_str();
-  demo->add_option("--strategy", d.strategy, "pair-force strategy")->capture_default_str()->check(CLI::IsMember({"full", "half-buffers", "half-stored"}));
-
   std::string config_path;
   std::vector<std::string> overrides;
+  long relax_steps = 3000;
+  auto* demo = app.add_subcommand(
+      "demo", "relax a random packing at the config's phi and pull the intruder through it");
+  demo->add_option("CONFIG", config_path, "TOML config file (e.g. runs/demo.toml)")->required();
+  demo->add_option("--set", overrides, "override a key: section.key=value (repeatable)");
+  demo->add_option("--relax-steps", relax_steps, "damped relaxation steps at most")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+
   auto* config = app.add_subcommand("config", "check a config file and print it resolved, with every default");
   config->add_option("CONFIG", config_path, "TOML config file")->required();
   config->add_option("--set", overrides, "override a key: section.key=value (repeatable)");
@@ -44,7 +37,7 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : kBadInput;
   }
   try {
-    if (*demo) return gd::run_demo(d);
+    if (*demo) return gd::run_demo(gd::load_config(config_path, overrides), relax_steps);
     if (*config) {
       std::fputs(gd::load_config(config_path, overrides).to_toml().c_str(), stdout);
       return 0;
