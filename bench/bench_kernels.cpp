@@ -70,16 +70,10 @@ const ContactLaw kLaw{1.0, 0.1};
 
 void BM_PairForces(benchmark::State& st, ForceStrategy strategy) {
   omp_set_num_threads(int(st.range(1)));
-  const ListKind kind = strategy == ForceStrategy::FullList ? ListKind::Full : ListKind::Half;
-  Lists l(packing(int(st.range(0))), kind, kSkin);
-  ThreadForces tf;
-  PairForces pf;
+  Lists l(packing(int(st.range(0))), list_kind(strategy), kSkin);
+  ForceWorkspace ws;
   for (auto _ : st) {
-    switch (strategy) {
-      case ForceStrategy::FullList: pair_forces_full(kLaw, l.pk.cyl, l.nl, l.pk.grains); break;
-      case ForceStrategy::HalfListBuffers: pair_forces_half(kLaw, l.pk.cyl, l.nl, tf, l.pk.grains); break;
-      case ForceStrategy::HalfListStored: pair_forces_stored(kLaw, l.pk.cyl, l.nl, pf, l.pk.grains); break;
-    }
+    pair_forces(strategy, kLaw, l.pk.cyl, l.nl, ws, l.pk.grains);
     benchmark::ClobberMemory();
   }
   per_particle(st, l.pk.grains.size());

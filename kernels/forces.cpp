@@ -162,6 +162,15 @@ void pair_forces_stored(const ContactLaw& law, const Cylinder& cyl, const Neighb
   }
 }
 
+void pair_forces(ForceStrategy s, const ContactLaw& law, const Cylinder& cyl,
+                 const NeighborList& nl, ForceWorkspace& ws, Grains& g) {
+  switch (s) {
+    case ForceStrategy::FullList: pair_forces_full(law, cyl, nl, g); return;
+    case ForceStrategy::HalfListBuffers: pair_forces_half(law, cyl, nl, ws.threads, g); return;
+    case ForceStrategy::HalfListStored: pair_forces_stored(law, cyl, nl, ws.pairs, g); return;
+  }
+}
+
 namespace {
 // Force on a particle of radius a from the wall, added to (fy, fz). The inward normal
 // is -(y, z) / rho; the wall is at rest.
@@ -183,10 +192,10 @@ void wall_forces(const ContactLaw& law, const Cylinder& cyl, std::span<const int
                  Grains& g) {
   const int m = int(near.size());
   const int* __restrict list = near.data();
-  double* __restrict y = g.y.data();
-  double* __restrict z = g.z.data();
-  double* __restrict vy = g.vy.data();
-  double* __restrict vz = g.vz.data();
+  const double* __restrict y = g.y.data();
+  const double* __restrict z = g.z.data();
+  const double* __restrict vy = g.vy.data();
+  const double* __restrict vz = g.vz.data();
   double* __restrict fy = g.fy.data();
   double* __restrict fz = g.fz.data();
 #pragma omp parallel for simd schedule(static)

@@ -39,6 +39,27 @@ struct PairForces {
 void pair_forces_stored(const ContactLaw& law, const Cylinder& cyl, const NeighborList& nl,
                         PairForces& pf, Grains& g);
 
+enum class ForceStrategy {
+  FullList,         // pair_forces_full
+  HalfListBuffers,  // pair_forces_half
+  HalfListStored,   // pair_forces_stored
+};
+
+// The list each strategy reads.
+inline ListKind list_kind(ForceStrategy s) {
+  return s == ForceStrategy::FullList ? ListKind::Full : ListKind::Half;
+}
+
+// Scratch of the strategies that need it, kept between steps.
+struct ForceWorkspace {
+  ThreadForces threads;
+  PairForces pairs;
+};
+
+// Pair forces by the chosen strategy (overwrites the grain forces).
+void pair_forces(ForceStrategy s, const ContactLaw& law, const Cylinder& cyl,
+                 const NeighborList& nl, ForceWorkspace& ws, Grains& g);
+
 // Smooth cylindrical wall, an infinite-mass partner at radius R. A particle of radius a
 // at distance rho from the axis overlaps it by rho + a - R; the wall pushes back however
 // deep the overlap. `near` lists the grains that can touch the wall.

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cstdio>
 
+#include "models.hpp"
 #include "observables.hpp"
 #include "packing.hpp"
 #include "state_hash.hpp"
@@ -20,17 +21,6 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-// Collision model and linear law of SPEC.md for an intruder of diameter D.
-struct Models {
-  double collision, linear, e;
-};
-Models predictions(double D, double phi, const ContactLaw& law, double V) {
-  const double m0 = D * D * D, mr = m0 / (m0 + 1.0), zeta = law.zeta;
-  const double w0 = std::sqrt(law.k / mr), g = zeta / (2.0 * mr);
-  const double e = g < w0 ? std::exp(-M_PI * g / std::sqrt(w0 * w0 - g * g)) : 0.0;
-  const double area = (D + 1.0) * (D + 1.0);
-  return {(1.0 + e) * mr * area * phi * V * V, zeta / (1.0 - e) * mr * area * phi * V, e};
-}
 }  // namespace
 
 int run_demo(const Config& c, long relax_steps) {
@@ -74,7 +64,7 @@ int run_demo(const Config& c, long relax_steps) {
   if (tty) fmt::print("\n");
   // The second half of the run stands in for the steady state (analysis comes with `analyze`).
   const double V = (s.intruder_unwrapped_x() - x_half) / (s.time() - t_half);
-  const Models m = predictions(D, phi, p.law, V);
+  const DragModels m = drag_models(p.law, D, phi, V);
   const IntruderContacts ic = intruder_contacts(s);
   fmt::print("time loop: {:.2f} s, {:.0f} steps/s, {:.1f} ns per particle-step, {} rebuilds\n",
              wall, double(steps) / wall, 1e9 * wall / (double(steps) * double(n + 1)),
@@ -83,7 +73,7 @@ int run_demo(const Config& c, long relax_steps) {
              p.external_force, ic.fc, ic.count);
   fmt::print("collision model F = {:.4f}, linear law F = {:.4f} (e = {:.3f} for the "
              "intruder-grain pair)\n",
-             m.collision, m.linear, m.e);
+             m.collision, m.linear, m.restitution);
   fmt::print("force strategy {}; state hash {}\n", strategy_name(p.strategy), hash_hex(s.hash()));
   return 0;
 }

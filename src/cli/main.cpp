@@ -42,12 +42,9 @@ int main(int argc, char** argv) {
       std::fputs(gd::load_config(config_path, overrides).to_toml().c_str(), stdout);
       return 0;
     }
-  } catch (const gd::ConfigError& e) {
-    std::fprintf(stderr, "granudrag: error: %s\n", e.what());
-    return kBadInput;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "granudrag: error: %s\n", e.what());
-    return 1;
+    return dynamic_cast<const gd::ConfigError*>(&e) ? kBadInput : 1;
   }
   return 0;
 }

@@ -1,5 +1,7 @@
 #include "config.hpp"
 
+#include "models.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -18,6 +20,7 @@ struct Field {
   std::string_view section, name;
   bool required;
   Slot (*bind)(Config&);
+  std::string key() const { return std::string(section) + "." + std::string(name); }
 };
 
 // Every key the file may hold; the order is the order of to_toml().
@@ -64,12 +67,11 @@ bool known_section(std::string_view section) {
 // Store a TOML value into its slot, checking the type. Integers are accepted where a
 // real is expected; reals are never truncated into integers.
 void assign(const Field& f, Config& c, const toml::node& v, const std::string& where) {
-  const std::string key = std::string(f.section) + "." + std::string(f.name);
   auto expect = [&](bool ok, const char* wanted) {
     if (ok) return;
     std::ostringstream got;
     got << v.type();
-    fail(where, key, std::string("expected ") + wanted + ", got " + got.str());
+    fail(where, f.key(), std::string("expected ") + wanted + ", got " + got.str());
   };
   std::visit(
       [&](auto* slot) {
@@ -114,8 +116,8 @@ void check(const Config& c, const std::vector<std::string>& overridden) {
   require(finite(c.contact.zeta) && c.contact.zeta >= 0, "contact.zeta", "must be >= 0");
   require(finite(c.drive.force), "drive.force", "must be a finite number");
   require(finite(c.run.dt) && c.run.dt > 0, "run.dt", "must be positive");
-  // The stiffest contact is a grain pair (mu = 1/2): t_c >= pi sqrt(mu / k).
-  const double t_contact = M_PI * std::sqrt(0.5 / c.contact.k);
+  // The shortest contact is an undamped grain pair (mu = 1/2): damping only lengthens it.
+  const double t_contact = contact_time(ContactLaw{c.contact.k, 0.0}, 0.5);
   require(t_contact / c.run.dt >= 20, "run.dt",
           "too large: a grain contact (t_c = " + std::to_string(t_contact) + ") would last " +
               std::to_string(t_contact / c.run.dt) + " steps, fewer than 20");
@@ -181,14 +183,13 @@ Config parse_config(std::string_view text, const std::string& source,
       one = toml::table{{"v", value}};  // a bare word: a string
     }
     assign(*f, c, *one.get("v"), "--set");
-    given.push_back(sec + "." + key);
+    given.push_back(f->key());
   }
   for (const Field& f : kFields) {
     if (!f.required) continue;
-    const std::string key = std::string(f.section) + "." + std::string(f.name);
-    const bool in_file = doc.at_path(key).node() != nullptr;
-    if (!in_file && std::find(given.begin(), given.end(), key) == given.end())
-      fail(source, key, "required key missing");
+    const bool in_file = doc.at_path(f.key()).node() != nullptr;
+    if (!in_file && std::find(given.begin(), given.end(), f.key()) == given.end())
+      fail(source, f.key(), "required key missing");
   }
   check(c, given);
   return c;

@@ -53,31 +53,15 @@ RelaxReport relax_damped(const Cylinder& cyl, Grains& grains, const Intruder& in
   p.hold_intruder = true;
   System s(p, std::move(grains), intruder);
   RelaxReport r;
-  auto max_force = [&] {
-    const Grains& g = s.grains();
-    double m = 0;
-    for (std::size_t i = 0; i < g.size(); ++i)
-      m = std::max(m, g.fx[i] * g.fx[i] + g.fy[i] * g.fy[i] + g.fz[i] * g.fz[i]);
-    return std::sqrt(m);
-  };
-  while (r.steps < max_steps && max_force() > force_tolerance) {
+  while (r.steps < max_steps && max_grain_force(s) > force_tolerance) {
     s.step();
     s.scale_velocities(damping);
     ++r.steps;
   }
-  r.max_force = max_force();
-  const Grains& g = s.grains();
-  const Energies e = energies(s);
-  r.energy_per_grain = e.potential() / double(g.size());
-  for (std::size_t i = 0; i < g.size(); ++i)
-    for (int j : s.neighbors().row(int(i)))
-      r.max_overlap = std::max(r.max_overlap, overlap(1.0, cyl.min_image(g.x[i] - g.x[j]),
-                                                      g.y[i] - g.y[j], g.z[i] - g.z[j]));
-  const double dij = 0.5 * (intruder.diameter + 1.0);
-  for (int j : s.intruder_near())
-    r.max_overlap = std::max(r.max_overlap, overlap(dij, cyl.min_image(g.x[j] - intruder.x),
-                                                    g.y[j] - intruder.y, g.z[j] - intruder.z));
-  grains = g;
+  r.max_force = max_grain_force(s);
+  r.max_overlap = max_overlap(s);
+  r.energy_per_grain = energies(s).potential() / double(s.grains().size());
+  grains = s.grains();
   for (std::size_t i = 0; i < grains.size(); ++i) {
     grains.vx[i] = grains.vy[i] = grains.vz[i] = 0.0;
     grains.fx[i] = grains.fy[i] = grains.fz[i] = 0.0;

@@ -1,5 +1,6 @@
 #include "observables.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "reduce.hpp"
@@ -83,6 +84,30 @@ IntruderContacts intruder_contacts(const System& s) {
     }
   }
   return c;
+}
+
+double max_overlap(const System& s) {
+  const Grains& g = s.grains();
+  const Intruder& in = s.intruder();
+  const Cylinder& cyl = s.params().cylinder;
+  double worst = 0;
+  for (std::size_t i = 0; i < g.size(); ++i)
+    for (int j : s.neighbors().row(int(i)))
+      worst = std::max(worst, overlap(1.0, cyl.min_image(g.x[i] - g.x[j]), g.y[i] - g.y[j],
+                                      g.z[i] - g.z[j]));
+  const double dij = 0.5 * (in.diameter + 1.0);
+  for (int j : s.intruder_near())
+    worst = std::max(worst, overlap(dij, cyl.min_image(g.x[j] - in.x), g.y[j] - in.y,
+                                    g.z[j] - in.z));
+  return worst;
+}
+
+double max_grain_force(const System& s) {
+  const Grains& g = s.grains();
+  double worst = 0;
+  for (std::size_t i = 0; i < g.size(); ++i)
+    worst = std::max(worst, g.fx[i] * g.fx[i] + g.fy[i] * g.fy[i] + g.fz[i] * g.fz[i]);
+  return std::sqrt(worst);
 }
 
 }  // namespace gd

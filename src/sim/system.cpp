@@ -61,11 +61,7 @@ void System::step() {
 }
 
 void System::compute_forces() {
-  switch (p_.strategy) {
-    case ForceStrategy::FullList: pair_forces_full(p_.law, p_.cylinder, nl_, g_); break;
-    case ForceStrategy::HalfListBuffers: pair_forces_half(p_.law, p_.cylinder, nl_, buffers_, g_); break;
-    case ForceStrategy::HalfListStored: pair_forces_stored(p_.law, p_.cylinder, nl_, pair_forces_, g_); break;
-  }
+  pair_forces(p_.strategy, p_.law, p_.cylinder, nl_, workspace_, g_);
   wall_forces(p_.law, p_.cylinder, wall_near_, g_);
   in_.fx = p_.external_force;
   in_.fy = in_.fz = 0.0;
@@ -84,10 +80,7 @@ void System::rebuild() {
 
   cells_.build(grid_, g_);
   g_.permute(cells_.order(), scratch_, iscratch_);
-  const ListKind kind =
-      p_.strategy == ForceStrategy::FullList ? ListKind::Full : ListKind::Half;
-  const double range = kGrainDiameter + p_.skin;
-  nl_.build(kind, range, cyl, grid_, cells_, g_);
+  nl_.build(list_kind(p_.strategy), kGrainDiameter + p_.skin, cyl, grid_, cells_, g_);
   build_intruder_list(in_, 0.5 * (in_.diameter + kGrainDiameter) + p_.skin, cyl, g_,
                       intruder_near_);
   build_wall_list(cyl.radius - 0.5 * kGrainDiameter - p_.skin, g_, wall_near_);

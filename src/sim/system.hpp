@@ -16,12 +16,6 @@
 
 namespace gd {
 
-enum class ForceStrategy {
-  FullList,         // each pair twice, each thread writes its own rows
-  HalfListBuffers,  // each pair once, per-thread buffers summed in thread order
-  HalfListStored,   // each pair once into a pair array, gathered per grain in fixed order
-};
-
 // Names used on the command line and in config files: "full", "half-buffers", "half-stored".
 ForceStrategy strategy_from_name(std::string_view name);  // throws std::invalid_argument
 const char* strategy_name(ForceStrategy s);
@@ -71,8 +65,7 @@ class System {
   CellGrid grid_;
   CellList cells_;
   NeighborList nl_;
-  ThreadForces buffers_;
-  PairForces pair_forces_;
+  ForceWorkspace workspace_;
   std::vector<int> intruder_near_, wall_near_;
   Doubles ref_x_, ref_y_, ref_z_;  // positions at the last rebuild
   double ref_in_[3] = {0, 0, 0};
