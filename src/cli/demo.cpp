@@ -44,15 +44,18 @@ int run_demo(const Config& c, long relax_steps) {
 
   const bool tty = isatty(fileno(stdout));
   const long chunk = 500, log_every = tty ? chunk : std::max(chunk, steps / 10);
-  const double x_start = s.intruder_unwrapped_x();
-  double x_half = x_start, t_half = 0;
+  double x_half = s.intruder_unwrapped_x(), t_half = 0;
   t0 = Clock::now();
+  const long half = steps / 2;
+  long next_log = log_every;
   for (long done = 0; done < steps;) {
-    const long m = std::min(chunk, steps - done);
+    // Chunks stop at the half-way step so that the second half starts exactly there.
+    const long m = std::min(chunk, (done < half ? half : steps) - done);
     s.advance(m);
     done += m;
-    if (done == steps / 2) x_half = s.intruder_unwrapped_x(), t_half = s.time();
-    if (done % log_every == 0 || done == steps) {
+    if (done == half) x_half = s.intruder_unwrapped_x(), t_half = s.time();
+    if (done >= next_log || done == steps) {
+      while (next_log <= done) next_log += log_every;
       const double el = seconds_since(t0), rate = double(done) / el;
       fmt::print("{}step {:>9}/{}  {:8.0f} steps/s  ETA {:6.1f} s  v_x = {:+.4f}{}", tty ? "\r" : "",
                  done, steps, rate, double(steps - done) / rate, s.intruder().vx,
