@@ -41,7 +41,7 @@ target_link_libraries(granudrag_kernels PUBLIC OpenMP::OpenMP_CXX PRIVATE granud
 
 # Everything the time loop stands on: state, observables, initial states.
 add_library(granudrag_core STATIC
-  src/sim/system.cpp src/sim/observables.cpp src/sim/models.cpp src/setup/packing.cpp)
+  src/sim/system.cpp src/sim/observables.cpp src/sim/models.cpp src/setup/packing.cpp src/setup/fire.cpp)
 target_include_directories(granudrag_core PUBLIC src/sim src/setup)
 target_link_libraries(granudrag_core PUBLIC granudrag_kernels PRIVATE granudrag_warnings)
 

@@ -12,6 +12,7 @@
 #include "cell_list.hpp"
 #include "forces.hpp"
 #include "neighbor_list.hpp"
+#include "fire.hpp"
 #include "packing.hpp"
 #include "system.hpp"
 
@@ -32,7 +33,10 @@ const Packing& packing(int size) {
     p = std::make_unique<Packing>();
     p->cyl = Cylinder{R, L};
     auto [g, in] = random_placement(p->cyl, grain_count(0.62, R, L, D), D, 1);
-    relax_damped(p->cyl, g, in, 3000, 1e-4);
+    FireParams fp;
+    fp.force_tolerance = 1e-6;
+    fp.max_iterations = 20000;
+    fire_minimize(p->cyl, g, in, fp);
     p->grains = std::move(g);
     p->intruder = in;
   }

@@ -50,6 +50,22 @@ void kick(Grains& g, double h) {
   }
 }
 
+void mix_velocities(Grains& g, double a, double b) {
+  const int n = int(g.size());
+  double* __restrict vx = g.vx.data();
+  double* __restrict vy = g.vy.data();
+  double* __restrict vz = g.vz.data();
+  const double* __restrict fx = g.fx.data();
+  const double* __restrict fy = g.fy.data();
+  const double* __restrict fz = g.fz.data();
+#pragma omp parallel for simd schedule(static)
+  for (int i = 0; i < n; ++i) {
+    vx[i] = a * vx[i] + b * fx[i];
+    vy[i] = a * vy[i] + b * fy[i];
+    vz[i] = a * vz[i] + b * fz[i];
+  }
+}
+
 void kick_drift(Intruder& in, double h, double dt) {
   kick(in, h);
   in.x += dt * in.vx;

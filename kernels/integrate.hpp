@@ -13,6 +13,9 @@ double kick_drift(Grains& g, double h, double dt, const Doubles& rx, const Doubl
 // v += h f.
 void kick(Grains& g, double h);
 
+// v = a v + b f (the FIRE mixing step), a pass over the grains.
+void mix_velocities(Grains& g, double a, double b);
+
 void kick_drift(Intruder& in, double h, double dt);
 void kick(Intruder& in, double h);
 

@@ -1,28 +1,28 @@
-// kernels/reduce.hpp: global sums in a fixed order. Each thread sums a static block of
-// the range; the partials are added in thread order. The result is bitwise the same on
-// every run at a given thread count (an OpenMP reduction clause does not promise that).
+// kernels/reduce.hpp: global sums in a fixed order. The range is cut into blocks of a
+// fixed size (not one block per thread); threads sum whole blocks and the block sums are
+// added in block order. The result is bitwise the same on every run and at every thread
+// count (an OpenMP reduction clause promises neither).
 #pragma once
-#include <omp.h>
-
 #include <array>
 #include <vector>
 
 namespace gd {
 
+inline constexpr int kSumBlock = 2048;
+
 template <int K, class F>
 std::array<double, K> ordered_sum(int n, F&& term) {
-  const int nt = omp_get_max_threads();
-  std::vector<std::array<double, K>> part(nt);
-#pragma omp parallel num_threads(nt)
-  {
-    const int t = omp_get_thread_num();
-    const int lo = int((long long)n * t / nt), hi = int((long long)n * (t + 1) / nt);
+  const int blocks = (n + kSumBlock - 1) / kSumBlock;
+  std::vector<std::array<double, K>> part(std::size_t(blocks), std::array<double, K>{});
+#pragma omp parallel for schedule(static)
+  for (int b = 0; b < blocks; ++b) {
+    const int lo = b * kSumBlock, hi = lo + kSumBlock < n ? lo + kSumBlock : n;
     std::array<double, K> s{};
     for (int i = lo; i < hi; ++i) {
       const std::array<double, K> v = term(i);
       for (int k = 0; k < K; ++k) s[k] += v[k];
     }
-    part[t] = s;
+    part[std::size_t(b)] = s;
   }
   std::array<double, K> total{};
   for (const auto& s : part)

@@ -3,7 +3,8 @@ include(GoogleTest)
 
 set(GRANUDRAG_TEST_SOURCES
   test_cell_list.cpp test_neighbor_list.cpp test_forces.cpp test_collisions.cpp
-  test_conservation.cpp test_determinism.cpp test_packing.cpp test_config.cpp)
+  test_conservation.cpp test_determinism.cpp test_packing.cpp test_config.cpp
+  test_restart.cpp)
 foreach(src IN LISTS GRANUDRAG_TEST_SOURCES)
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})

@@ -3,6 +3,7 @@
 #include <initializer_list>
 #include <vector>
 
+#include "fire.hpp"
 #include "packing.hpp"
 #include "rng.hpp"
 #include "system.hpp"
@@ -57,7 +58,10 @@ inline System relaxed_system(EngineParams p, double phi, double intruder_diamete
   const Cylinder& cyl = p.cylinder;
   const long n = grain_count(phi, cyl.radius, cyl.length, intruder_diameter);
   auto [g, in] = random_placement(cyl, n, intruder_diameter, seed);
-  relax_damped(cyl, g, in, 2000, 1e-4);
+  FireParams fp;
+  fp.force_tolerance = 1e-4;
+  fp.max_iterations = 2000;
+  fire_minimize(cyl, g, in, fp);
   Rng rng(seed + 17);
   for (std::size_t i = 0; i < g.size(); ++i) {
     g.vx[i] = rng.uniform(-vmax, vmax);

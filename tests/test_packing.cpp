@@ -1,6 +1,8 @@
 // Grain counts of SPEC.md and the random placement and relaxation of initial states.
 #include <gtest/gtest.h>
 
+#include <omp.h>
+
 #include <cmath>
 
 #include "observables.hpp"
@@ -34,13 +36,48 @@ TEST(RandomPlacement, InsideTheCylinderOutsideTheIntruder) {
   EXPECT_EQ(g2.x, g.x);  // same seed, same placement
 }
 
-TEST(Relaxation, RemovesTheLargeOverlapsOfARandomPlacement) {
+TEST(Fire, BelowJammingEndsOverlapFreeAtRest) {
   const Cylinder cyl{4.0, 16};
   auto [g, in] = random_placement(cyl, grain_count(0.55, 4.0, 16, 2.0), 2.0, 5);
-  const RelaxReport r = relax_damped(cyl, g, in, 5000, 1e-5);
-  EXPECT_LT(r.max_force, 1e-5);  // below jamming the damped relaxation converges
-  EXPECT_LT(r.max_overlap, 1e-3);
+  FireParams fp;  // default tolerance 1e-9
+  const PackingReport r = fire_minimize(cyl, g, in, fp);
+  EXPECT_TRUE(r.converged);
+  EXPECT_LE(r.max_force, fp.force_tolerance);
+  EXPECT_LT(r.max_overlap, 1e-6);
+  EXPECT_LT(r.energy_per_grain, 1e-12);
   for (std::size_t i = 0; i < g.size(); ++i) EXPECT_EQ(g.vx[i], 0.0);
+  // The report of the stored packing agrees with the minimiser's.
+  const PackingReport again = packing_report(cyl, g, in);
+  EXPECT_DOUBLE_EQ(again.max_overlap, r.max_overlap);
+}
+
+TEST(Fire, AboveJammingEndsJammedWithOverlapsAndBalancedForces) {
+  // phi 0.70 is far above jamming: every grain is caged, the energy stays finite.
+  const Cylinder cyl{4.0, 12};
+  auto [g, in] = random_placement(cyl, grain_count(0.70, 4.0, 12, 2.0), 2.0, 9);
+  FireParams fp;
+  fp.force_tolerance = 1e-8;
+  const PackingReport r = fire_minimize(cyl, g, in, fp);
+  EXPECT_TRUE(r.converged) << r.iterations << " iterations, max force " << r.max_force;
+  EXPECT_GT(r.max_overlap, 1e-3);
+  EXPECT_GT(r.energy_per_grain, 1e-6);
+  EXPECT_GT(r.mean_contacts, 6.0);  // isostatic count 2d = 6 is exceeded above jamming
+}
+
+TEST(Fire, SameSeedSamePackingAtAnyThreadCount) {
+  const Cylinder cyl{3.5, 10};
+  auto run = [&](int threads) {
+    omp_set_num_threads(threads);
+    auto [g, in] = random_placement(cyl, grain_count(0.62, 3.5, 10, 1.0), 1.0, 3);
+    FireParams fp;
+    fp.force_tolerance = 1e-7;
+    fire_minimize(cyl, g, in, fp);
+    return g;
+  };
+  const Grains a = run(1), b = run(2);
+  omp_set_num_threads(omp_get_num_procs());
+  EXPECT_EQ(a.x, b.x);
+  EXPECT_EQ(a.id, b.id);
 }
 
 }  // namespace

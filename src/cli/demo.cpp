@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cstdio>
 
+#include "fire.hpp"
 #include "models.hpp"
 #include "observables.hpp"
 #include "packing.hpp"
@@ -35,10 +36,13 @@ int run_demo(const Config& c, long relax_steps) {
 
   auto t0 = Clock::now();
   auto [grains, intruder] = random_placement(cyl, n, D, std::uint64_t(c.run.seed));
-  const RelaxReport rr = relax_damped(cyl, grains, intruder, relax_steps, 1e-4);
-  fmt::print("relaxed in {} steps ({:.1f} s): max force {:.2e}, max overlap {:.2e}, "
+  FireParams fp;
+  fp.force_tolerance = c.packing.tolerance;
+  fp.max_iterations = relax_steps;
+  const PackingReport rr = fire_minimize(cyl, grains, intruder, fp);
+  fmt::print("FIRE: {} iterations ({:.1f} s): max force {:.2e}, max overlap {:.2e}, "
              "energy/grain {:.2e}\n",
-             rr.steps, seconds_since(t0), rr.max_force, rr.max_overlap, rr.energy_per_grain);
+             rr.iterations, seconds_since(t0), rr.max_force, rr.max_overlap, rr.energy_per_grain);
 
   System s(p, std::move(grains), intruder);
 

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "observables.hpp"
 #include "rng.hpp"
 
 namespace gd {
@@ -41,32 +40,6 @@ std::pair<Grains, Intruder> random_placement(const Cylinder& cyl, long n, double
     g.id[i] = int(i + 1);
   }
   return {std::move(g), in};
-}
-
-RelaxReport relax_damped(const Cylinder& cyl, Grains& grains, const Intruder& intruder,
-                         long max_steps, double force_tolerance, double dt, double damping) {
-  EngineParams p;
-  p.cylinder = cyl;
-  p.law = ContactLaw{1.0, 0.0};
-  p.dt = dt;
-  p.skin = 0.3;
-  p.hold_intruder = true;
-  System s(p, std::move(grains), intruder);
-  RelaxReport r;
-  while (r.steps < max_steps && max_grain_force(s) > force_tolerance) {
-    s.step();
-    s.scale_velocities(damping);
-    ++r.steps;
-  }
-  r.max_force = max_grain_force(s);
-  r.max_overlap = max_overlap(s);
-  r.energy_per_grain = energies(s).potential() / double(s.grains().size());
-  grains = s.grains();
-  for (std::size_t i = 0; i < grains.size(); ++i) {
-    grains.vx[i] = grains.vy[i] = grains.vz[i] = 0.0;
-    grains.fx[i] = grains.fy[i] = grains.fz[i] = 0.0;
-  }
-  return r;
 }
 
 }  // namespace gd

@@ -1,12 +1,12 @@
-// src/setup/packing.hpp: initial states. The grain count of SPEC.md, random placement of
-// grains in the cylinder outside the intruder, and a damped relaxation that removes the
-// large overlaps of a random placement (the FIRE protocol of SPEC.md builds on it).
+// src/setup/packing.hpp: initial states. The grain count of SPEC.md and the random
+// placement of grains in the cylinder outside the intruder (FIRE, fire.hpp, then
+// removes the overlaps).
 #pragma once
 #include <cstdint>
 #include <utility>
 
 #include "particles.hpp"
-#include "system.hpp"
+#include "geometry.hpp"
 
 namespace gd {
 
@@ -18,19 +18,5 @@ long grain_count(double phi, double radius, double length, double intruder_diame
 // Overlaps between grains are allowed. All at rest.
 std::pair<Grains, Intruder> random_placement(const Cylinder& cyl, long n, double intruder_diameter,
                                              std::uint64_t seed);
-
-struct RelaxReport {
-  long steps = 0;
-  double max_force = 0;    // largest |f| on a grain
-  double max_overlap = 0;  // largest grain-grain or grain-intruder overlap
-  double energy_per_grain = 0;
-};
-
-// Damped dynamics (conservative contacts, intruder held, velocities scaled by `damping`
-// each step) until the largest grain force is below `force_tolerance` or `max_steps`.
-// Returns the relaxed grains at rest and the report.
-RelaxReport relax_damped(const Cylinder& cyl, Grains& grains, const Intruder& intruder,
-                         long max_steps, double force_tolerance, double dt = 0.1,
-                         double damping = 0.98);
 
 }  // namespace gd

@@ -86,6 +86,14 @@ IntruderContacts intruder_contacts(const System& s) {
   return c;
 }
 
+int wall_contacts(const System& s) {
+  const Grains& g = s.grains();
+  const double rin = s.params().cylinder.radius - 0.5;
+  int n = 0;
+  for (int j : s.wall_near()) n += g.y[j] * g.y[j] + g.z[j] * g.z[j] > rin * rin;
+  return n;
+}
+
 double max_overlap(const System& s) {
   const Grains& g = s.grains();
   const Intruder& in = s.intruder();
@@ -99,13 +107,17 @@ double max_overlap(const System& s) {
   for (int j : s.intruder_near())
     worst = std::max(worst, overlap(dij, cyl.min_image(g.x[j] - in.x), g.y[j] - in.y,
                                     g.z[j] - in.z));
+  for (int j : s.wall_near())
+    worst = std::max(worst, std::hypot(g.y[j], g.z[j]) + 0.5 - cyl.radius);
   return worst;
 }
 
 double max_grain_force(const System& s) {
   const Grains& g = s.grains();
-  double worst = 0;
-  for (std::size_t i = 0; i < g.size(); ++i)
+  const int n = int(g.size());
+  double worst = 0;  // max is exact: any reduction order gives the same result
+#pragma omp parallel for schedule(static) reduction(max : worst)
+  for (int i = 0; i < n; ++i)
     worst = std::max(worst, g.fx[i] * g.fx[i] + g.fy[i] * g.fy[i] + g.fz[i] * g.fz[i]);
   return std::sqrt(worst);
 }

@@ -23,7 +23,8 @@ Energies energies(const System& s);
 std::array<double, 3> momentum(const System& s);
 int grain_contacts(const System& s);  // grain-grain pairs in contact
 IntruderContacts intruder_contacts(const System& s);
-double max_overlap(const System& s);      // largest grain-grain or grain-intruder overlap
+int wall_contacts(const System& s);      // grains touching the cylinder wall
+double max_overlap(const System& s);      // largest grain-grain, grain-intruder or grain-wall overlap
 double max_grain_force(const System& s);  // largest |f| on a grain
 
 }  // namespace gd

@@ -38,10 +38,45 @@ System::System(const EngineParams& params, Grains grains, Intruder intruder)
       g_(std::move(grains)),
       in_(intruder),
       grid_(params.cylinder, kGrainDiameter + params.skin) {
-  if (!(p_.skin > 0.0)) throw std::invalid_argument("neighbour skin must be positive");
-  if (!(p_.dt > 0.0)) throw std::invalid_argument("time step must be positive");
+  check_params();
   rebuild();
   compute_forces();
+}
+
+System::System(const EngineParams& params, const RestartState& r)
+    : p_(params),
+      g_(r.grains),
+      in_(r.intruder),
+      grid_(params.cylinder, kGrainDiameter + params.skin) {
+  check_params();
+  const std::size_t n = g_.size();
+  if (r.ref_x.size() != n || r.ref_y.size() != n || r.ref_z.size() != n)
+    throw std::invalid_argument("restart state: reference positions do not match the grains");
+  // Rebuild the lists from the positions they were built from: those are already in
+  // cell order, so the sort keeps them in place and the lists come out as they were.
+  g_.x = r.ref_x;
+  g_.y = r.ref_y;
+  g_.z = r.ref_z;
+  in_.x = r.ref_intruder[0];
+  in_.y = r.ref_intruder[1];
+  in_.z = r.ref_intruder[2];
+  rebuild();
+  if (g_.id != r.grains.id)
+    throw std::invalid_argument("restart state: reference positions are not in cell order");
+  g_ = r.grains;
+  in_ = r.intruder;
+  steps_ = r.steps;
+  rebuilds_ = r.rebuilds;
+}
+
+RestartState System::restart_state() const {
+  return RestartState{g_,      ref_x_, ref_y_, ref_z_, in_, {ref_in_[0], ref_in_[1], ref_in_[2]},
+                      steps_, rebuilds_};
+}
+
+void System::check_params() const {
+  if (!(p_.skin > 0.0)) throw std::invalid_argument("neighbour skin must be positive");
+  if (!(p_.dt > 0.0)) throw std::invalid_argument("time step must be positive");
 }
 
 void System::step() {
@@ -105,6 +140,13 @@ void System::scale_velocities(double factor) {
   in_.vx *= factor;
   in_.vy *= factor;
   in_.vz *= factor;
+}
+
+void System::mix_grain_velocities(double a, double b) { mix_velocities(g_, a, b); }
+
+void System::set_dt(double dt) {
+  if (!(dt > 0.0)) throw std::invalid_argument("time step must be positive");
+  p_.dt = dt;
 }
 
 std::uint64_t System::hash() const { return state_hash(p_.cylinder, g_, in_); }

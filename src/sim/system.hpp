@@ -2,6 +2,7 @@
 // from them) and its time step. The step reads like DESIGN.md's data flow; the kernels
 // in kernels/ do the work.
 #pragma once
+#include <array>
 #include <cstdint>
 #include <span>
 #include <string_view>
@@ -30,16 +31,35 @@ struct EngineParams {
   ForceStrategy strategy = ForceStrategy::HalfListStored;  // see ARCHITECTURE.md
 };
 
+// Everything a System needs to continue bit for bit: the arrays in memory order, the
+// positions at the last list build (the lists are rebuilt from them, which reproduces
+// them exactly), the forces of the last step (the dashpot saw half-step velocities, so
+// they cannot be recomputed from the stored ones) and the counters.
+struct RestartState {
+  Grains grains;
+  Doubles ref_x, ref_y, ref_z;
+  Intruder intruder;
+  std::array<double, 3> ref_intruder{};
+  long steps = 0, rebuilds = 0;
+};
+
 class System {
  public:
   System(const EngineParams& params, Grains grains, Intruder intruder);
+  // Continue from a restart state; `params` must be those of the run that wrote it.
+  System(const EngineParams& params, const RestartState& restart);
+  RestartState restart_state() const;
 
   void step();
   void advance(long steps) {
     for (long s = 0; s < steps; ++s) step();
   }
-  // Multiply all velocities by `factor` (damped relaxation).
+  // Multiply all velocities by `factor`.
   void scale_velocities(double factor);
+  // Grain velocities v = a v + b f (energy minimisation, src/setup/fire.cpp).
+  void mix_grain_velocities(double a, double b);
+  // The time step may change between steps (FIRE adapts it).
+  void set_dt(double dt);
 
   const EngineParams& params() const { return p_; }
   const Grains& grains() const { return g_; }
@@ -57,6 +77,7 @@ class System {
 
  private:
   void rebuild();
+  void check_params() const;
   void compute_forces();
 
   EngineParams p_;

@@ -1,0 +1,56 @@
+// A System rebuilt from its restart state continues bit for bit: the final state hash
+// equals that of an uninterrupted run, for every force strategy.
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include "support.hpp"
+
+namespace gd {
+namespace {
+
+EngineParams small_params(ForceStrategy s) {
+  EngineParams p;
+  p.cylinder = Cylinder{3.5, 12};
+  p.external_force = 0.3;
+  p.strategy = s;
+  return p;
+}
+
+class Restart : public ::testing::TestWithParam<ForceStrategy> {};
+
+TEST_P(Restart, ContinuesBitForBit) {
+  const EngineParams p = small_params(GetParam());
+  System whole = test::relaxed_system(p, 0.6, 2.0, 0.05, 11);
+  System first = whole;
+  whole.advance(3000);
+  first.advance(1234);  // stop between two list builds
+  const RestartState saved = first.restart_state();
+  System resumed(p, saved);
+  EXPECT_EQ(resumed.hash(), first.hash());
+  EXPECT_EQ(resumed.steps(), 1234);
+  resumed.advance(3000 - 1234);
+  EXPECT_GT(whole.rebuilds(), 3);  // the lists were rebuilt on both sides of the restart
+  EXPECT_EQ(resumed.rebuilds(), whole.rebuilds());
+  EXPECT_EQ(resumed.hash(), whole.hash());
+}
+
+INSTANTIATE_TEST_SUITE_P(AllStrategies, Restart,
+                         ::testing::Values(ForceStrategy::FullList, ForceStrategy::HalfListBuffers,
+                                           ForceStrategy::HalfListStored),
+                         [](const auto& info) {
+                           std::string n = strategy_name(info.param);
+                           for (char& c : n)
+                             if (c == '-') c = '_';
+                           return n;
+                         });
+
+TEST(Restart, RejectsAStateWhoseReferencePositionsDoNotMatch) {
+  const EngineParams p = small_params(ForceStrategy::HalfListStored);
+  System s = test::relaxed_system(p, 0.6, 2.0, 0.05, 3);
+  RestartState r = s.restart_state();
+  r.ref_x.pop_back();
+  EXPECT_THROW(System(p, r), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace gd
