@@ -50,9 +50,29 @@ add_library(granudrag_config STATIC src/config/config.cpp)
 target_include_directories(granudrag_config PUBLIC src/config)
 target_link_libraries(granudrag_config PUBLIC granudrag_core PRIVATE tomlplusplus::tomlplusplus granudrag_warnings)
 
-add_executable(granudrag src/cli/main.cpp src/cli/demo.cpp)
+# Files: HDF5 layouts (packings, runs), atomic writes, provenance, LAMMPS data files.
+string(TOUPPER "${CMAKE_BUILD_TYPE}" _bt)
+set(GRANUDRAG_FLAGS "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_bt}} -fno-math-errno")
+if(GRANUDRAG_NATIVE)
+  string(APPEND GRANUDRAG_FLAGS " -march=native")
+endif()
+string(STRIP "${GRANUDRAG_FLAGS}" GRANUDRAG_FLAGS)
+configure_file(src/io/build_info.hpp.in ${CMAKE_BINARY_DIR}/generated/build_info.hpp @ONLY)
+add_library(granudrag_io STATIC
+  src/io/h5.cpp src/io/atomic_file.cpp src/io/provenance.cpp src/io/pack_file.cpp src/io/run_file.cpp src/io/lammps_data.cpp)
+target_include_directories(granudrag_io PUBLIC src/io PRIVATE ${CMAKE_BINARY_DIR}/generated)
+target_link_libraries(granudrag_io PUBLIC granudrag_core HDF5::HDF5 PRIVATE granudrag_warnings)
+
+# The analysis of stored runs; reads files, never linked into the time loop's libraries.
+add_library(granudrag_analysis STATIC
+  src/analysis/blocking.cpp src/analysis/steady_state.cpp src/analysis/summary.cpp)
+target_include_directories(granudrag_analysis PUBLIC src/analysis)
+target_link_libraries(granudrag_analysis PUBLIC granudrag_io PRIVATE fmt::fmt granudrag_warnings)
+
+add_executable(granudrag src/cli/main.cpp src/cli/progress.cpp src/cli/common.cpp
+  src/cli/pack_command.cpp src/cli/run_command.cpp src/cli/analyze_command.cpp src/cli/export_lammps.cpp)
 target_include_directories(granudrag PRIVATE src/cli)
-target_link_libraries(granudrag PRIVATE granudrag_config CLI11::CLI11 fmt::fmt granudrag_warnings)
+target_link_libraries(granudrag PRIVATE granudrag_config granudrag_io granudrag_analysis CLI11::CLI11 fmt::fmt granudrag_warnings)
 target_compile_definitions(granudrag PRIVATE GRANUDRAG_VERSION="${PROJECT_VERSION}")
 
 if(GRANUDRAG_TESTS)

@@ -4,10 +4,15 @@
 #include <cstdio>
 
 #include "config.hpp"
-#include "demo.hpp"
+#include "analyze_command.hpp"
+#include "export_lammps.hpp"
+#include "h5.hpp"
+#include "pack_command.hpp"
+#include "run_command.hpp"
 
 namespace {
-// Exit codes: 0 success, 1 runtime failure, 2 bad input (command line, config, files).
+// Exit codes: 0 success, 1 runtime failure, 2 bad input (command line, config, files that
+// cannot be read, or written where they may not be).
 constexpr int kBadInput = 2;
 }  // namespace
 
@@ -18,14 +23,35 @@ int main(int argc, char** argv) {
 
   std::string config_path;
   std::vector<std::string> overrides;
-  long relax_steps = 3000;
-  auto* demo = app.add_subcommand(
-      "demo", "relax a random packing at the config's phi and pull the intruder through it");
-  demo->add_option("CONFIG", config_path, "TOML config file (e.g. runs/demo.toml)")->required();
-  demo->add_option("--set", overrides, "override a key: section.key=value (repeatable)");
-  demo->add_option("--relax-steps", relax_steps, "damped relaxation steps at most")
-      ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+  std::string out_path;
+  bool force = false;
+  auto* pack = app.add_subcommand(
+      "pack", "make a packing at the config's phi (random placement, FIRE with the intruder held)");
+  pack->add_option("CONFIG", config_path, "TOML config file")->required();
+  pack->add_option("-o,--output", out_path, "packing file to write (HDF5)")->required();
+  pack->add_option("--set", overrides, "override a key: section.key=value (repeatable)");
+  pack->add_flag("--force", force, "replace the output file if it exists");
+
+  gd::RunOptions run_opts;
+  auto* run = app.add_subcommand("run", "pull the intruder through a packing and record the run (HDF5)");
+  run->add_option("CONFIG", config_path, "TOML config file")->required();
+  run->add_option("-o,--output", run_opts.output, "run file to write (HDF5; also the checkpoint)")->required();
+  run->add_option("--set", overrides, "override a key: section.key=value (repeatable)");
+  auto* resume = run->add_flag("--resume", run_opts.resume, "continue the run in the output file from its last checkpoint");
+  run->add_flag("--force", run_opts.force, "replace the output file if it exists")->excludes(resume);
+
+  std::string export_in;
+  bool export_force = false;
+  auto* export_lmp = app.add_subcommand("export-lammps", "write a packing as a LAMMPS data file (atom_style sphere)");
+  export_lmp->add_option("PACK", export_in, "packing file (HDF5, from `granudrag pack`)")->required();
+  export_lmp->add_option("-o,--output", out_path, "LAMMPS data file to write")->required();
+  export_lmp->add_flag("--force", export_force, "replace the output file if it exists");
+
+  std::string run_file;
+  bool json = false;
+  auto* analyze = app.add_subcommand("analyze", "steady-state V with its error, <F_c> and the models' drag, from a run file");
+  analyze->add_option("RUN", run_file, "run file (HDF5) written by granudrag run")->required();
+  analyze->add_flag("--json", json, "print one JSON object (fields of DESIGN.md)");
 
   auto* config = app.add_subcommand("config", "check a config file and print it resolved, with every default");
   config->add_option("CONFIG", config_path, "TOML config file")->required();
@@ -37,14 +63,18 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : kBadInput;
   }
   try {
-    if (*demo) return gd::run_demo(gd::load_config(config_path, overrides), relax_steps);
+    if (*pack) return gd::pack_command(gd::load_config(config_path, overrides), out_path, force, argc, argv);
+    if (*run) return gd::run_command(gd::load_config(config_path, overrides), run_opts, argc, argv);
+    if (*export_lmp) return gd::export_lammps_command(export_in, out_path, export_force);
+    if (*analyze) return gd::analyze_command(run_file, json);
     if (*config) {
       std::fputs(gd::load_config(config_path, overrides).to_toml().c_str(), stdout);
       return 0;
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "granudrag: error: %s\n", e.what());
-    return dynamic_cast<const gd::ConfigError*>(&e) ? kBadInput : 1;
+    const bool bad_input = dynamic_cast<const gd::ConfigError*>(&e) || dynamic_cast<const gd::h5::IoError*>(&e);
+    return bad_input ? kBadInput : 1;
   }
   return 0;
 }

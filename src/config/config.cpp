@@ -129,7 +129,7 @@ void check(const Config& c, const std::vector<std::string>& overridden) {
   require(c.run.threads >= 0 && c.run.threads <= 4096, "run.threads", "must be in [0, 4096]");
   require(c.output.sample_every >= 1, "output.sample_every", "must be >= 1");
   require(c.output.snapshot_every >= 0, "output.snapshot_every", "must be >= 0 (0: none)");
-  require(c.output.checkpoint_every >= 0, "output.checkpoint_every", "must be >= 0 (0: none)");
+  require(c.output.checkpoint_every >= 0, "output.checkpoint_every", "must be >= 0 (0: every 10 minutes of wall time)");
   require(finite(c.packing.tolerance) && c.packing.tolerance > 0, "packing.tolerance",
           "must be positive");
   require(c.packing.max_iterations > 0, "packing.max_iterations", "must be positive");
@@ -216,6 +216,21 @@ EngineParams Config::engine_params() const {
   p.external_force = drive.force;
   p.strategy = strategy_from_name(engine.strategy);
   return p;
+}
+
+std::vector<std::string> differing_keys(const Config& a, const Config& b) {
+  std::vector<std::string> keys;
+  Config ca = a, cb = b;
+  for (const Field& f : kFields) {
+    const bool same = std::visit(
+        [&](auto* pa) {
+          using T = std::remove_pointer_t<decltype(pa)>;
+          return *pa == *std::get<T*>(f.bind(cb));
+        },
+        f.bind(ca));
+    if (!same) keys.push_back(f.key());
+  }
+  return keys;
 }
 
 std::string Config::to_toml() const {

@@ -42,7 +42,7 @@ struct Config {
   struct Output {
     long sample_every = 100;
     long snapshot_every = 0;    // 0: no snapshots
-    long checkpoint_every = 0;  // 0: no checkpoints
+    long checkpoint_every = 0;  // 0: every 10 minutes of wall-clock time
   } output;
   struct Packing {
     double tolerance = 1e-9;  // largest residual force on a grain
@@ -66,5 +66,8 @@ struct Config {
 Config parse_config(std::string_view text, const std::string& source,
                     const std::vector<std::string>& overrides = {});
 Config load_config(const std::string& path, const std::vector<std::string>& overrides = {});
+
+// The keys ("section.key") whose values differ between two configs.
+std::vector<std::string> differing_keys(const Config& a, const Config& b);
 
 }  // namespace gd

@@ -9,7 +9,9 @@
 namespace gd {
 
 namespace {
-// FIRE's constants as in Bitzek et al. 2006.
+// FIRE's constants as in Bitzek et al. 2006. FIRE 2.0's (delay 20, alpha 0.25) were
+// tried: no faster at phi 0.645, slower at 0.62 (residual 1e-5 against 2e-6 after 1e5
+// iterations, R 7.5, Lx 60, D 5).
 constexpr int kDelay = 5;  // steps with P > 0 before dt may grow
 constexpr double kGrow = 1.1, kShrink = 0.5, kAlphaStart = 0.1, kAlphaShrink = 0.99;
 

@@ -12,7 +12,9 @@ namespace gd {
 struct FireParams {
   double force_tolerance = 1e-9;  // stop when max |f| on a grain is below this
   long max_iterations = 200000;
-  double dt_start = 0.01, dt_max = 0.1;  // k = m = 1: the fastest contact period is ~1.3
+  // k = m = 1: a jammed packing's fastest mode has omega ~ 3.5, so Verlet is stable up to
+  // dt ~ 0.57; 1.0 was seen to blow up, 0.5 and 0.6 converge.
+  double dt_start = 0.05, dt_max = 0.5;
   double skin = 0.3;                     // large early moves: rebuild less often
 };
 

@@ -42,4 +42,19 @@ std::pair<Grains, Intruder> random_placement(const Cylinder& cyl, long n, double
   return {std::move(g), in};
 }
 
+Packing make_packing(const Cylinder& cyl, double phi, double intruder_diameter, long seed,
+                     const FireParams& fp, const std::function<void(long, double)>& progress) {
+  Packing p;
+  p.cylinder = cyl;
+  p.phi = phi;
+  p.seed = seed;
+  p.tolerance = fp.force_tolerance;
+  auto [g, in] = random_placement(cyl, grain_count(phi, cyl.radius, cyl.length, intruder_diameter),
+                                  intruder_diameter, std::uint64_t(seed));
+  p.report = fire_minimize(cyl, g, in, fp, progress);
+  p.grains = std::move(g);
+  p.intruder = in;
+  return p;
+}
+
 }  // namespace gd

@@ -3,10 +3,13 @@
 // removes the overlaps).
 #pragma once
 #include <cstdint>
+#include <functional>
+#include <string>
 #include <utility>
 
-#include "particles.hpp"
+#include "fire.hpp"
 #include "geometry.hpp"
+#include "particles.hpp"
 
 namespace gd {
 
@@ -18,5 +21,22 @@ long grain_count(double phi, double radius, double length, double intruder_diame
 // Overlaps between grains are allowed. All at rest.
 std::pair<Grains, Intruder> random_placement(const Cylinder& cyl, long n, double intruder_diameter,
                                              std::uint64_t seed);
+
+// An initial state: grains at rest around the intruder, with how it was made.
+struct Packing {
+  Cylinder cylinder;
+  Grains grains;  // any memory order; ids 1..N
+  Intruder intruder;
+  double phi = 0;
+  long seed = 0;
+  double tolerance = 0;
+  PackingReport report;
+  std::string config_toml;  // the resolved config that made it (empty if imported)
+  std::string source;       // the file it was read from, for messages
+};
+
+// The jamming protocol of SPEC.md: N from phi, random placement from `seed`, FIRE.
+Packing make_packing(const Cylinder& cyl, double phi, double intruder_diameter, long seed,
+                     const FireParams& fp, const std::function<void(long, double)>& progress = {});
 
 }  // namespace gd

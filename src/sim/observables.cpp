@@ -86,6 +86,29 @@ IntruderContacts intruder_contacts(const System& s) {
   return c;
 }
 
+std::vector<NormalForce> contact_network(const System& s) {
+  const Grains& g = s.grains();
+  const Intruder& in = s.intruder();
+  const Cylinder& cyl = s.params().cylinder;
+  const double k = s.params().law.k;
+  const bool full = s.neighbors().kind() == ListKind::Full;
+  std::vector<NormalForce> out;
+  auto add = [&](int a, int b, double d) {
+    if (d > 0) out.push_back({std::min(a, b), std::max(a, b), k * d});
+  };
+  for (std::size_t i = 0; i < g.size(); ++i)
+    for (int j : s.neighbors().row(int(i)))
+      if (!full || g.id[i] < g.id[j])
+        add(g.id[i], g.id[j],
+            overlap(1.0, cyl.min_image(g.x[i] - g.x[j]), g.y[i] - g.y[j], g.z[i] - g.z[j]));
+  const double dij = 0.5 * (in.diameter + 1.0);
+  for (int j : s.intruder_near())
+    add(0, g.id[j], overlap(dij, cyl.min_image(g.x[j] - in.x), g.y[j] - in.y, g.z[j] - in.z));
+  std::sort(out.begin(), out.end(),
+            [](const NormalForce& a, const NormalForce& b) { return a.i != b.i ? a.i < b.i : a.j < b.j; });
+  return out;
+}
+
 int wall_contacts(const System& s) {
   const Grains& g = s.grains();
   const double rin = s.params().cylinder.radius - 0.5;

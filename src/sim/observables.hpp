@@ -3,6 +3,7 @@
 // Sums are taken in a fixed order (kernels/reduce.hpp).
 #pragma once
 #include <array>
+#include <vector>
 
 #include "system.hpp"
 
@@ -24,6 +25,13 @@ std::array<double, 3> momentum(const System& s);
 int grain_contacts(const System& s);  // grain-grain pairs in contact
 IntruderContacts intruder_contacts(const System& s);
 int wall_contacts(const System& s);      // grains touching the cylinder wall
+// Every contact (grain-grain, grain-intruder) as (id_i < id_j, k delta), the intruder's
+// id 0, sorted by ids so the list does not depend on memory order. For force chains.
+struct NormalForce {
+  int i = 0, j = 0;
+  double force = 0;
+};
+std::vector<NormalForce> contact_network(const System& s);
 double max_overlap(const System& s);      // largest grain-grain, grain-intruder or grain-wall overlap
 double max_grain_force(const System& s);  // largest |f| on a grain
 

@@ -1,0 +1,97 @@
+#include "summary.hpp"
+
+#include <fmt/core.h>
+
+#include <cmath>
+#include <vector>
+
+#include "models.hpp"
+#include "steady_state.hpp"
+
+namespace gd {
+
+RunSummary summarize(const RunRecord& r, long sample_every, double k, double zeta) {
+  RunSummary s;
+  s.status = r.status;
+  s.k = k;
+  s.zeta = zeta;
+  s.samples = long(r.step.size());
+  s.record_ok = true;
+  for (std::size_t i = 0; i < r.step.size(); ++i)
+    s.record_ok = s.record_ok && r.step[i] == long(i) * sample_every;
+  const std::size_t n = r.step.size();
+  if (n < 3) return s;
+  std::vector<double> u(n - 1);
+  for (std::size_t i = 0; i + 1 < n; ++i) u[i] = (r.x[i + 1] - r.x[i]) / (r.time[i + 1] - r.time[i]);
+  const std::size_t start = steady_state_start(u);
+  s.steady_from_step = r.step[start];
+  s.steady_from_time = r.time[start];
+  s.steady_samples = long(u.size() - start);
+  s.V = block_average(std::span<const double>(u).subspan(start));
+  s.Fc = block_average(std::span<const double>(r.fc).subspan(start + 1));
+  const DragModels m = drag_models(ContactLaw{k, zeta}, r.status.diameter, r.status.phi, s.V.mean);
+  s.collision_model = m.collision;
+  s.linear_law = m.linear;
+  s.restitution = m.restitution;
+  return s;
+}
+
+namespace {
+std::string num(double v) { return std::isfinite(v) ? fmt::format("{:.10g}", v) : "null"; }
+}  // namespace
+
+std::string to_json(const RunSummary& s) {
+  const RunStatus& t = s.status;
+  std::string j = "{\n";
+  auto add = [&](const char* key, const std::string& value, bool last = false) {
+    j += fmt::format("  \"{}\": {}{}\n", key, value, last ? "" : ",");
+  };
+  add("phi", num(t.phi));
+  add("D", num(t.diameter));
+  add("N", std::to_string(t.n));
+  add("F_ex", num(t.force));
+  add("V", num(s.V.mean));
+  add("V_err", num(s.V.error));
+  add("V_err_converged", s.V.converged ? "true" : "false");
+  add("F_c", num(s.Fc.mean));
+  add("F_c_err", num(s.Fc.error));
+  add("steps", std::to_string(t.steps_done));
+  add("steps_total", std::to_string(t.steps_total));
+  add("complete", t.complete ? "true" : "false");
+  add("threads", std::to_string(t.threads));
+  add("wall_seconds", num(t.wall_seconds));
+  add("steps_per_second", num(t.wall_seconds > 0 ? double(t.steps_done) / t.wall_seconds : 0.0));
+  add("state_hash", "\"" + t.state_hash + "\"");
+  add("samples", std::to_string(s.samples));
+  add("record_ok", s.record_ok ? "true" : "false");
+  add("steady_from_step", std::to_string(s.steady_from_step));
+  add("steady_from_time", num(s.steady_from_time));
+  add("steady_samples", std::to_string(s.steady_samples));
+  add("zeta", num(s.zeta));
+  add("restitution", num(s.restitution));
+  add("collision_model_F", num(s.collision_model));
+  add("linear_law_F", num(s.linear_law));
+  add("method", "\"steady state by MSER-5 on the interval velocities; errors by block averaging "
+                "(Flyvbjerg-Petersen plateau)\"", true);
+  return j + "}\n";
+}
+
+std::string to_text(const RunSummary& s) {
+  const RunStatus& t = s.status;
+  std::string o;
+  o += fmt::format("run: phi = {}, D = {}, N = {}, F_ex = {}; {} of {} steps{}\n", t.phi, t.diameter,
+                   t.n, t.force, t.steps_done, t.steps_total, t.complete ? "" : " (incomplete)");
+  o += fmt::format("steady state from t = {:.1f} (step {}), {} samples (MSER-5)\n", s.steady_from_time,
+                   s.steady_from_step, s.steady_samples);
+  o += fmt::format("V     = {:.6g} +- {:.2g}{}\n", s.V.mean, s.V.error,
+                   s.V.converged ? "" : "  (error not converged: run longer)");
+  o += fmt::format("<F_c> = {:.6g} +- {:.2g}\n", s.Fc.mean, s.Fc.error);
+  o += fmt::format("drag F_ex = {}; collision model {:.4g}, linear law {:.4g} at this V (e = {:.3f})\n",
+                   t.force, s.collision_model, s.linear_law, s.restitution);
+  o += fmt::format("time loop {:.1f} s, {:.0f} steps/s on {} threads; state hash {}\n", t.wall_seconds,
+                   t.wall_seconds > 0 ? double(t.steps_done) / t.wall_seconds : 0.0, t.threads,
+                   t.state_hash);
+  return o;
+}
+
+}  // namespace gd

@@ -1,0 +1,31 @@
+// src/analysis/summary.hpp: the steady-state summary of one run: V with its error, <F_c>,
+// the run's identity and speed, and the two models' drag at the measured V. This is
+// what `granudrag analyze RUN.h5 --json` prints (fields of DESIGN.md and more).
+#pragma once
+#include <string>
+
+#include "blocking.hpp"
+#include "run_file.hpp"
+
+namespace gd {
+
+struct RunSummary {
+  RunStatus status;
+  double zeta = 0, k = 0;
+  long samples = 0;            // samples in the record
+  long steady_from_step = 0;   // first step of the steady state
+  double steady_from_time = 0;
+  long steady_samples = 0;
+  MeanError V, Fc;
+  double collision_model = 0, linear_law = 0, restitution = 0;  // at the measured V
+  bool record_ok = false;      // sample steps 0, s, 2s, ... each exactly once
+};
+
+// V is the mean of the interval velocities (x_{k+1} - x_k) / (t_{k+1} - t_k) of the
+// samples after the steady state starts (MSER-5 on that series), which is the
+// displacement over the window divided by its duration; its error by block averaging.
+RunSummary summarize(const RunRecord& r, long sample_every, double k, double zeta);
+std::string to_json(const RunSummary& s);
+std::string to_text(const RunSummary& s);
+
+}  // namespace gd

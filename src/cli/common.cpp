@@ -1,0 +1,82 @@
+#include "common.hpp"
+
+#include <fmt/core.h>
+#include <omp.h>
+
+#include <cmath>
+
+#include "lammps_data.hpp"
+#include "pack_file.hpp"
+#include "progress.hpp"
+
+namespace gd {
+
+int apply_threads(const Config& c) {
+  if (c.run.threads > 0) omp_set_num_threads(int(c.run.threads));
+  return omp_get_max_threads();
+}
+
+FireParams fire_params(const Config& c) {
+  FireParams fp;
+  fp.force_tolerance = c.packing.tolerance;
+  fp.max_iterations = c.packing.max_iterations;
+
+  return fp;
+}
+
+Packing prepare_packing(const Config& c) {
+  const Cylinder cyl{c.system.radius, c.system.length};
+  const FireParams fp = fire_params(c);
+  Progress bar("FIRE", fp.max_iterations);
+  Packing p = make_packing(cyl, c.system.phi, c.system.intruder_diameter, c.run.seed, fp,
+                           [&](long it, double fmax) { bar.update(it, fmt::format("max |f| {:.2e}", fmax)); });
+  bar.finish();
+  p.config_toml = c.to_toml();
+  return p;
+}
+
+namespace {
+bool ends_with(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+// A packing read from a file must be of the system the config describes.
+void check_matches(const Packing& p, const Config& c) {
+  auto differ = [](double a, double b) { return std::abs(a - b) > 1e-9 * std::max(1.0, std::abs(b)); };
+  auto mismatch = [&](const char* key, double file, double cfg) {
+    throw ConfigError(fmt::format("{}: key 'packing.from': {} has {} = {}, the config {}", c.source,
+                                  p.source, key, file, cfg));
+  };
+  if (differ(p.cylinder.radius, c.system.radius)) mismatch("system.radius", p.cylinder.radius, c.system.radius);
+  if (differ(p.cylinder.length, c.system.length)) mismatch("system.length", p.cylinder.length, c.system.length);
+  if (differ(p.intruder.diameter, c.system.intruder_diameter))
+    mismatch("system.intruder_diameter", p.intruder.diameter, c.system.intruder_diameter);
+  const long n = grain_count(c.system.phi, c.system.radius, c.system.length, c.system.intruder_diameter);
+  if (long(p.grains.size()) != n)
+    throw ConfigError(fmt::format("{}: key 'packing.from': {} has {} grains; phi = {} needs {}", c.source,
+                                  p.source, p.grains.size(), c.system.phi, n));
+}
+}  // namespace
+
+Packing starting_packing(const Config& c, Provenance& prov) {
+  if (c.packing.from.empty()) return prepare_packing(c);
+  const std::string& path = c.packing.from;
+  Packing p = ends_with(path, ".data") ? read_lammps_data(path) : read_packing(path);
+  check_matches(p, c);
+  prov.inputs.emplace_back(path, file_hash(path));
+  return p;
+}
+
+void print_packing_report(const Packing& p) {
+  const PackingReport& r = p.report;
+  fmt::print("packing: N = {} grains, phi = {}, R = {}, Lx = {}, D = {}, seed {}\n", p.grains.size(),
+             p.phi, p.cylinder.radius, p.cylinder.length, p.intruder.diameter, p.seed);
+  fmt::print("  FIRE: {} iterations, {}\n", r.iterations,
+             r.converged ? fmt::format("converged (max |f| <= {:.1e})", p.tolerance)
+                         : fmt::format("NOT converged to {:.1e}", p.tolerance));
+  fmt::print("  largest residual force {:.3e}, largest overlap {:.3e}\n", r.max_force, r.max_overlap);
+  fmt::print("  mean contact number {:.3f}, elastic energy per grain {:.3e}\n", r.mean_contacts,
+             r.energy_per_grain);
+}
+
+}  // namespace gd

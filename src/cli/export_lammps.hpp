@@ -1,0 +1,8 @@
+// src/cli/export_lammps.hpp: `granudrag export-lammps PACK.h5 -o FILE.data [--force]`:
+// a packing file as a LAMMPS data file (atom_style sphere), for bench/lammps/in.drag.
+#pragma once
+#include <string>
+
+namespace gd {
+int export_lammps_command(const std::string& pack_h5, const std::string& out, bool force);
+}

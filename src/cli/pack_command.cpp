@@ -1,0 +1,27 @@
+#include "pack_command.hpp"
+
+#include <fmt/core.h>
+
+#include "common.hpp"
+#include "pack_file.hpp"
+
+namespace gd {
+
+int pack_command(const Config& c, const std::string& out, bool force, int argc, char** argv) {
+  const int threads = apply_threads(c);
+  // Refuse before minimising, not after: the check is repeated when the file is written.
+  { AtomicFile probe(out, force ? Overwrite::Allow : Overwrite::Refuse); }
+  const long n = grain_count(c.system.phi, c.system.radius, c.system.length, c.system.intruder_diameter);
+  fmt::print("granudrag pack ({}): N = {} grains from phi = {} (SPEC.md: N = round(phi (6 R^2 Lx - D^3))), "
+             "{} threads\n", c.source, n, c.system.phi, threads);
+  const Packing p = prepare_packing(c);
+  write_packing(out, p, current_provenance(threads, argc, argv), force ? Overwrite::Allow : Overwrite::Refuse);
+  print_packing_report(p);
+  fmt::print("wrote {}\n", out);
+  if (!p.report.converged)
+    fmt::print(stderr, "granudrag: warning: FIRE stopped at packing.max_iterations = {} before reaching "
+                       "packing.tolerance = {:.1e}\n", c.packing.max_iterations, c.packing.tolerance);
+  return 0;
+}
+
+}  // namespace gd

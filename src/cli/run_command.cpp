@@ -1,0 +1,189 @@
+#include "run_command.hpp"
+
+#include <fmt/core.h>
+
+#include <chrono>
+#include <csignal>
+#include <optional>
+
+#include "common.hpp"
+#include "h5.hpp"
+#include "observables.hpp"
+#include "pack_file.hpp"
+#include "progress.hpp"
+#include "run_file.hpp"
+#include "state_hash.hpp"
+
+namespace gd {
+
+namespace {
+
+volatile std::sig_atomic_t g_stop_signal = 0;
+extern "C" void on_stop_signal(int sig) { g_stop_signal = sig; }
+
+// SIGINT / SIGTERM ask the loop to checkpoint and stop; restored on scope exit.
+struct StopSignals {
+  struct sigaction old_int {}, old_term {};
+  StopSignals() {
+    g_stop_signal = 0;
+    struct sigaction sa {};
+    sa.sa_handler = on_stop_signal;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, &old_int);
+    sigaction(SIGTERM, &sa, &old_term);
+  }
+  ~StopSignals() {
+    sigaction(SIGINT, &old_int, nullptr);
+    sigaction(SIGTERM, &old_term, nullptr);
+  }
+};
+
+constexpr double kCheckpointSeconds = 600;  // output.checkpoint_every = 0
+
+Sample sample_of(const System& s) {
+  const Intruder& in = s.intruder();
+  const IntruderContacts ic = intruder_contacts(s);
+  Sample m;
+  m.step = s.steps();
+  m.time = s.time();
+  m.pos[0] = s.intruder_unwrapped_x(), m.pos[1] = in.y, m.pos[2] = in.z;
+  m.vel[0] = in.vx, m.vel[1] = in.vy, m.vel[2] = in.vz;
+  m.fc = ic.fc;
+  m.contacts = ic.count;
+  return m;
+}
+
+Snapshot snapshot_of(const System& s) {
+  const Grains g = in_id_order(s.grains());
+  const Intruder& in = s.intruder();
+  Snapshot f;
+  f.step = s.steps();
+  f.time = s.time();
+  f.position.resize(3 * g.size());
+  f.velocity.resize(3 * g.size());
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    f.position[3 * i] = g.x[i], f.position[3 * i + 1] = g.y[i], f.position[3 * i + 2] = g.z[i];
+    f.velocity[3 * i] = g.vx[i], f.velocity[3 * i + 1] = g.vy[i], f.velocity[3 * i + 2] = g.vz[i];
+  }
+  const double ip[3] = {s.intruder_unwrapped_x(), in.y, in.z}, iv[3] = {in.vx, in.vy, in.vz};
+  std::copy(ip, ip + 3, f.intruder_position);
+  std::copy(iv, iv + 3, f.intruder_velocity);
+  f.contacts = contact_network(s);
+  return f;
+}
+
+// A resumed run must be the same run: only its length, thread count and checkpoint
+// interval may change (and where its packing came from, which no longer matters).
+void check_same_run(const Config& stored, const Config& c, const std::string& path) {
+  for (const std::string& key : differing_keys(stored, c)) {
+    if (key == "run.steps" || key == "run.duration" || key == "run.threads" ||
+        key == "output.checkpoint_every" || key.rfind("packing.", 0) == 0)
+      continue;
+    throw ConfigError(fmt::format("{}: key '{}': differs from the run being resumed ({}); "
+                                  "a resumed run must keep its physics and output settings",
+                                  c.source, key, path));
+  }
+}
+
+RunStatus initial_status(const Config& c, long n, int threads) {
+  RunStatus st;
+  st.phi = c.system.phi;
+  st.diameter = c.system.intruder_diameter;
+  st.force = c.drive.force;
+  st.n = n;
+  st.threads = threads;
+  return st;
+}
+
+}  // namespace
+
+int run_command(const Config& c, const RunOptions& o, int argc, char** argv) {
+  StopSignals signals;  // from the start: a signal during set-up stops at the first step
+  const int threads = apply_threads(c);
+  Provenance prov = current_provenance(threads, argc, argv);
+  RunWriter writer(o.output, o.force ? Overwrite::Allow : Overwrite::Refuse, o.resume);
+  const EngineParams p = c.engine_params();
+  const long total = c.total_steps();
+  std::string config_toml = c.to_toml();
+
+  std::optional<System> sys;
+  RunStatus st;
+  if (o.resume) {
+    const RunRecord prev = read_run(o.output);
+    const Config stored = parse_config(prev.config_toml, o.output + ":/parameters/config");
+    check_same_run(stored, c, o.output);
+    sys.emplace(p, read_restart(o.output));
+    st = prev.status;
+    prov.inputs = {{o.output + " (resumed at step " + std::to_string(sys->steps()) + ")", ""}};
+    fmt::print("granudrag run: resuming {} at step {} of {} ({} threads)\n", o.output, sys->steps(),
+               total, threads);
+    if (sys->steps() == total && st.complete) {
+      fmt::print("{} is complete: nothing to do (raise run.steps to extend it)\n", o.output);
+      return 0;
+    }
+    if (sys->steps() > total)
+      throw ConfigError(fmt::format("{}: key 'run.steps': the run being resumed is already at step {}",
+                                    c.source, sys->steps()));
+  } else {
+    fmt::print("granudrag run ({}): phi = {}, D = {}, F_ex = {}, {} steps of dt = {}, {} threads\n",
+               c.source, c.system.phi, c.system.intruder_diameter, c.drive.force, total, c.run.dt,
+               threads);
+    Packing pk = starting_packing(c, prov);
+    print_packing_report(pk);
+    sys.emplace(p, std::move(pk.grains), pk.intruder);
+    st = initial_status(c, long(sys->grains().size()), threads);
+    writer.add(sample_of(*sys));
+    if (c.output.snapshot_every > 0) writer.add(snapshot_of(*sys));
+  }
+  st.threads = threads;
+  st.steps_total = total;
+
+  Progress bar("run", total);
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  auto last_checkpoint = t0;
+  const double wall_before = st.wall_seconds;
+  double x_prev = sys->intruder_unwrapped_x(), t_prev = sys->time(), v_recent = 0;
+  auto checkpoint = [&](bool complete) {
+    st.steps_done = sys->steps();
+    st.complete = complete;
+    st.wall_seconds = wall_before + std::chrono::duration<double>(Clock::now() - t0).count();
+    st.state_hash = hash_hex(sys->hash());
+    writer.commit(st, sys->restart_state(), config_toml, prov);
+    last_checkpoint = Clock::now();
+  };
+
+  const long every = c.output.sample_every, snap = c.output.snapshot_every, ck = c.output.checkpoint_every;
+  while (sys->steps() < total) {
+    sys->step();
+    const long s = sys->steps();
+    if (s % every == 0) writer.add(sample_of(*sys));
+    if (snap > 0 && s % snap == 0) writer.add(snapshot_of(*sys));
+    const bool due = ck > 0 ? s % ck == 0
+                            : std::chrono::duration<double>(Clock::now() - last_checkpoint).count() > kCheckpointSeconds;
+    if (g_stop_signal) {
+      checkpoint(false);
+      bar.finish();
+      const int sig = g_stop_signal;
+      fmt::print(stderr, "granudrag: stopped by {} at step {}; checkpoint written to {}; continue with "
+                         "--resume\n", sig == SIGINT ? "SIGINT" : "SIGTERM", s, o.output);
+      return 128 + sig;
+    }
+    if (due && s < total) checkpoint(false);
+    if (s % 500 == 0 || s == total) {
+      const double t = sys->time(), x = sys->intruder_unwrapped_x();
+      if (t > t_prev) v_recent = (x - x_prev) / (t - t_prev);
+      if (s % 5000 == 0) x_prev = x, t_prev = t;
+      bar.update(s, fmt::format("V {:+.4f}", v_recent));
+    }
+  }
+  checkpoint(true);
+  bar.finish();
+  fmt::print("time loop: {:.2f} s, {:.0f} steps/s, {} list rebuilds\n", st.wall_seconds,
+             st.wall_seconds > 0 ? double(total) / st.wall_seconds : 0.0, sys->rebuilds());
+  fmt::print("final state hash {}; wrote {} (granudrag analyze {} --json)\n", st.state_hash,
+             o.output, o.output);
+  return 0;
+}
+
+}  // namespace gd

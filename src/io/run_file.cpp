@@ -1,0 +1,251 @@
+#include "run_file.hpp"
+
+#include <filesystem>
+
+#include "h5.hpp"
+
+namespace gd {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const char* const kSeries[] = {"observables/intruder/position", "observables/intruder/velocity",
+                               "observables/intruder/contact_force",
+                               "observables/intruder/contact_count"};
+const char* const kFrames[] = {"particles/grains/position", "particles/grains/velocity",
+                               "particles/intruder/position", "particles/intruder/velocity",
+                               "contacts"};
+
+// step and time of an H5MD element, growing along with its value.
+void create_element_clock(hid_t f, const std::string& group, hsize_t chunk) {
+  h5::create_growing<std::int64_t>(f, group + "/step", {}, chunk);
+  h5::create_growing<double>(f, group + "/time", {}, chunk);
+}
+
+void create_layout(hid_t f, long n) {
+  h5::Handle h5md = h5::create_group(f, "h5md");
+  h5::set_attr(h5md, "version", std::string("1.1"));
+  const hsize_t sc = 4096, fc = 1, N = hsize_t(n);
+  for (const char* g : kSeries) create_element_clock(f, g, sc);
+  h5::create_growing<double>(f, "observables/intruder/position/value", {3}, sc);
+  h5::create_growing<double>(f, "observables/intruder/velocity/value", {3}, sc);
+  h5::create_growing<double>(f, "observables/intruder/contact_force/value", {}, sc);
+  h5::create_growing<std::int32_t>(f, "observables/intruder/contact_count/value", {}, sc);
+  for (const char* g : kFrames) create_element_clock(f, g, fc);
+  // A chunk per frame of N grains: a frame is read without decompressing the others.
+  h5::create_growing<double>(f, "particles/grains/position/value", {N, 3}, fc);
+  h5::create_growing<double>(f, "particles/grains/velocity/value", {N, 3}, fc);
+  h5::create_growing<double>(f, "particles/intruder/position/value", {3}, 64);
+  h5::create_growing<double>(f, "particles/intruder/velocity/value", {3}, 64);
+  h5::create_growing<std::int64_t>(f, "contacts/count", {}, 64);
+  h5::create_growing<std::int32_t>(f, "contacts/pairs", {2}, 16384);
+  h5::create_growing<double>(f, "contacts/normal_force", {}, 16384);
+  h5::Handle grains = h5::open_group(f, "particles/grains");
+  h5::set_attr(grains, "order", std::string("id (row r is grain r + 1)"));
+}
+
+void append_clock(hid_t f, const std::string& g, const std::vector<std::int64_t>& step,
+                  const std::vector<double>& time) {
+  h5::append(f, g + "/step", step.data(), step.size());
+  h5::append(f, g + "/time", time.data(), time.size());
+}
+
+void append_samples(hid_t f, const std::vector<Sample>& s) {
+  if (s.empty()) return;
+  const std::size_t n = s.size();
+  std::vector<std::int64_t> step(n);
+  std::vector<double> time(n), pos(3 * n), vel(3 * n), fc(n);
+  std::vector<std::int32_t> cc(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    step[i] = s[i].step, time[i] = s[i].time, fc[i] = s[i].fc, cc[i] = s[i].contacts;
+    for (int k = 0; k < 3; ++k) pos[3 * i + k] = s[i].pos[k], vel[3 * i + k] = s[i].vel[k];
+  }
+  for (const char* g : kSeries) append_clock(f, g, step, time);
+  h5::append(f, "observables/intruder/position/value", pos.data(), n);
+  h5::append(f, "observables/intruder/velocity/value", vel.data(), n);
+  h5::append(f, "observables/intruder/contact_force/value", fc.data(), n);
+  h5::append(f, "observables/intruder/contact_count/value", cc.data(), n);
+}
+
+void append_snapshots(hid_t f, const std::vector<Snapshot>& frames) {
+  for (const Snapshot& s : frames) {
+    const std::vector<std::int64_t> step{s.step};
+    const std::vector<double> time{s.time};
+    for (const char* g : kFrames) append_clock(f, g, step, time);
+    h5::append(f, "particles/grains/position/value", s.position.data(), 1);
+    h5::append(f, "particles/grains/velocity/value", s.velocity.data(), 1);
+    h5::append(f, "particles/intruder/position/value", s.intruder_position, 1);
+    h5::append(f, "particles/intruder/velocity/value", s.intruder_velocity, 1);
+    const std::int64_t count = std::int64_t(s.contacts.size());
+    h5::append(f, "contacts/count", &count, 1);
+    std::vector<std::int32_t> pairs(2 * s.contacts.size());
+    std::vector<double> force(s.contacts.size());
+    for (std::size_t c = 0; c < s.contacts.size(); ++c) {
+      pairs[2 * c] = s.contacts[c].i, pairs[2 * c + 1] = s.contacts[c].j;
+      force[c] = s.contacts[c].force;
+    }
+    h5::append(f, "contacts/pairs", pairs.data(), s.contacts.size());
+    h5::append(f, "contacts/normal_force", force.data(), s.contacts.size());
+  }
+}
+
+// /restart: arrays in memory order, written whole each time (N is fixed).
+void write_restart(hid_t f, const RestartState& r, bool fresh) {
+  const Grains& g = r.grains;
+  const std::pair<const char*, const Doubles*> arrays[] = {
+      {"x", &g.x},         {"y", &g.y},         {"z", &g.z},         {"vx", &g.vx},
+      {"vy", &g.vy},       {"vz", &g.vz},       {"fx", &g.fx},       {"fy", &g.fy},
+      {"fz", &g.fz},       {"ref_x", &r.ref_x}, {"ref_y", &r.ref_y}, {"ref_z", &r.ref_z}};
+  const Intruder& in = r.intruder;
+  const double intruder[] = {in.x,  in.y,  in.z,  in.vx, in.vy, in.vz, in.fx, in.fy,
+                             in.fz, in.diameter, in.mass, r.ref_intruder[0], r.ref_intruder[1],
+                             r.ref_intruder[2]};
+  const std::int64_t counters[] = {r.steps, r.rebuilds, in.image};
+  const std::vector<std::int32_t> id(g.id.begin(), g.id.end());
+  if (fresh) {
+    h5::Handle grp = h5::create_group(f, "restart");
+    h5::set_attr(grp, "layout", std::string("grain arrays in memory order; intruder = x y z vx vy vz "
+                                            "fx fy fz diameter mass ref_x ref_y ref_z; counters = "
+                                            "steps rebuilds image"));
+    for (auto [name, a] : arrays) h5::write(grp, name, a->data(), {hsize_t(a->size())}, false);
+    h5::write(grp, "id", id.data(), {hsize_t(id.size())}, false);
+    h5::write(grp, "intruder", intruder, {14}, false);
+    h5::write(grp, "counters", counters, {3}, false);
+    return;
+  }
+  h5::Handle grp = h5::open_group(f, "restart");
+  for (auto [name, a] : arrays) h5::overwrite(grp, name, a->data());
+  h5::overwrite(grp, "id", id.data());
+  h5::overwrite(grp, "intruder", intruder);
+  h5::overwrite(grp, "counters", counters);
+}
+
+void write_status(hid_t f, const RunStatus& s) {
+  h5::Handle g = h5::create_group(f, "run");
+  h5::set_attr(g, "phi", s.phi);
+  h5::set_attr(g, "D", s.diameter);
+  h5::set_attr(g, "F_ex", s.force);
+  h5::set_attr(g, "N", std::int64_t(s.n));
+  h5::set_attr(g, "steps_done", std::int64_t(s.steps_done));
+  h5::set_attr(g, "steps_total", std::int64_t(s.steps_total));
+  h5::set_attr(g, "complete", std::int64_t(s.complete));
+  h5::set_attr(g, "wall_seconds", s.wall_seconds);
+  h5::set_attr(g, "steps_per_second", s.wall_seconds > 0 ? double(s.steps_done) / s.wall_seconds : 0.0);
+  h5::set_attr(g, "state_hash", s.state_hash);
+  h5::set_attr(g, "threads", std::int64_t(s.threads));
+}
+
+RunStatus read_status(hid_t f, const std::string& path) {
+  if (!h5::exists(f, "run")) throw h5::IoError(path + ": not a granudrag run file (no /run group)");
+  h5::Handle g = h5::open_group(f, "run");
+  RunStatus s;
+  s.phi = h5::attr_double(g, "phi");
+  s.diameter = h5::attr_double(g, "D");
+  s.force = h5::attr_double(g, "F_ex");
+  s.n = long(h5::attr_int(g, "N"));
+  s.steps_done = long(h5::attr_int(g, "steps_done"));
+  s.steps_total = long(h5::attr_int(g, "steps_total"));
+  s.complete = h5::attr_int(g, "complete") != 0;
+  s.wall_seconds = h5::attr_double(g, "wall_seconds");
+  s.state_hash = h5::attr_string(g, "state_hash");
+  s.threads = long(h5::attr_int(g, "threads"));
+  return s;
+}
+
+}  // namespace
+
+RunWriter::RunWriter(std::string path, Overwrite policy, bool resume)
+    : path_(std::move(path)), policy_(policy), exists_(resume) {
+  if (resume) {
+    if (!fs::exists(path_)) throw h5::IoError(path_ + ": no run file to resume");
+    policy_ = Overwrite::Allow;
+  } else {
+    AtomicFile probe(path_, policy_);  // refuse now, not after an hour of running
+  }
+}
+
+void RunWriter::commit(const RunStatus& status, const RestartState& state,
+                       const std::string& config_toml, const Provenance& prov) {
+  AtomicFile out(path_, policy_);
+  {
+    h5::Handle f;
+    if (exists_) {
+      fs::copy_file(path_, out.temp_path(), fs::copy_options::overwrite_existing);
+      f = h5::open_file(out.temp_path(), true);
+    } else {
+      f = h5::create_file(out.temp_path());
+      create_layout(f, long(state.grains.size()));
+      h5::write_string(f, "parameters/config", config_toml);
+    }
+    h5::Handle h5md = h5::open_group(f, "h5md");
+    h5::set_attr(h5md, "creator", std::string("granudrag ") + prov.version);
+    append_samples(f, samples_);
+    append_snapshots(f, snapshots_);
+    write_restart(f, state, !exists_);
+    write_status(f, status);
+    write_provenance(f, prov);
+    h5::flush(f);
+  }
+  out.commit();
+  exists_ = true;
+  policy_ = Overwrite::Allow;
+  samples_.clear();
+  snapshots_.clear();
+}
+
+RunRecord read_run(const std::string& path) {
+  h5::Handle f = h5::open_file(path);
+  RunRecord r;
+  r.status = read_status(f, path);
+  r.config_toml = h5::read_string(f, "parameters/config");
+  r.provenance = read_provenance(f);
+  const std::vector<std::int64_t> step = h5::read<std::int64_t>(f, "observables/intruder/position/step");
+  r.step.assign(step.begin(), step.end());
+  r.time = h5::read<double>(f, "observables/intruder/position/time");
+  const std::vector<double> pos = h5::read<double>(f, "observables/intruder/position/value");
+  const std::vector<double> vel = h5::read<double>(f, "observables/intruder/velocity/value");
+  r.fc = h5::read<double>(f, "observables/intruder/contact_force/value");
+  r.contacts = h5::read<std::int32_t>(f, "observables/intruder/contact_count/value");
+  const std::size_t n = r.step.size();
+  if (r.time.size() != n || pos.size() != 3 * n || vel.size() != 3 * n || r.fc.size() != n ||
+      r.contacts.size() != n)
+    throw h5::IoError(path + ": the intruder's series have different lengths");
+  r.x.resize(n);
+  r.vx.resize(n);
+  for (std::size_t i = 0; i < n; ++i) r.x[i] = pos[3 * i], r.vx[i] = vel[3 * i];
+  return r;
+}
+
+RestartState read_restart(const std::string& path) {
+  h5::Handle f = h5::open_file(path);
+  if (!h5::exists(f, "restart")) throw h5::IoError(path + ": no /restart state to resume from");
+  h5::Handle grp = h5::open_group(f, "restart");
+  RestartState r;
+  auto load = [&](const char* name, Doubles& d) {
+    const std::vector<double> v = h5::read<double>(grp, name);
+    d.assign(v.begin(), v.end());
+  };
+  Grains& g = r.grains;
+  load("x", g.x), load("y", g.y), load("z", g.z);
+  load("vx", g.vx), load("vy", g.vy), load("vz", g.vz);
+  load("fx", g.fx), load("fy", g.fy), load("fz", g.fz);
+  load("ref_x", r.ref_x), load("ref_y", r.ref_y), load("ref_z", r.ref_z);
+  const std::vector<std::int32_t> id = h5::read<std::int32_t>(grp, "id");
+  g.id.assign(id.begin(), id.end());
+  const std::size_t n = g.x.size();
+  for (const Doubles* a : {&g.y, &g.z, &g.vx, &g.vy, &g.vz, &g.fx, &g.fy, &g.fz, &r.ref_x, &r.ref_y, &r.ref_z})
+    if (a->size() != n) throw h5::IoError(path + ": /restart arrays have different lengths");
+  if (g.id.size() != n) throw h5::IoError(path + ": /restart/id has the wrong length");
+  const std::vector<double> in = h5::read<double>(grp, "intruder");
+  const std::vector<std::int64_t> c = h5::read<std::int64_t>(grp, "counters");
+  if (in.size() != 14 || c.size() != 3) throw h5::IoError(path + ": /restart is incomplete");
+  Intruder& t = r.intruder;
+  t.x = in[0], t.y = in[1], t.z = in[2], t.vx = in[3], t.vy = in[4], t.vz = in[5];
+  t.fx = in[6], t.fy = in[7], t.fz = in[8], t.diameter = in[9], t.mass = in[10];
+  r.ref_intruder = {in[11], in[12], in[13]};
+  r.steps = long(c[0]), r.rebuilds = long(c[1]), t.image = c[2];
+  return r;
+}
+
+}  // namespace gd
