@@ -16,6 +16,9 @@ endforeach()
 add_test(NAME cli.bad_configs
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_configs.sh $<TARGET_FILE:granudrag>
                  ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_configs)
+add_test(NAME cli.bad_files
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_files.sh $<TARGET_FILE:granudrag>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data/small_run.toml)
 add_test(NAME cli.kill_resume
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_kill_resume.sh $<TARGET_FILE:granudrag>
                  ${CMAKE_CURRENT_SOURCE_DIR}/data/small_run.toml)

@@ -51,6 +51,20 @@ TEST(Fire, BelowJammingEndsOverlapFreeAtRest) {
   EXPECT_DOUBLE_EQ(again.max_overlap, r.max_overlap);
 }
 
+TEST(MakePacking, HasTheFormulasGrainCountAndPhi) {
+  const Cylinder cyl{4.0, 16};
+  FireParams fp;
+  const Packing p = make_packing(cyl, 0.55, 2.0, 5, fp);
+  const double n = double(p.grains.size());
+  EXPECT_EQ(long(n), grain_count(0.55, 4.0, 16, 2.0));
+  // phi of SPEC.md from N: the target to within the rounding of N (half a grain).
+  const double free_volume = M_PI * 4.0 * 4.0 * 16 - M_PI / 6 * 2.0 * 2.0 * 2.0;  // pi R^2 Lx - pi D^3 / 6
+  const double phi = M_PI / 6 * n / free_volume;
+  EXPECT_LE(std::abs(phi - 0.55), M_PI / 6 * 0.5 / free_volume);
+  EXPECT_TRUE(p.report.converged);
+  EXPECT_LT(p.report.max_overlap, 1e-6);
+}
+
 TEST(Fire, AboveJammingEndsJammedWithOverlapsAndBalancedForces) {
   // phi 0.70 is far above jamming: every grain is caged, the energy stays finite.
   const Cylinder cyl{4.0, 12};

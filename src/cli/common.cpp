@@ -4,6 +4,7 @@
 #include <omp.h>
 
 #include <cmath>
+#include <filesystem>
 
 #include "lammps_data.hpp"
 #include "pack_file.hpp"
@@ -61,6 +62,8 @@ void check_matches(const Packing& p, const Config& c) {
 Packing starting_packing(const Config& c, Provenance& prov) {
   if (c.packing.from.empty()) return prepare_packing(c);
   const std::string& path = c.packing.from;
+  if (!std::filesystem::exists(path))
+    throw ConfigError(c.source + ": key 'packing.from': file '" + path + "' does not exist");
   Packing p = ends_with(path, ".data") ? read_lammps_data(path) : read_packing(path);
   check_matches(p, c);
   prov.inputs.emplace_back(path, file_hash(path));

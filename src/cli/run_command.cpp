@@ -125,10 +125,10 @@ int run_command(const Config& c, const RunOptions& o, int argc, char** argv) {
       throw ConfigError(fmt::format("{}: key 'run.steps': the run being resumed is already at step {}",
                                     c.source, sys->steps()));
   } else {
+    Packing pk = starting_packing(c, prov);
     fmt::print("granudrag run ({}): phi = {}, D = {}, F_ex = {}, {} steps of dt = {}, {} threads\n",
                c.source, c.system.phi, c.system.intruder_diameter, c.drive.force, total, c.run.dt,
                threads);
-    Packing pk = starting_packing(c, prov);
     print_packing_report(pk);
     sys.emplace(p, std::move(pk.grains), pk.intruder);
     st = initial_status(c, long(sys->grains().size()), threads);

@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Bad files and paths: each ends with exit code 2 and one message naming the file or key,
+# and leaves existing files as they were. Usage: cli_bad_files.sh BIN CONFIG
+set -u
+bin=$(realpath "$1") config=$(realpath "$2") failed=0 n=0
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cd "$work"
+expect() {  # expect WORD-IN-MESSAGE command...
+  local word=$1; shift
+  n=$((n + 1))
+  "$@" > out 2> err; local rc=$?
+  if [ "$rc" -ne 2 ] || ! grep -q -- "$word" err || [ "$(wc -l < err)" -ne 1 ]; then
+    echo "FAIL ($*): exit $rc, stderr: $(cat err)"; failed=$((failed + 1))
+  fi
+}
+"$bin" pack "$config" -o pack.h5 > /dev/null 2>&1 || { echo "cannot make a packing"; exit 1; }
+"$bin" pack "$config" -o other.h5 --set system.radius=4.5 > /dev/null 2>&1
+head -c 3000 pack.h5 > truncated.h5
+echo "not hdf5" > text.h5
+
+expect "system.radius" "$bin" run "$config" -o r.h5 --set packing.from=other.h5
+expect "packing.from" "$bin" run "$config" -o r.h5 --set packing.from=missing.h5
+expect "truncated.h5" "$bin" run "$config" -o r.h5 --set packing.from=truncated.h5
+expect "text.h5" "$bin" analyze text.h5
+expect "pack.h5" "$bin" analyze pack.h5                      # a packing is not a run
+expect "no-such-folder" "$bin" pack "$config" -o no-such-folder/p.h5
+expect "pack.h5" "$bin" pack "$config" -o pack.h5             # exists, no --force
+expect "r.h5" "$bin" run "$config" -o r.h5 --resume            # nothing to resume
+"$bin" run "$config" -o r.h5 --set packing.from=pack.h5 --set run.steps=500 > /dev/null 2>&1
+before=$(sha256sum r.h5 pack.h5)
+expect "drive.force" "$bin" run "$config" -o r.h5 --set packing.from=pack.h5 --set run.steps=900 \
+  --set drive.force=0.7 --resume                               # resume with other physics
+expect "run.steps" "$bin" run "$config" -o r.h5 --set packing.from=pack.h5 --set run.steps=100 --resume
+[ "$(sha256sum r.h5 pack.h5)" = "$before" ] || { echo "FAIL: existing files changed"; failed=$((failed + 1)); }
+ls ./*.tmp* > /dev/null 2>&1 && { echo "FAIL: temporary files left"; failed=$((failed + 1)); }
+echo "$((n - failed)) of $n passed"
+[ "$failed" -eq 0 ]
