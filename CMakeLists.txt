@@ -59,18 +59,24 @@ endif()
 string(STRIP "${GRANUDRAG_FLAGS}" GRANUDRAG_FLAGS)
 configure_file(src/io/build_info.hpp.in ${CMAKE_BINARY_DIR}/generated/build_info.hpp @ONLY)
 add_library(granudrag_io STATIC
-  src/io/h5.cpp src/io/atomic_file.cpp src/io/provenance.cpp src/io/pack_file.cpp src/io/run_file.cpp src/io/lammps_data.cpp)
+  src/io/h5.cpp src/io/atomic_file.cpp src/io/provenance.cpp src/io/pack_file.cpp src/io/run_file.cpp src/io/lammps_data.cpp
+  src/io/xdmf.cpp)
 target_include_directories(granudrag_io PUBLIC src/io PRIVATE ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(granudrag_io PUBLIC granudrag_core HDF5::HDF5 PRIVATE granudrag_warnings)
+target_link_libraries(granudrag_io PUBLIC granudrag_core HDF5::HDF5 PRIVATE fmt::fmt granudrag_warnings)
 
 # The analysis of stored runs; reads files, never linked into the time loop's libraries.
 add_library(granudrag_analysis STATIC
-  src/analysis/blocking.cpp src/analysis/steady_state.cpp src/analysis/summary.cpp)
+  src/analysis/blocking.cpp src/analysis/steady_state.cpp src/analysis/summary.cpp
+  src/analysis/displacement.cpp src/analysis/spectrum.cpp src/analysis/segments.cpp
+  src/analysis/drag_table.cpp src/analysis/drag_fit.cpp)
 target_include_directories(granudrag_analysis PUBLIC src/analysis)
-target_link_libraries(granudrag_analysis PUBLIC granudrag_io PRIVATE fmt::fmt granudrag_warnings)
+target_link_libraries(granudrag_analysis PUBLIC granudrag_io PRIVATE PkgConfig::FFTW3 fmt::fmt granudrag_warnings)
+# The drag table reads the runs' configs; its fits use Eigen.
+target_link_libraries(granudrag_analysis PUBLIC granudrag_config PRIVATE Eigen3::Eigen)
 
 add_executable(granudrag src/cli/main.cpp src/cli/progress.cpp src/cli/common.cpp
-  src/cli/pack_command.cpp src/cli/run_command.cpp src/cli/analyze_command.cpp src/cli/export_lammps.cpp)
+  src/cli/pack_command.cpp src/cli/run_command.cpp src/cli/analyze_command.cpp src/cli/export_lammps.cpp
+  src/cli/drag_table_command.cpp)
 target_include_directories(granudrag PRIVATE src/cli)
 target_link_libraries(granudrag PRIVATE granudrag_config granudrag_io granudrag_analysis CLI11::CLI11 fmt::fmt granudrag_warnings)
 target_compile_definitions(granudrag PRIVATE GRANUDRAG_VERSION="${PROJECT_VERSION}")

@@ -1,7 +1,50 @@
-// src/cli/analyze_command.hpp: `granudrag analyze RUN.h5 [--json]`.
+// src/cli/analyze_command.hpp: `granudrag analyze RUN.h5 [--json] [--pdf [--lag TAU]]
+// [--spectrum [--segment-length T]] [--segments [rule options]] [--xdmf]
+// [-o ANALYSIS.h5 [--force]]`: the steady-state summary (src/analysis/summary.hpp) and, on
+// request, the displacement statistics, the velocity spectrum and autocorrelation, the
+// stick-slip segments, the XDMF description of the snapshots, and an analysis file.
+//
+// ANALYSIS.h5 (the plot scripts in runs/plots read exactly these names):
+//   /summary            attributes: every field of the JSON summary
+//   /series/{time,x,vx} the intruder's steady-state series
+//   /pdf/{bin_edges,density,gaussian}   attrs lag, mean, variance, skewness, skewness_err,
+//                       excess_kurtosis, excess_kurtosis_err (+ mean_err, variance_err,
+//                       bins rule, error method, definitions, blocks)
+//   /spectrum/{frequency,psd}           attrs window, segment_length, variance (+ ...)
+//   /autocorrelation/{lag,value}        lag in time units; attrs integrated_time (+ ...)
+//   /segments/{start,end,displacement,duration}  attrs of the rule, count, active_fraction,
+//                       mean_duration, mean_displacement; {duration,displacement}_histogram/
+//                       {bin_edges,density}
+// Attributes are scalars (strings, doubles, int64; booleans as 0/1).
+// -o alone (none of --pdf, --spectrum, --segments) computes and writes all three.
 #pragma once
+#include <CLI/CLI.hpp>
+
 #include <string>
 
+#include "segments.hpp"
+
 namespace gd {
-int analyze_command(const std::string& run_file, bool json);
-}
+
+struct AnalyzeArgs {
+  std::string run_file;
+  bool json = false;
+  bool pdf = false;
+  double lag = 0.1;          // time units (the paper's)
+  std::size_t bins = 0;      // 0: Freedman-Diaconis
+  bool spectrum = false;
+  double segment_length = 0;  // time units; 0: the largest power of two <= n/8 samples
+  std::string window = "hann";
+  bool segments = false;
+  SegmentRule rule;
+  std::string scale = "V";
+  bool xdmf = false;
+  std::string output;
+  bool force = false;
+};
+
+// Declares the subcommand and its options on `app`, filling `args`.
+CLI::App* add_analyze_subcommand(CLI::App& app, AnalyzeArgs& args);
+int analyze_command(const AnalyzeArgs& args);
+
+}  // namespace gd

@@ -29,6 +29,7 @@ Packing prepare_packing(const Config& c) {
   const Cylinder cyl{c.system.radius, c.system.length};
   const FireParams fp = fire_params(c);
   Progress bar("FIRE", fp.max_iterations);
+  bar.update(0);
   Packing p = make_packing(cyl, c.system.phi, c.system.intruder_diameter, c.run.seed, fp,
                            [&](long it, double fmax) { bar.update(it, fmt::format("max |f| {:.2e}", fmax)); });
   bar.finish();

@@ -5,6 +5,7 @@
 
 #include "config.hpp"
 #include "analyze_command.hpp"
+#include "drag_table_command.hpp"
 #include "export_lammps.hpp"
 #include "h5.hpp"
 #include "pack_command.hpp"
@@ -47,11 +48,11 @@ int main(int argc, char** argv) {
   export_lmp->add_option("-o,--output", out_path, "LAMMPS data file to write")->required();
   export_lmp->add_flag("--force", export_force, "replace the output file if it exists");
 
-  std::string run_file;
-  bool json = false;
-  auto* analyze = app.add_subcommand("analyze", "steady-state V with its error, <F_c> and the models' drag, from a run file");
-  analyze->add_option("RUN", run_file, "run file (HDF5) written by granudrag run")->required();
-  analyze->add_flag("--json", json, "print one JSON object (fields of DESIGN.md)");
+  gd::AnalyzeArgs analyze_args;
+  auto* analyze = gd::add_analyze_subcommand(app, analyze_args);
+
+  gd::DragTableArgs drag_args;
+  auto* drag_table = gd::add_drag_table_subcommand(app, drag_args);
 
   auto* config = app.add_subcommand("config", "check a config file and print it resolved, with every default");
   config->add_option("CONFIG", config_path, "TOML config file")->required();
@@ -66,7 +67,8 @@ int main(int argc, char** argv) {
     if (*pack) return gd::pack_command(gd::load_config(config_path, overrides), out_path, force, argc, argv);
     if (*run) return gd::run_command(gd::load_config(config_path, overrides), run_opts, argc, argv);
     if (*export_lmp) return gd::export_lammps_command(export_in, out_path, export_force);
-    if (*analyze) return gd::analyze_command(run_file, json);
+    if (*analyze) return gd::analyze_command(analyze_args);
+    if (*drag_table) return gd::drag_table_command(drag_args, argc, argv);
     if (*config) {
       std::fputs(gd::load_config(config_path, overrides).to_toml().c_str(), stdout);
       return 0;

@@ -16,7 +16,12 @@ Progress::Progress(std::string what, long total)
 double Progress::elapsed() const { return std::chrono::duration<double>(Clock::now() - t0_).count(); }
 
 void Progress::update(long done, const std::string& status) {
-  if (start_done_ < 0) start_done_ = done, next_log_ = done;  // a resumed job starts part way
+  if (start_done_ < 0) {  // the first call sets the origin: a resumed job starts part way
+    start_done_ = done;
+    next_log_ = done + std::max(1L, total_ / 10);
+    t0_ = last_ = Clock::now();
+    if (done < total_) return;
+  }
   const auto now = Clock::now();
   const double since_draw = std::chrono::duration<double>(now - last_).count();
   const bool end = done >= total_;

@@ -139,6 +139,7 @@ int run_command(const Config& c, const RunOptions& o, int argc, char** argv) {
   st.steps_total = total;
 
   Progress bar("run", total);
+  bar.update(sys->steps());  // the origin of the rate and ETA
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
   auto last_checkpoint = t0;

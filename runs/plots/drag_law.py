@@ -1,0 +1,91 @@
+#!/usr/bin/python3
+"""Figs. 2 and 3: the drag against V on log-log axes, one symbol series per (phi, D),
+with the collision model (1 + e) V^2 (solid) and the linear law zeta / (1 - e) V
+(dashed), the drag normalised by m_r (D + 1)^2 phi (so both models are one line per
+restitution e). Reads the drag table (granudrag drag-table: CSV, and optionally its HDF5
+form: the fitted crossover speeds V_c, dotted verticals where meaningful). --log-law
+adds the paper's plateau F = a + b ln(c V) (a 0.021, b 0.0020, c 0.80; D = 1,
+phi = 0.635) over 10^-2.5..10^-1.5 (dotted black) and the table's own fits
+F = A + b ln V over their window (dash-dotted) where they exist.
+
+    drag_law.py TABLE.csv [TABLE.h5] -o FIG.png [--log-law] [--title T]
+"""
+import argparse
+
+import numpy as np
+
+import plotlib as pl
+from plotlib import plt
+
+
+def draw(args):
+    csv, h5 = pl.split_inputs(args.inputs)
+    t = pl.table(csv, ["phi", "D", "F_ex", "V", "V_err", "drag_normalised", "restitution", "zeta"])
+    ok = (t["V"] > 0) & (t["drag_normalised"] > 0)
+    if not ok.all():
+        pl.warn(f"{int((~ok).sum())} row(s) with V <= 0 left out of the log-log plot")
+    if not ok.any():
+        raise pl.PlotError(f"{csv}: no row with V > 0 to plot")
+    fig, ax = plt.subplots(figsize=(6.4, 4.8))
+    Ds = sorted(set(t["D"][ok]))
+    phis = sorted(set(t["phi"][ok]))
+    colours = {D: plt.cm.viridis(i / max(1, len(Ds) - 1) * 0.85) for i, D in enumerate(Ds)}
+    markers = dict(zip(phis, "osD^v<>ph*"))
+    fit = pl.fits(h5)
+    for phi in phis:
+        for D in Ds:
+            m = ok & (t["phi"] == phi) & (t["D"] == D)
+            if not m.any():
+                continue
+            order = np.argsort(t["V"][m])
+            V, Verr, F = t["V"][m][order], t["V_err"][m][order], t["drag_normalised"][m][order]
+            ax.errorbar(V, F, xerr=Verr, fmt=markers[phi], ms=5, mfc="none", color=colours[D],
+                        lw=0.8, capsize=2, label=f"$\\varphi$ = {phi:.3f}, D = {D:g}")
+            g = fit.get(f"phi{phi:g}_D{D:g}") or fit.get(f"phi{phi:.3f}_D{D:g}")
+            vc = g.get("crossover_V") if g else None
+            if vc is not None and np.isfinite(vc) and vc > 0:
+                ax.axvline(vc, color=colours[D], lw=0.6, ls=":", alpha=0.7)
+            A, b = (g.get("log_A"), g.get("log_b")) if g else (None, None)
+            if args.log_law and A is not None and b is not None and np.isfinite(A) and np.isfinite(b):
+                Vw = np.geomspace(g["log_V_min"], g["log_V_max"], 30)
+                ax.plot(Vw, (A + b * np.log(Vw)) / pl.normaliser(phi, D), "-.", color=colours[D], lw=1,
+                        label=f"fit $A + b\ln V$: b = {b:.2g} ($\varphi$ = {phi:.3f}, D = {D:g})")
+    Vmin, Vmax = t["V"][ok].min() / 2, t["V"][ok].max() * 2
+    Vl = np.geomspace(Vmin, Vmax, 100)
+    laws = sorted({(round(float(z), 6), round(float(e), 3)) for z, e in zip(t["zeta"][ok], t["restitution"][ok])})
+    for i, (zeta, e) in enumerate(laws):
+        grey = str(0.15 + 0.5 * i / max(1, len(laws)))
+        ax.plot(Vl, (1 + e) * Vl**2, "-", color=grey, lw=1,
+                label=f"collision model $(1+e)V^2$, e = {e:.2f}")
+        if e < 1:
+            ax.plot(Vl, zeta / (1 - e) * Vl, "--", color=grey, lw=1,
+                    label=f"linear law $\\zeta V/(1-e)$, $\\zeta$ = {zeta:g}, e = {e:.2f}")
+    if args.log_law:
+        a, b, c = 0.021, 0.0020, 0.80
+        Vp = np.geomspace(10**-2.5, 10**-1.5, 50)
+        ax.plot(Vp, (a + b * np.log(c * Vp)) / pl.normaliser(0.635, 1.0), ":", color="k", lw=1.5,
+                label="$a + b\\ln(cV)$ (paper, D = 1, $\\varphi$ = 0.635)")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("$V$  [$d\\sqrt{k/m}$]")
+    ax.set_ylabel("$F_{\\rm drag} / \\{m_r (D+d)^2 \\varphi\\}$  [$k/d$]")
+    lo = t["drag_normalised"][ok].min() / 3
+    hi = t["drag_normalised"][ok].max() * 3
+    ax.set_ylim(lo, hi)
+    ax.set_title(args.title or "drag against speed")
+    ax.legend(fontsize=6, loc="upper left", ncol=1, frameon=False)
+    pl.save(fig, args.output)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("inputs", nargs="+", help="the drag table .csv (and its .h5)")
+    ap.add_argument("-o", "--output", required=True)
+    ap.add_argument("--log-law", action="store_true", help="add the paper's logarithmic plateau")
+    ap.add_argument("--title")
+    args = ap.parse_args()
+    pl.main(lambda: draw(args))
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,394 @@
+#include "drag_table.hpp"
+
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <tuple>
+
+#include "h5.hpp"
+#include "models.hpp"
+#include "run_file.hpp"
+#include "summary.hpp"
+
+namespace gd {
+
+namespace fs = std::filesystem;
+
+const char* const kDragTableColumns[14] = {"phi",
+                                           "D",
+                                           "F_ex",
+                                           "n_seeds",
+                                           "V",
+                                           "V_err",
+                                           "F_c",
+                                           "F_c_err",
+                                           "drag_normalised",
+                                           "collision_model_F",
+                                           "linear_law_F",
+                                           "restitution",
+                                           "zeta",
+                                           "k"};
+
+double normalised_drag(double F, double D, double phi) {
+  const double m0 = D * D * D;
+  const double mr = m0 / (m0 + 1.0);
+  return F / (mr * (D + 1.0) * (D + 1.0) * phi);
+}
+
+namespace {
+
+bool ignored_key(const std::string& key) {
+  static const char* const exact[] = {"system.phi",   "system.intruder_diameter",
+                                      "drive.force",  "run.steps",
+                                      "run.duration", "run.seed",
+                                      "run.threads"};
+  static const char* const prefixes[] = {"output.", "packing.", "engine."};
+  for (const char* k : exact)
+    if (key == k) return true;
+  for (const char* p : prefixes)
+    if (key.rfind(p, 0) == 0) return true;
+  return false;
+}
+
+// The value of a physics key, for messages ("" for a key not listed here).
+std::string value_of(const Config& c, const std::string& key) {
+  auto num = [](double v) { return fmt::format("{}", v); };
+  if (key == "system.radius") return num(c.system.radius);
+  if (key == "system.length") return num(c.system.length);
+  if (key == "system.wall") return "\"" + c.system.wall + "\"";
+  if (key == "contact.k") return num(c.contact.k);
+  if (key == "contact.zeta") return num(c.contact.zeta);
+  if (key == "run.dt") return num(c.run.dt);
+  return "";
+}
+
+std::string differences_text(const Config& a, const Config& b,
+                             const std::vector<std::string>& keys) {
+  std::string s;
+  for (const std::string& k : keys) {
+    if (!s.empty()) s += ", ";
+    const std::string va = value_of(a, k), vb = value_of(b, k);
+    s += va.empty() ? k : fmt::format("{} ({} vs {})", k, va, vb);
+  }
+  return s;
+}
+
+double mean(const std::vector<double>& x) {
+  double s = 0;
+  for (double v : x) s += v;
+  return s / double(x.size());
+}
+
+// Standard error of the mean over the entries: s / sqrt(n), s with n - 1.
+double standard_error(const std::vector<double>& x) {
+  const double m = mean(x);
+  double ss = 0;
+  for (double v : x) ss += (v - m) * (v - m);
+  const double n = double(x.size());
+  return std::sqrt(ss / (n - 1) / n);
+}
+
+std::string g10(double v) { return fmt::format("{:.10g}", v); }
+
+}  // namespace
+
+std::vector<std::string> model_differences(const Config& a, const Config& b) {
+  std::vector<std::string> keys;
+  for (const std::string& k : differing_keys(a, b))
+    if (!ignored_key(k)) keys.push_back(k);
+  return keys;
+}
+
+DragTable build_drag_table(const std::vector<std::string>& paths, const DragTableOptions& opt) {
+  if (paths.empty()) throw DragTableError("drag table: no run files given");
+  DragTable t;
+  std::vector<Config> configs;
+  for (const std::string& path : paths) {
+    const RunRecord r = read_run(path);
+    const Config c = parse_config(r.config_toml, path + ":/parameters/config");
+    if (!r.status.complete && !opt.allow_incomplete)
+      throw DragTableError(
+          fmt::format("{}: incomplete run ({} of {} steps); pass --allow-incomplete "
+                      "to include it",
+                      path, r.status.steps_done, r.status.steps_total));
+    const RunSummary s = summarize(r, c.output.sample_every, c.contact.k, c.contact.zeta);
+    if (s.steady_samples < 2)
+      throw DragTableError(
+          fmt::format("{}: too few samples ({}) for a steady-state V", path, s.samples));
+    DragInput in;
+    in.path = path;
+    in.state_hash = r.status.state_hash;
+    in.file_hash = file_hash(path);
+    in.phi = r.status.phi, in.D = r.status.diameter, in.F_ex = r.status.force;
+    in.k = c.contact.k, in.zeta = c.contact.zeta;
+    in.seed = c.run.seed;
+    in.packing_from = c.packing.from;
+    in.complete = r.status.complete;
+    in.V = s.V.mean, in.V_err = s.V.error, in.V_err_converged = s.V.converged;
+    in.Fc = s.Fc.mean, in.Fc_err = s.Fc.error;
+    if (!r.status.complete)
+      t.notes.push_back(fmt::format("{}: incomplete run ({} of {} steps) included", path,
+                                    r.status.steps_done, r.status.steps_total));
+    if (!s.record_ok)
+      t.notes.push_back(path + ": its samples are not at steps 0, s, 2s, ... each once");
+    t.inputs.push_back(std::move(in));
+    configs.push_back(c);
+  }
+
+  // One model: every run against the first. Accepted differences are noted once per key,
+  // with the values seen and the first pair of files that differ in it.
+  struct Mixed {
+    std::string key, example;
+    std::vector<std::string> values;
+  };
+  std::vector<Mixed> mixed;
+  // The cylinder is part of a (phi, D) system (SPEC.md: R 15, Lx 120 for D = 10), so its
+  // size is compared with the first run of the same (phi, D) only; the rest of the model
+  // with the first run of all.
+  auto is_size = [](const std::string& k) { return k == "system.radius" || k == "system.length"; };
+  for (std::size_t i = 1; i < configs.size(); ++i) {
+    std::vector<std::string> keys = model_differences(configs[0], configs[i]);
+    std::erase_if(keys, is_size);
+    std::size_t first = 0;
+    while (t.inputs[first].phi != t.inputs[i].phi || t.inputs[first].D != t.inputs[i].D) ++first;
+    for (const std::string& k : model_differences(configs[first], configs[i]))
+      if (is_size(k)) keys.push_back(k);
+    if (keys.empty()) continue;
+    const std::size_t ref = std::all_of(keys.begin(), keys.end(), is_size) ? first : 0;
+    if (!opt.allow_mixed)
+      throw DragTableError(fmt::format(
+          "runs of different models: '{}' and '{}' differ in {}; pass --allow-mixed to tabulate "
+          "them together",
+          paths[ref], paths[i], differences_text(configs[ref], configs[i], keys)));
+    for (const std::string& k : keys) {
+      auto m = std::find_if(mixed.begin(), mixed.end(), [&](const Mixed& x) { return x.key == k; });
+      if (m == mixed.end()) {
+        mixed.push_back(
+            {k, fmt::format("'{}' and '{}'", paths[0], paths[i]), {value_of(configs[0], k)}});
+        m = mixed.end() - 1;
+      }
+      const std::string v = value_of(configs[i], k);
+      if (std::find(m->values.begin(), m->values.end(), v) == m->values.end())
+        m->values.push_back(v);
+    }
+  }
+  for (const Mixed& m : mixed) {
+    std::string values;
+    for (const std::string& v : m.values) values += (values.empty() ? "" : ", ") + v;
+    t.notes.push_back(
+        fmt::format("runs of different models accepted (--allow-mixed): {}{} ({} first differ)",
+                    m.key, values.empty() || m.values[0].empty() ? "" : " = " + values, m.example));
+  }
+
+  // Rows: (phi, D, k, zeta, F_ex); the map keeps them sorted.
+  using Key = std::tuple<double, double, double, double, double>;
+  std::map<Key, std::vector<std::size_t>> groups;
+  for (std::size_t i = 0; i < t.inputs.size(); ++i) {
+    const DragInput& in = t.inputs[i];
+    groups[Key{in.phi, in.D, in.k, in.zeta, in.F_ex}].push_back(i);
+  }
+  std::map<std::pair<double, double>, int> laws;
+  int unconverged = 0;  // single-seed rows whose block error did not converge
+  for (auto& [key, idx] : groups) {
+    const auto [phi, D, k, zeta, F] = key;
+    laws[{k, zeta}] = 1;
+    for (std::size_t a = 0; a < idx.size(); ++a)
+      for (std::size_t b = a + 1; b < idx.size(); ++b) {
+        const DragInput &x = t.inputs[idx[a]], &y = t.inputs[idx[b]];
+        if (x.seed == y.seed && x.packing_from == y.packing_from)
+          throw DragTableError(fmt::format(
+              "'{}' and '{}' are the same ensemble member (phi {}, D {}, F_ex {}, seed {}{}): each "
+              "seed may appear once per row",
+              x.path, y.path, phi, D, F, x.seed,
+              x.packing_from.empty() ? "" : ", packing " + x.packing_from));
+      }
+    DragRow row;
+    row.phi = phi, row.D = D, row.F_ex = F, row.k = k, row.zeta = zeta;
+    row.n_seeds = long(idx.size());
+    row.inputs = idx;
+    std::vector<double> V, Fc;
+    for (std::size_t i : idx) {
+      V.push_back(t.inputs[i].V);
+      Fc.push_back(t.inputs[i].Fc);
+      row.converged = row.converged && t.inputs[i].V_err_converged;
+      t.inputs[i].row = t.rows.size();
+    }
+    row.V = mean(V);
+    row.Fc = mean(Fc);
+    if (idx.size() == 1) {
+      row.from_blocking = true;
+      row.V_err = t.inputs[idx[0]].V_err;
+      row.Fc_err = t.inputs[idx[0]].Fc_err;
+      unconverged += !row.converged;
+    } else {
+      row.V_err = standard_error(V);
+      row.Fc_err = standard_error(Fc);
+    }
+    row.drag_normalised = normalised_drag(F, D, phi);
+    const DragModels m = drag_models(ContactLaw{k, zeta}, D, phi, row.V);
+    row.collision_model = m.collision;
+    row.linear_law = m.linear;
+    row.restitution = m.restitution;
+    t.rows.push_back(std::move(row));
+  }
+  if (unconverged)
+    t.notes.push_back(
+        fmt::format("{} row{} with one seed: the run's block-averaging error of V did not "
+                    "converge (marked *!; run longer or add seeds)",
+                    unconverged, unconverged == 1 ? "" : "s"));
+  t.several_laws = laws.size() > 1;
+  return t;
+}
+
+namespace {
+
+// The columns of a row as numbers, in kDragTableColumns order.
+std::vector<double> row_values(const DragRow& r) {
+  return {r.phi,
+          r.D,
+          r.F_ex,
+          double(r.n_seeds),
+          r.V,
+          r.V_err,
+          r.Fc,
+          r.Fc_err,
+          r.drag_normalised,
+          r.collision_model,
+          r.linear_law,
+          r.restitution,
+          r.zeta,
+          r.k};
+}
+
+}  // namespace
+
+void write_drag_table_csv(const DragTable& t, const std::string& path, Overwrite policy) {
+  AtomicFile out(path, policy);
+  {
+    std::ofstream f(out.temp_path());
+    if (!f) throw h5::IoError(path + ": cannot write (" + out.temp_path() + ")");
+    for (int c = 0; c < 14; ++c) f << (c ? "," : "") << kDragTableColumns[c];
+    f << '\n';
+    for (const DragRow& r : t.rows) {
+      const std::vector<double> v = row_values(r);
+      for (int c = 0; c < 14; ++c)
+        f << (c ? "," : "") << (c == 3 ? std::to_string(r.n_seeds) : g10(v[c]));
+      f << '\n';
+    }
+    f.close();
+    if (!f) throw h5::IoError(path + ": write failed (" + out.temp_path() + ")");
+  }
+  out.commit();
+}
+
+void write_drag_table_h5(const DragTable& t, const std::string& path, Overwrite policy,
+                         Provenance prov, const std::function<void(hid_t)>& more) {
+  AtomicFile out(path, policy);
+  {
+    h5::Handle f = h5::create_file(out.temp_path());
+    h5::set_attr(f, "creator", std::string("granudrag ") + prov.version + " drag-table");
+    h5::Handle table = h5::create_group(f, "table");
+    h5::set_attr(table, "rows",
+                 std::string("one per (phi, D, F_ex) [and (k, zeta) with --allow-mixed], "
+                             "sorted by phi, D, k, zeta, F_ex"));
+    h5::set_attr(table, "V",
+                 std::string("mean over seeds of each run's steady-state V (MSER-5 cut)"));
+    h5::set_attr(table, "V_err",
+                 std::string("standard error of the mean over seeds (s / sqrt(n)); with "
+                             "one seed the run's block-averaging error "
+                             "(V_err_from_blocking = 1)"));
+    h5::set_attr(table, "drag_normalised",
+                 std::string("F_ex / (m_r (D + 1)^2 phi), m_r = D^3 / (D^3 + 1)"));
+    std::string cols;
+    for (int c = 0; c < 14; ++c) cols += std::string(c ? "," : "") + kDragTableColumns[c];
+    h5::set_attr(table, "columns", cols);
+    for (int c = 0; c < 14; ++c) {
+      if (c == 3) {
+        std::vector<std::int64_t> n;
+        for (const DragRow& r : t.rows) n.push_back(r.n_seeds);
+        h5::write(table, "n_seeds", n, false);
+        continue;
+      }
+      std::vector<double> col;
+      for (const DragRow& r : t.rows) col.push_back(row_values(r)[c]);
+      h5::write(table, kDragTableColumns[c], col, false);
+    }
+    std::vector<std::int64_t> blocking, converged;
+    for (const DragRow& r : t.rows)
+      blocking.push_back(r.from_blocking), converged.push_back(r.converged);
+    h5::write(table, "V_err_from_blocking", blocking, false);
+    h5::write(table, "converged", converged, false);
+
+    h5::Handle inputs = h5::create_group(f, "inputs");
+    std::string files, hashes;
+    std::vector<std::int64_t> row;
+    for (const DragInput& in : t.inputs) {
+      files += in.path + "\n";
+      hashes += in.state_hash + "\n";
+      row.push_back(std::int64_t(in.row));
+      prov.inputs.emplace_back(in.path, in.file_hash);
+    }
+    h5::write_string(inputs, "files", files);
+    h5::write_string(inputs, "state_hashes", hashes);
+    h5::write(inputs, "row", row, false);
+    h5::set_attr(inputs, "layout",
+                 std::string("files and state_hashes: one per line, in input order; "
+                             "row: the table row each input went into"));
+    std::string notes;
+    for (const std::string& n : t.notes) notes += n + "\n";
+    h5::set_attr(table, "notes", notes);
+    write_provenance(f, prov);
+    if (more) more(f);
+    h5::flush(f);
+  }
+  out.commit();
+}
+
+std::string drag_table_text(const DragTable& t) {
+  std::vector<std::string> head = {
+      "phi",       "D",      "F_ex", "n", "V", "V_err", "<F_c>", "F_c_err", "F/(m_r(D+1)^2 phi)",
+      "collision", "linear", "e"};
+  if (t.several_laws) head.insert(head.end(), {"zeta", "k"});
+  std::vector<std::vector<std::string>> cells{head};
+  bool marked = false;
+  for (const DragRow& r : t.rows) {
+    const char* mark = r.from_blocking ? (r.converged ? "*" : "*!") : "";
+    marked = marked || r.from_blocking;
+    std::vector<std::string> c = {fmt::format("{}", r.phi),
+                                  fmt::format("{}", r.D),
+                                  fmt::format("{}", r.F_ex),
+                                  fmt::format("{}", r.n_seeds),
+                                  fmt::format("{:.5g}", r.V),
+                                  fmt::format("{:.2g}{}", r.V_err, mark),
+                                  fmt::format("{:.5g}", r.Fc),
+                                  fmt::format("{:.2g}{}", r.Fc_err, mark),
+                                  fmt::format("{:.5g}", r.drag_normalised),
+                                  fmt::format("{:.4g}", r.collision_model),
+                                  fmt::format("{:.4g}", r.linear_law),
+                                  fmt::format("{:.3f}", r.restitution)};
+    if (t.several_laws) c.insert(c.end(), {fmt::format("{}", r.zeta), fmt::format("{}", r.k)});
+    cells.push_back(std::move(c));
+  }
+  std::vector<std::size_t> width(head.size(), 0);
+  for (const auto& row : cells)
+    for (std::size_t c = 0; c < row.size(); ++c) width[c] = std::max(width[c], row[c].size());
+  std::string o;
+  for (const auto& row : cells) {
+    for (std::size_t c = 0; c < row.size(); ++c)
+      o += fmt::format("{}{:>{}}", c ? "  " : "", row[c], width[c]);
+    o += '\n';
+  }
+  if (!t.several_laws && !t.rows.empty())
+    o += fmt::format("contact law k = {}, zeta = {}; ", t.rows[0].k, t.rows[0].zeta);
+  o += "V_err, F_c_err: standard error over seeds";
+  if (marked) o += "; * one seed: the run's block-averaging error (*! not converged)";
+  o += "\ncollision, linear: the models' F at the row's V; e: intruder-grain restitution\n";
+  for (const std::string& n : t.notes) o += "note: " + n + "\n";
+  return o;
+}
+
+}  // namespace gd

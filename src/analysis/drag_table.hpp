@@ -1,0 +1,108 @@
+// src/analysis/drag_table.hpp: the drag law as a table, from an ensemble of run files
+// (seeds x forces x (phi, D)): one row per (phi, D, F_ex), with the ensemble mean of V,
+// its error, <F_c>, the normalised drag and both models' predictions at the row's V.
+// Owns the grouping of runs into rows, the refusal of runs of different models or
+// unfinished runs, and the table's CSV, HDF5 and text forms. The fits along each
+// (phi, D) curve are in drag_fit.hpp.
+//
+// Definitions:
+// - A run's V, V_err, <F_c>, F_c_err are those of summarize() (summary.hpp): the steady
+//   state by MSER-5, errors by block averaging.
+// - Row V = mean over the row's runs (seeds) of their V; V_err = the standard error of
+//   that mean over seeds, s / sqrt(n) with s the sample standard deviation (n - 1). The
+//   same for <F_c>. With one seed there is no spread: V_err and F_c_err are then that
+//   run's own block-averaging errors, and the row says so (`from_blocking`; n_seeds = 1
+//   in the CSV; `converged` tells whether that error reached its plateau).
+// - The drag is F = F_ex (steady state). Normalised drag F / (m_r (D + d)^2 phi) with
+//   d = m = 1 (grain diameter and mass), m0 = D^3, m_r = m0 m / (m0 + m): the collision
+//   model is then (1 + e) V^2 and the linear law zeta / (1 - e) V.
+// - Model predictions (models.hpp) at the row's V with e the intruder-grain restitution.
+// - One model: runs go into one table only when their resolved configs
+//   (/parameters/config) agree on every key that changes the physics: all keys except
+//   system.phi and system.intruder_diameter (they label the rows), drive.force,
+//   run.steps, run.duration, run.seed, run.threads, output.*, packing.* and engine.*
+//   (skin and force strategy change the cost, not the trajectory's physics). Otherwise
+//   DragTableError naming both files and the key, unless allow_mixed; then rows are
+//   also split by the contact law (k, zeta), so each row's predictions use its own law.
+// - Two runs of one row with the same seed and the same packing.from are the same
+//   ensemble member counted twice: refused.
+#pragma once
+#include <hdf5.h>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "atomic_file.hpp"
+#include "config.hpp"
+#include "provenance.hpp"
+
+namespace gd {
+
+// Bad input to the table (mixed models, unfinished or duplicated runs): a ConfigError,
+// so the CLI ends with exit code 2.
+struct DragTableError : ConfigError {
+  using ConfigError::ConfigError;
+};
+
+struct DragTableOptions {
+  bool allow_mixed = false;       // tabulate runs of different models together
+  bool allow_incomplete = false;  // include runs that did not reach their last step
+};
+
+// One input run file.
+struct DragInput {
+  std::string path, state_hash, file_hash;
+  double phi = 0, D = 0, F_ex = 0, k = 0, zeta = 0;
+  long seed = 0;
+  std::string packing_from;
+  bool complete = false;
+  double V = 0, V_err = 0, Fc = 0, Fc_err = 0;
+  bool V_err_converged = false;
+  std::size_t row = 0;  // the table row it went into
+};
+
+struct DragRow {
+  double phi = 0, D = 0, F_ex = 0;
+  long n_seeds = 0;
+  double V = 0, V_err = 0, Fc = 0, Fc_err = 0;
+  bool from_blocking = false;  // one seed: the errors are the run's block-averaging errors
+  bool converged = true;       // every run's block error reached its plateau
+  double drag_normalised = 0;
+  double collision_model = 0, linear_law = 0, restitution = 0;  // at V
+  double zeta = 0, k = 0;
+  std::vector<std::size_t> inputs;  // indices into DragTable::inputs
+};
+
+struct DragTable {
+  std::vector<DragRow> rows;  // sorted by (phi, D, k, zeta, F_ex)
+  std::vector<DragInput> inputs;
+  std::vector<std::string> notes;  // mixed keys accepted, unconverged single-seed errors, ...
+  bool several_laws = false;       // the rows hold more than one (k, zeta)
+};
+
+// F / (m_r (D + 1)^2 phi), m_r = D^3 / (D^3 + 1).
+double normalised_drag(double F, double D, double phi);
+
+// The keys of differing_keys(a, b) that change the physics (see above).
+std::vector<std::string> model_differences(const Config& a, const Config& b);
+
+// Reads, summarises and groups the runs. Throws DragTableError (bad combination of
+// runs), h5::IoError (unreadable file) or ConfigError (a run's stored config).
+DragTable build_drag_table(const std::vector<std::string>& paths, const DragTableOptions& opt = {});
+
+// The CSV columns, in order.
+extern const char* const kDragTableColumns[14];
+
+// CSV: a header line with kDragTableColumns, one line per row (%.10g). Atomic.
+void write_drag_table_csv(const DragTable& t, const std::string& path, Overwrite policy);
+// HDF5: /table/<column> (1-D, one per CSV column) + /table/V_err_from_blocking and
+// /table/converged (0/1); /inputs/{files, state_hashes} (one per line, input order) and
+// /inputs/row; /provenance (with the inputs' file hashes). `more` adds groups to the
+// open file before it is committed (the fits). Atomic.
+void write_drag_table_h5(const DragTable& t, const std::string& path, Overwrite policy,
+                         Provenance prov, const std::function<void(hid_t)>& more = {});
+// The table as aligned text, single-seed rows marked.
+std::string drag_table_text(const DragTable& t);
+
+}  // namespace gd
