@@ -8,7 +8,6 @@ for a single seed.
 
     moments.py ANALYSIS.h5... -o FIG.png [--title T]
 """
-import argparse
 from collections import defaultdict
 
 import numpy as np
@@ -59,12 +58,7 @@ def draw(args):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("inputs", nargs="+")
-    ap.add_argument("-o", "--output", required=True)
-    ap.add_argument("--title")
-    args = ap.parse_args()
-    pl.main(lambda: draw(args))
+    pl.standard_cli(draw, __doc__)
 
 
 if __name__ == "__main__":

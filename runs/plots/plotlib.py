@@ -202,3 +202,14 @@ def save(fig, out: str) -> None:
     plt.close(fig)
     os.replace(tmp, out)
     print(f"wrote {out}")
+
+
+def standard_cli(draw, doc: str) -> None:
+    """The command line every figure script shares: INPUT... -o PNG [--title T]."""
+    import argparse
+    ap = argparse.ArgumentParser(description=doc, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("inputs", nargs="+")
+    ap.add_argument("-o", "--output", required=True)
+    ap.add_argument("--title")
+    args = ap.parse_args()
+    main(lambda: draw(args))

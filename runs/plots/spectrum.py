@@ -5,7 +5,6 @@ labelled by F_ex, on log-log axes. Stick-slip motion puts its weight at low freq
 
     spectrum.py ANALYSIS.h5... -o FIG.png [--title T]
 """
-import argparse
 
 import numpy as np
 
@@ -36,12 +35,7 @@ def draw(args):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("inputs", nargs="+")
-    ap.add_argument("-o", "--output", required=True)
-    ap.add_argument("--title")
-    args = ap.parse_args()
-    pl.main(lambda: draw(args))
+    pl.standard_cli(draw, __doc__)
 
 
 if __name__ == "__main__":

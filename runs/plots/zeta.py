@@ -6,7 +6,6 @@ Reads the drag table (granudrag drag-table --allow-mixed: CSV).
 
     zeta.py TABLE.csv [TABLE.h5] -o FIG.png [--title T]
 """
-import argparse
 
 import numpy as np
 
@@ -50,12 +49,7 @@ def draw(args):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("inputs", nargs="+")
-    ap.add_argument("-o", "--output", required=True)
-    ap.add_argument("--title")
-    args = ap.parse_args()
-    pl.main(lambda: draw(args))
+    pl.standard_cli(draw, __doc__)
 
 
 if __name__ == "__main__":

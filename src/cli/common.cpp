@@ -75,7 +75,7 @@ void print_packing_report(const Packing& p) {
   const PackingReport& r = p.report;
   fmt::print("packing: N = {} grains, phi = {}, R = {}, Lx = {}, D = {}, seed {}\n", p.grains.size(),
              p.phi, p.cylinder.radius, p.cylinder.length, p.intruder.diameter, p.seed);
-  fmt::print("  FIRE: {} iterations, {}\n", r.iterations,
+  fmt::print("  FIRE: {} iterations ({} list builds), {}\n", r.iterations, r.rebuilds,
              r.converged ? fmt::format("converged (max |f| <= {:.1e})", p.tolerance)
                          : fmt::format("NOT converged to {:.1e}", p.tolerance));
   fmt::print("  largest residual force {:.3e}, largest overlap {:.3e}\n", r.max_force, r.max_overlap);

@@ -13,6 +13,7 @@
 #include "progress.hpp"
 #include "run_file.hpp"
 #include "state_hash.hpp"
+#include "xdmf.hpp"
 
 namespace gd {
 
@@ -180,6 +181,8 @@ int run_command(const Config& c, const RunOptions& o, int argc, char** argv) {
   }
   checkpoint(true);
   bar.finish();
+  // The snapshots for ParaView / VisIt: RUN.xdmf points into the run file.
+  if (c.output.snapshot_every > 0) write_xdmf(o.output, Overwrite::Allow);
   fmt::print("time loop: {:.2f} s, {:.0f} steps/s, {} list rebuilds\n", st.wall_seconds,
              st.wall_seconds > 0 ? double(total) / st.wall_seconds : 0.0, sys->rebuilds());
   fmt::print("final state hash {}; wrote {} (granudrag analyze {} --json)\n", st.state_hash,

@@ -1,5 +1,7 @@
 #include "lammps_data.hpp"
 
+#include <fmt/core.h>
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -211,7 +213,7 @@ Packing read_lammps_data(const std::string& path) {
     } else if (w.size() == 2 && (w[1] == "bonds" || w[1] == "angles" || w[1] == "dihedrals" ||
                                  w[1] == "impropers" || w[1] == "ellipsoids" || w[1] == "lines" ||
                                  w[1] == "triangles" || w[1] == "bodies")) {
-      if (rd.integer(l, 0, "count") != 0) rd.fail(l.number, "'" + join(w) + "': granudrag has no " + w[1]);
+      if (rd.integer(l, 0, "count") != 0) rd.fail(l.number, fmt::format("'{}': granudrag has no {}", join(w), w[1]));
     } else if (w.size() == 3 && w[2] == "types") {
       (void)rd.integer(l, 0, "type count");  // bond/angle/... types: harmless
     } else if (w.size() >= 2 && w[1] == "extra") {
@@ -227,6 +229,7 @@ Packing read_lammps_data(const std::string& path) {
   if (!yb) rd.fail(header_end, "the header has no 'ylo yhi' line");
   if (!zb) rd.fail(header_end, "the header has no 'zlo zhi' line");
   if (*natoms < 2) rd.fail(natoms_line, "need at least one grain and the intruder");
+  if (!(xb->second > xb->first)) rd.fail(xb_line, "the box has xhi <= xlo");
   if (yb->first != -yb->second) rd.fail(yb_line, "the box is not symmetric in y (ylo must be -yhi)");
   if (zb->first != -zb->second) rd.fail(zb_line, "the box is not symmetric in z (zlo must be -zhi)");
   if (yb->second != zb->second)

@@ -61,6 +61,7 @@ void write_packing(const std::string& path, const Packing& p, const Provenance& 
     h5::set_attr(pk, "seed", std::int64_t(p.seed));
     h5::set_attr(pk, "tolerance", p.tolerance);
     h5::set_attr(pk, "iterations", std::int64_t(p.report.iterations));
+    h5::set_attr(pk, "list_builds", std::int64_t(p.report.rebuilds));
     h5::set_attr(pk, "converged", std::int64_t(p.report.converged));
     h5::set_attr(pk, "max_force", p.report.max_force);
     h5::set_attr(pk, "max_overlap", p.report.max_overlap);
@@ -86,6 +87,7 @@ Packing read_packing(const std::string& path) {
   p.seed = long(h5::attr_int(pk, "seed"));
   p.tolerance = h5::attr_double(pk, "tolerance");
   p.report.iterations = long(h5::attr_int(pk, "iterations"));
+  if (h5::has_attr(pk, "list_builds")) p.report.rebuilds = long(h5::attr_int(pk, "list_builds"));
   p.report.converged = h5::attr_int(pk, "converged") != 0;
   p.report.max_force = h5::attr_double(pk, "max_force");
   p.report.max_overlap = h5::attr_double(pk, "max_overlap");

@@ -86,6 +86,7 @@ PackingReport fire_minimize(const Cylinder& cyl, Grains& grains, const Intruder&
   }
   PackingReport r = report_of(s);
   r.iterations = it;
+  r.rebuilds = s.rebuilds();
   r.converged = fmax <= fp.force_tolerance;
   store_at_rest(s, grains);
   return r;

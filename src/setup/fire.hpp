@@ -21,6 +21,7 @@ struct FireParams {
 // What `granudrag pack` reports of a packing.
 struct PackingReport {
   long iterations = 0;
+  long rebuilds = 0;  // neighbour-list builds during the minimisation
   bool converged = false;
   double max_force = 0;         // largest |f| on a grain
   double max_overlap = 0;       // largest grain-grain, grain-intruder or grain-wall overlap
