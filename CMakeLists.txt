@@ -41,9 +41,9 @@ target_link_libraries(granudrag_kernels PUBLIC OpenMP::OpenMP_CXX PRIVATE granud
 
 # Everything the time loop stands on: state, observables, initial states.
 add_library(granudrag_core STATIC
-  src/sim/system.cpp src/sim/observables.cpp src/sim/models.cpp src/setup/packing.cpp src/setup/fire.cpp)
+  src/sim/system.cpp src/sim/observables.cpp src/sim/models.cpp src/sim/health.cpp src/setup/packing.cpp src/setup/fire.cpp)
 target_include_directories(granudrag_core PUBLIC src/sim src/setup)
-target_link_libraries(granudrag_core PUBLIC granudrag_kernels PRIVATE granudrag_warnings)
+target_link_libraries(granudrag_core PUBLIC granudrag_kernels PRIVATE fmt::fmt granudrag_warnings)
 
 # The run configuration: TOML file + --set overrides, validated.
 add_library(granudrag_config STATIC src/config/config.cpp)

@@ -32,6 +32,14 @@ before=$(sha256sum r.h5 pack.h5)
 expect "drive.force" "$bin" run "$config" -o r.h5 --set packing.from=pack.h5 --set run.steps=900 \
   --set drive.force=0.7 --resume                               # resume with other physics
 expect "run.steps" "$bin" run "$config" -o r.h5 --set packing.from=pack.h5 --set run.steps=100 --resume
+# A numerical fault (here an overlap limit below the packing's overlaps) stops the run with
+# exit code 3 and a diagnostic, before anything is written.
+n=$((n + 1))
+rc=0
+"$bin" run "$config" -o fault.h5 --set packing.from=pack.h5 --set engine.max_overlap=1e-9 > out 2> err || rc=$?
+if [ "$rc" -ne 3 ] || ! grep -q "engine.max_overlap" err || [ -e fault.h5 ]; then
+  echo "FAIL (numerical fault): exit $rc, stderr: $(cat err)"; failed=$((failed + 1))
+fi
 [ "$(sha256sum r.h5 pack.h5)" = "$before" ] || { echo "FAIL: existing files changed"; failed=$((failed + 1)); }
 ls ./*.tmp* > /dev/null 2>&1 && { echo "FAIL: temporary files left"; failed=$((failed + 1)); }
 echo "$((n - failed)) of $n passed"

@@ -13,8 +13,10 @@
 
 namespace {
 // Exit codes: 0 success, 1 runtime failure, 2 bad input (command line, config, files that
-// cannot be read, or written where they may not be).
+// cannot be read, or written where they may not be), 3 a run stopped by a numerical fault,
+// 130 / 143 a run stopped by SIGINT / SIGTERM (after a checkpoint).
 constexpr int kBadInput = 2;
+constexpr int kNumericalFault = 3;  // a run stopped by NaN, an escaped grain or a huge overlap
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -75,6 +77,7 @@ int main(int argc, char** argv) {
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "granudrag: error: %s\n", e.what());
+    if (dynamic_cast<const gd::NumericalFault*>(&e)) return kNumericalFault;
     const bool bad_input = dynamic_cast<const gd::ConfigError*>(&e) || dynamic_cast<const gd::h5::IoError*>(&e);
     return bad_input ? kBadInput : 1;
   }

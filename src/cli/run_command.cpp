@@ -8,6 +8,7 @@
 
 #include "common.hpp"
 #include "h5.hpp"
+#include "health.hpp"
 #include "observables.hpp"
 #include "pack_file.hpp"
 #include "progress.hpp"
@@ -146,6 +147,7 @@ int run_command(const Config& c, const RunOptions& o, int argc, char** argv) {
   auto last_checkpoint = t0;
   const double wall_before = st.wall_seconds;
   double x_prev = sys->intruder_unwrapped_x(), t_prev = sys->time(), v_recent = 0;
+  bool have_checkpoint = o.resume;
   auto checkpoint = [&](bool complete) {
     st.steps_done = sys->steps();
     st.complete = complete;
@@ -153,13 +155,24 @@ int run_command(const Config& c, const RunOptions& o, int argc, char** argv) {
     st.state_hash = hash_hex(sys->hash());
     writer.commit(st, sys->restart_state(), config_toml, prov);
     last_checkpoint = Clock::now();
+    have_checkpoint = true;
   };
 
   const long every = c.output.sample_every, snap = c.output.snapshot_every, ck = c.output.checkpoint_every;
   while (sys->steps() < total) {
     sys->step();
     const long s = sys->steps();
-    if (s % every == 0) writer.add(sample_of(*sys));
+    if (s % every == 0) {
+      // Faults never reach a checkpoint: the file keeps the last good state.
+      if (const std::string fault = health_fault(*sys, c.engine.max_overlap); !fault.empty()) {
+        bar.finish();
+        throw NumericalFault(
+            have_checkpoint ? fmt::format("{}; {} keeps the last good checkpoint (step {})", fault,
+                                          o.output, st.steps_done)
+                            : fmt::format("{}; no checkpoint had been written", fault));
+      }
+      writer.add(sample_of(*sys));
+    }
     if (snap > 0 && s % snap == 0) writer.add(snapshot_of(*sys));
     const bool due = ck > 0 ? s % ck == 0
                             : std::chrono::duration<double>(Clock::now() - last_checkpoint).count() > kCheckpointSeconds;

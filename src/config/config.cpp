@@ -46,6 +46,7 @@ const Field kFields[] = {
     {"packing", "from", false, [](Config& c) -> Slot { return &c.packing.from; }},
     {"engine", "skin", false, [](Config& c) -> Slot { return &c.engine.skin; }},
     {"engine", "strategy", false, [](Config& c) -> Slot { return &c.engine.strategy; }},
+    {"engine", "max_overlap", false, [](Config& c) -> Slot { return &c.engine.max_overlap; }},
 };
 
 [[noreturn]] void fail(const std::string& source, std::string_view key, const std::string& what) {
@@ -133,6 +134,8 @@ void check(const Config& c, const std::vector<std::string>& overridden) {
   require(finite(c.packing.tolerance) && c.packing.tolerance > 0, "packing.tolerance",
           "must be positive");
   require(c.packing.max_iterations > 0, "packing.max_iterations", "must be positive");
+  require(finite(c.engine.max_overlap) && c.engine.max_overlap > 0 && c.engine.max_overlap <= 1.0,
+          "engine.max_overlap", "must be in (0, 1] (a fraction of the grain diameter)");
   require(finite(c.engine.skin) && c.engine.skin > 0 && c.engine.skin <= 1.0, "engine.skin",
           "must lie in (0, 1]");
   try {

@@ -1,0 +1,52 @@
+#include "health.hpp"
+
+#include <fmt/core.h>
+
+#include <cmath>
+
+#include "observables.hpp"
+
+namespace gd {
+
+namespace {
+bool finite6(double a, double b, double c, double d, double e, double f) {
+  return std::isfinite(a) && std::isfinite(b) && std::isfinite(c) && std::isfinite(d) &&
+         std::isfinite(e) && std::isfinite(f);
+}
+}  // namespace
+
+std::string health_fault(const System& s, double overlap_limit) {
+  const Grains& g = s.grains();
+  const Intruder& in = s.intruder();
+  const double R = s.params().cylinder.radius;
+  const int n = int(g.size());
+  // The first offending slot in memory order (a min reduction is exact, so the answer
+  // does not depend on the thread count).
+  int bad = n, out = n;
+#pragma omp parallel for schedule(static) reduction(min : bad, out)
+  for (int i = 0; i < n; ++i) {
+    if (!finite6(g.x[i], g.y[i], g.z[i], g.vx[i], g.vy[i], g.vz[i]) ||
+        !std::isfinite(g.fx[i] + g.fy[i] + g.fz[i]))
+      bad = std::min(bad, i);
+    if (g.y[i] * g.y[i] + g.z[i] * g.z[i] > R * R) out = std::min(out, i);
+  }
+  const long step = s.steps();
+  if (!finite6(in.x, in.y, in.z, in.vx, in.vy, in.vz))
+    return fmt::format("step {}: the intruder's state is not finite (x {} v {} {} {})", step, in.x,
+                       in.vx, in.vy, in.vz);
+  if (bad < n)
+    return fmt::format("step {}: grain {} has a non-finite state (x {} {} {}, v {} {} {}, f {} {} {})",
+                       step, g.id[bad], g.x[bad], g.y[bad], g.z[bad], g.vx[bad], g.vy[bad], g.vz[bad],
+                       g.fx[bad], g.fy[bad], g.fz[bad]);
+  if (out < n)
+    return fmt::format("step {}: grain {} is outside the wall (distance {} from the axis, R = {})",
+                       step, g.id[out], std::hypot(g.y[out], g.z[out]), R);
+  const double worst = max_overlap(s);
+  if (worst > overlap_limit)
+    return fmt::format("step {}: an overlap of {:.3g} grain diameters exceeds engine.max_overlap = {} "
+                       "(is run.dt too large for the forces?)",
+                       step, worst, overlap_limit);
+  return {};
+}
+
+}  // namespace gd
