@@ -21,6 +21,10 @@ add_test(NAME cli.bad_configs
 add_test(NAME cli.bad_files
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_files.sh $<TARGET_FILE:granudrag>
                  ${CMAKE_CURRENT_SOURCE_DIR}/data/small_run.toml)
+add_test(NAME cli.disk_full
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_disk_full.sh $<TARGET_FILE:granudrag>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data/small_run.toml)
+set_tests_properties(cli.disk_full PROPERTIES SKIP_RETURN_CODE 77)
 add_test(NAME cli.kill_resume
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_kill_resume.sh $<TARGET_FILE:granudrag>
                  ${CMAKE_CURRENT_SOURCE_DIR}/data/small_run.toml)

@@ -22,4 +22,4 @@ figures:
   - {name: fig2_drag_law, plot: drag_law}
 small:
   cases: [[0.600, 1], [0.600, 3]]
-  F_norm: [0.01, 0.1, 0.5]
+  F_norm: [0.01, 0.05, 0.2]  # the R = 4 cylinder: higher forces push grains through the wall

@@ -23,4 +23,4 @@ figures:
   - {name: fig3_drag_law, plot: drag_law, options: {log-law: true}}
 small:
   cases: [[0.635, 1], [0.635, 3]]
-  F_norm: [0.01, 0.1, 0.5]
+  F_norm: [0.01, 0.05, 0.2]  # the R = 4 cylinder: higher forces push grains through the wall

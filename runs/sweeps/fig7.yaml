@@ -25,5 +25,5 @@ figures:
   - {name: fig7_zeta, plot: zeta}
 small:
   cases: [[0.620, 3]]
-  F_norm: [0.05, 0.5]
+  F_norm: [0.05, 0.2]  # the R = 4 cylinder: higher forces push grains through the wall
   force_overrides: []

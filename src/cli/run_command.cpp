@@ -148,12 +148,23 @@ int run_command(const Config& c, const RunOptions& o, int argc, char** argv) {
   const double wall_before = st.wall_seconds;
   double x_prev = sys->intruder_unwrapped_x(), t_prev = sys->time(), v_recent = 0;
   bool have_checkpoint = o.resume;
+  long prev_checkpoint_step = sys->steps();
   auto checkpoint = [&](bool complete) {
     st.steps_done = sys->steps();
     st.complete = complete;
     st.wall_seconds = wall_before + std::chrono::duration<double>(Clock::now() - t0).count();
     st.state_hash = hash_hex(sys->hash());
-    writer.commit(st, sys->restart_state(), config_toml, prov);
+    try {
+      writer.commit(st, sys->restart_state(), config_toml, prov);
+    } catch (const std::exception& e) {  // a full disk, say: the old file is untouched
+      bar.finish();
+      throw std::runtime_error(fmt::format(
+          "cannot write the checkpoint at step {} ({}); {}", sys->steps(), e.what(),
+          have_checkpoint ? fmt::format("{} still holds the one of step {}: free space and --resume",
+                                        o.output, prev_checkpoint_step)
+                          : std::string("no checkpoint had been written")));
+    }
+    prev_checkpoint_step = sys->steps();
     last_checkpoint = Clock::now();
     have_checkpoint = true;
   };

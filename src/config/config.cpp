@@ -134,8 +134,8 @@ void check(const Config& c, const std::vector<std::string>& overridden) {
   require(finite(c.packing.tolerance) && c.packing.tolerance > 0, "packing.tolerance",
           "must be positive");
   require(c.packing.max_iterations > 0, "packing.max_iterations", "must be positive");
-  require(finite(c.engine.max_overlap) && c.engine.max_overlap > 0 && c.engine.max_overlap <= 1.0,
-          "engine.max_overlap", "must be in (0, 1] (a fraction of the grain diameter)");
+  require(finite(c.engine.max_overlap) && c.engine.max_overlap > 0 && c.engine.max_overlap <= 5.0,
+          "engine.max_overlap", "must be in (0, 5] (grain diameters)");
   require(finite(c.engine.skin) && c.engine.skin > 0 && c.engine.skin <= 1.0, "engine.skin",
           "must lie in (0, 1]");
   try {

@@ -52,7 +52,7 @@ struct Config {
   struct Engine {
     double skin = 0.1;
     std::string strategy = "half-stored";
-    double max_overlap = 0.5;  // a larger overlap stops a run (health.hpp)
+    double max_overlap = 1.0;  // a larger overlap stops a run (health.hpp): a grain swallowed
   } engine;
 
   std::string source;  // where it was read from, for messages
