@@ -1,6 +1,7 @@
 #include "analyze_command.hpp"
 
 #include <fmt/core.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
@@ -12,6 +13,7 @@
 #include "config.hpp"
 #include "displacement.hpp"
 #include "h5.hpp"
+#include "provenance.hpp"
 #include "run_file.hpp"
 #include "spectrum.hpp"
 #include "summary.hpp"
@@ -299,6 +301,9 @@ int run_analysis(const AnalyzeArgs& a) {
       if (pdf) write_pdf(f, *pdf);
       if (spec) write_spectrum(f, *spec);
       if (seg) write_segments(f, *seg, rule);
+      Provenance prov = current_provenance(omp_get_max_threads());
+      prov.inputs.emplace_back(a.run_file, file_hash(a.run_file));
+      write_provenance(f, prov);
       h5::flush(f);
     }
     out->commit();

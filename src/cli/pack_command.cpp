@@ -15,7 +15,9 @@ int pack_command(const Config& c, const std::string& out, bool force, int argc, 
   fmt::print("granudrag pack ({}): N = {} grains from phi = {} (SPEC.md: N = round(phi (6 R^2 Lx - D^3))), "
              "{} threads\n", c.source, n, c.system.phi, threads);
   const Packing p = prepare_packing(c);
-  write_packing(out, p, current_provenance(threads, argc, argv), force ? Overwrite::Allow : Overwrite::Refuse);
+  Provenance prov = current_provenance(threads, argc, argv);
+  prov.inputs.emplace_back(c.source, file_hash(c.source));
+  write_packing(out, p, prov, force ? Overwrite::Allow : Overwrite::Refuse);
   print_packing_report(p);
   fmt::print("wrote {}\n", out);
   if (!p.report.converged)

@@ -103,6 +103,7 @@ int run_command(const Config& c, const RunOptions& o, int argc, char** argv) {
   StopSignals signals;  // from the start: a signal during set-up stops at the first step
   const int threads = apply_threads(c);
   Provenance prov = current_provenance(threads, argc, argv);
+  prov.inputs.emplace_back(c.source, file_hash(c.source));
   RunWriter writer(o.output, o.force ? Overwrite::Allow : Overwrite::Refuse, o.resume);
   const EngineParams p = c.engine_params();
   const long total = c.total_steps();
@@ -116,7 +117,7 @@ int run_command(const Config& c, const RunOptions& o, int argc, char** argv) {
     check_same_run(stored, c, o.output);
     sys.emplace(p, read_restart(o.output));
     st = prev.status;
-    prov.inputs = {{o.output + " (resumed at step " + std::to_string(sys->steps()) + ")", ""}};
+    prov.inputs.emplace_back(o.output + " (resumed at step " + std::to_string(sys->steps()) + ")", "");
     fmt::print("granudrag run: resuming {} at step {} of {} ({} threads)\n", o.output, sys->steps(),
                total, threads);
     if (sys->steps() == total && st.complete) {
