@@ -22,6 +22,10 @@ echo "not hdf5" > text.h5
 expect "system.radius" "$bin" run "$config" -o r.h5 --set packing.from=other.h5
 expect "packing.from" "$bin" run "$config" -o r.h5 --set packing.from=missing.h5
 expect "truncated.h5" "$bin" run "$config" -o r.h5 --set packing.from=truncated.h5
+"$bin" export-lammps pack.h5 -o good.data > /dev/null 2>&1
+awk '/^Atoms/ {a = 1} a && NF >= 7 && ++k == 3 {$NF = ""} {print}' good.data > short.data
+expect "short.data:" "$bin" run "$config" -o r.h5 --set packing.from=short.data  # a line lacks a column
+expect "text.h5" "$bin" export-lammps text.h5 -o x.data
 expect "text.h5" "$bin" analyze text.h5
 expect "pack.h5" "$bin" analyze pack.h5                      # a packing is not a run
 expect "no-such-folder" "$bin" pack "$config" -o no-such-folder/p.h5
