@@ -10,7 +10,7 @@ trap 'rm -rf "$work"' EXIT
 vg=(valgrind --error-exitcode=9 --leak-check=full --errors-for-leak-kinds=definite --quiet)
 export OMP_NUM_THREADS=1  # libgomp's thread pool is reported as 'possibly lost' otherwise
 "${vg[@]}" "$bin" pack "$cfg" -o "$work/p.h5" --set packing.max_iterations=300 > /dev/null
-"${vg[@]}" "$bin" run "$cfg" -o "$work/r.h5" --set packing.from="$work/p.h5" --set run.steps=300 \
-  --set output.snapshot_every=100 --set output.checkpoint_every=100 > /dev/null
+"${vg[@]}" "$bin" run "$cfg" -o "$work/r.h5" --set packing.from="$work/p.h5" --set run.steps=3000 \
+  --set output.snapshot_every=1000 --set output.checkpoint_every=1000 > /dev/null
 "${vg[@]}" "$bin" analyze "$work/r.h5" -o "$work/a.h5" > /dev/null
 echo "memcheck: no errors, no definite leaks"
