@@ -19,9 +19,7 @@ std::vector<double> ar1(std::size_t n, double rho, double sigma, std::uint64_t s
   std::vector<double> x(n);
   double v = 0;
   for (std::size_t k = 0; k < n; ++k) {
-    // Box-Muller
-    const double u1 = rng.uniform(1e-300, 1.0), u2 = rng.uniform(0.0, 1.0);
-    const double g = std::sqrt(-2 * std::log(u1)) * std::cos(2 * M_PI * u2);
+    const double g = rng.gaussian();
     v = rho * v + sigma * std::sqrt(1 - rho * rho) * g;
     x[k] = v;
   }

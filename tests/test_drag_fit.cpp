@@ -14,11 +14,6 @@
 namespace gd {
 namespace {
 
-double gauss(Rng& rng) {
-  const double u1 = rng.uniform(1e-300, 1.0), u2 = rng.uniform(0.0, 1.0);
-  return std::sqrt(-2 * std::log(u1)) * std::cos(2 * M_PI * u2);
-}
-
 std::vector<double> logspace(double lo, double hi, int n) {
   std::vector<double> v(n);
   for (int i = 0; i < n; ++i) v[i] = std::pow(10.0, lo + (hi - lo) * i / (n - 1));
@@ -80,7 +75,7 @@ TEST(CrossoverFit, RecoversPlantedAandBWithTheRightErrors) {
   const int R = 500;
   for (int r = 0; r < R; ++r) {
     std::vector<double> V(Vtrue.size());
-    for (std::size_t i = 0; i < V.size(); ++i) V[i] = Vtrue[i] + sigma[i] * gauss(rng);
+    for (std::size_t i = 0; i < V.size(); ++i) V[i] = Vtrue[i] + sigma[i] * rng.gaussian();
     const CrossoverFit f = fit_crossover(V, sigma, F);
     ASSERT_TRUE(f.fitted && f.meaningful) << f.status;
     a.push_back(f.A), b.push_back(f.B), vc.push_back(f.V_c);
@@ -158,7 +153,7 @@ TEST(LogLawFit, RecoversPlantedAandBWithTheRightErrorsAndTheirCovariance) {
   const int R = 500;
   for (int r = 0; r < R; ++r) {
     std::vector<double> V(Vtrue.size());
-    for (std::size_t i = 0; i < V.size(); ++i) V[i] = Vtrue[i] + sigma[i] * gauss(rng);
+    for (std::size_t i = 0; i < V.size(); ++i) V[i] = Vtrue[i] + sigma[i] * rng.gaussian();
     const LogFit f = fit_log_law(V, sigma, F, lo, hi, c);
     ASSERT_TRUE(f.fitted) << f.status;
     ASSERT_EQ(f.n, 8);

@@ -54,10 +54,7 @@ std::string write_run(const TempDir& tmp, const std::string& name, const Planted
   const std::string path = tmp.file(name);
   RunWriter w(path, Overwrite::Refuse, false);
   Rng rng(std::uint64_t(p.seed) * 7919 + std::uint64_t(p.F * 1e6));
-  auto gauss = [&] {
-    const double u1 = rng.uniform(1e-300, 1.0), u2 = rng.uniform(0.0, 1.0);
-    return std::sqrt(-2 * std::log(u1)) * std::cos(2 * M_PI * u2);
-  };
+  auto gauss = [&] { return rng.gaussian(); };
   const long n = 400, every = c.output.sample_every;
   const double dt = c.run.dt;
   double x = 0;

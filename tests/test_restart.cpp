@@ -37,8 +37,8 @@ TEST_P(Restart, ContinuesBitForBit) {
 INSTANTIATE_TEST_SUITE_P(AllStrategies, Restart,
                          ::testing::Values(ForceStrategy::FullList, ForceStrategy::HalfListBuffers,
                                            ForceStrategy::HalfListStored),
-                         [](const auto& info) {
-                           std::string n = strategy_name(info.param);
+                         [](const auto& param) {
+                           std::string n = strategy_name(param.param);
                            for (char& c : n)
                              if (c == '-') c = '_';
                            return n;

@@ -13,13 +13,10 @@
 namespace gd {
 namespace {
 
-struct Gauss {
+struct Gauss {  // standard normal deviates from a seed
   Rng rng;
   explicit Gauss(std::uint64_t seed) : rng(seed) {}
-  double operator()() {  // Box-Muller
-    const double u1 = rng.uniform(1e-300, 1.0), u2 = rng.uniform();
-    return std::sqrt(-2 * std::log(u1)) * std::cos(2 * M_PI * u2);
-  }
+  double operator()() { return rng.gaussian(); }
 };
 
 std::vector<double> white(std::size_t n, double sigma, std::uint64_t seed) {

@@ -2,6 +2,7 @@
 // library's distributions differ between implementations; this one gives the same
 // packing for the same seed on every platform.
 #pragma once
+#include <cmath>
 #include <cstdint>
 
 namespace gd {
@@ -17,6 +18,11 @@ class Rng {
   }
   double uniform() { return double(next() >> 11) * 0x1.0p-53; }  // [0, 1)
   double uniform(double a, double b) { return a + (b - a) * uniform(); }
+  // A standard normal deviate (Box-Muller, one of the pair).
+  double gaussian() {
+    const double u1 = uniform(1e-300, 1.0), u2 = uniform();
+    return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
+  }
 
  private:
   std::uint64_t s_;
