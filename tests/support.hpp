@@ -1,6 +1,11 @@
 // tests/support.hpp: small builders shared by the tests.
 #pragma once
+#include <unistd.h>
+
+#include <atomic>
+#include <filesystem>
 #include <initializer_list>
+#include <string>
 #include <vector>
 
 #include "fire.hpp"
@@ -9,6 +14,28 @@
 #include "system.hpp"
 
 namespace gd::test {
+
+// A fresh folder under the system's temporary directory, removed with everything in it.
+struct TempDir {
+  std::filesystem::path dir;
+  TempDir() {
+    static std::atomic<int> count{0};
+    dir = std::filesystem::temp_directory_path() /
+          ("granudrag_test_" + std::to_string(getpid()) + "_" + std::to_string(count++));
+    std::filesystem::create_directories(dir);
+  }
+  ~TempDir() { std::filesystem::remove_all(dir); }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  std::string file(const std::string& name) const { return (dir / name).string(); }
+};
+
+// Standard normal deviates from a seed.
+struct Gauss {
+  Rng rng;
+  explicit Gauss(std::uint64_t seed) : rng(seed) {}
+  double operator()() { return rng.gaussian(); }
+};
 
 struct Body {
   double x, y, z, vx, vy, vz;

@@ -18,18 +18,14 @@
 #include "rng.hpp"
 #include "run_file.hpp"
 #include "summary.hpp"
+#include "support.hpp"
 
 namespace gd {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct TempDir {
-  fs::path dir = fs::temp_directory_path() / ("gd_drag_table_" + std::to_string(getpid()));
-  TempDir() { fs::create_directories(dir); }
-  ~TempDir() { fs::remove_all(dir); }
-  std::string file(const std::string& name) const { return (dir / name).string(); }
-};
+using test::TempDir;
 
 struct Planted {
   double phi = 0.6, D = 2, F = 0.1;

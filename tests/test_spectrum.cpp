@@ -9,15 +9,12 @@
 
 #include "rng.hpp"
 #include "spectrum.hpp"
+#include "support.hpp"
 
 namespace gd {
 namespace {
 
-struct Gauss {  // standard normal deviates from a seed
-  Rng rng;
-  explicit Gauss(std::uint64_t seed) : rng(seed) {}
-  double operator()() { return rng.gaussian(); }
-};
+using test::Gauss;
 
 std::vector<double> white(std::size_t n, double sigma, std::uint64_t seed) {
   Gauss g(seed);

@@ -11,15 +11,12 @@
 
 #include "displacement.hpp"
 #include "rng.hpp"
+#include "support.hpp"
 
 namespace gd {
 namespace {
 
-struct Gauss {  // standard normal deviates from a seed
-  Rng rng;
-  explicit Gauss(std::uint64_t seed) : rng(seed) {}
-  double operator()() { return rng.gaussian(); }
-};
+using test::Gauss;
 
 // Gamma(k, 1) for integer k: a sum of k exponentials. Mean k, variance k, skewness
 // 2 / sqrt(k), excess kurtosis 6 / k.

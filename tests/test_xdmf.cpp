@@ -11,18 +11,14 @@
 
 #include "h5.hpp"
 #include "xdmf.hpp"
+#include "support.hpp"
 
 namespace gd {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct TempDir {
-  fs::path dir = fs::temp_directory_path() / ("gd_xdmf_" + std::to_string(getpid()));
-  TempDir() { fs::create_directories(dir); }
-  ~TempDir() { fs::remove_all(dir); }
-  std::string file(const char* name) const { return (dir / name).string(); }
-};
+using test::TempDir;
 
 // The snapshot part of a run file's layout (run_file.hpp), `frames` frames of n grains.
 void write_snapshots(const std::string& path, hsize_t frames, hsize_t n) {

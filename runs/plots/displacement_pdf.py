@@ -7,7 +7,6 @@ density axis.
 
     displacement_pdf.py ANALYSIS.h5... -o FIG.png [--linear] [--title T]
 """
-import argparse
 
 import numpy as np
 from matplotlib.ticker import MaxNLocator
@@ -58,13 +57,8 @@ def draw(args):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("inputs", nargs="+")
-    ap.add_argument("-o", "--output", required=True)
-    ap.add_argument("--linear", action="store_true", help="a linear density axis")
-    ap.add_argument("--title")
-    args = ap.parse_args()
-    pl.main(lambda: draw(args))
+    pl.standard_cli(draw, __doc__, lambda ap: ap.add_argument(
+        "--linear", action="store_true", help="a linear density axis"))
 
 
 if __name__ == "__main__":

@@ -10,7 +10,6 @@ F = A + b ln V over their window (dash-dotted) where they exist.
 
     drag_law.py TABLE.csv [TABLE.h5] -o FIG.png [--log-law] [--title T]
 """
-import argparse
 
 import numpy as np
 
@@ -65,10 +64,7 @@ def draw(args):
         Vp = np.geomspace(10**-2.5, 10**-1.5, 50)
         ax.plot(Vp, (a + b * np.log(c * Vp)) / pl.normaliser(0.635, 1.0), ":", color="k", lw=1.5,
                 label="$a + b\\ln(cV)$ (paper, D = 1, $\\varphi$ = 0.635)")
-    ax.set_xscale("log")
-    ax.set_yscale("log")
-    ax.set_xlabel("$V$  [$d\\sqrt{k/m}$]")
-    ax.set_ylabel("$F_{\\rm drag} / \\{m_r (D+d)^2 \\varphi\\}$  [$k/d$]")
+    pl.drag_axes(ax)
     lo = t["drag_normalised"][ok].min() / 3
     hi = t["drag_normalised"][ok].max() * 3
     ax.set_ylim(lo, hi)
@@ -78,13 +74,9 @@ def draw(args):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("inputs", nargs="+", help="the drag table .csv (and its .h5)")
-    ap.add_argument("-o", "--output", required=True)
-    ap.add_argument("--log-law", action="store_true", help="add the paper's logarithmic plateau")
-    ap.add_argument("--title")
-    args = ap.parse_args()
-    pl.main(lambda: draw(args))
+    pl.standard_cli(draw, __doc__, lambda ap: ap.add_argument(
+        "--log-law", action="store_true", help="add the paper's logarithmic plateau"),
+        inputs_help="the drag table .csv (and its .h5)")
 
 
 if __name__ == "__main__":

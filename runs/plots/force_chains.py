@@ -9,7 +9,6 @@ along the pulling direction; x is centred on the intruder (periodic images folde
 
     force_chains.py RUN.h5 -o FIG.png [--frame F] [--slab W] [--title T]
 """
-import argparse
 
 import numpy as np
 from matplotlib.collections import LineCollection, PatchCollection
@@ -95,16 +94,14 @@ def draw(args):
     pl.save(fig, args.output)
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("inputs", nargs="+")
-    ap.add_argument("-o", "--output", required=True)
+def options(ap):
     ap.add_argument("--frame", type=int, default=-1, help="snapshot index (default the last)")
     ap.add_argument("--slab", type=float, default=0.5, help="half-width of the slab of contacts drawn")
     ap.add_argument("--max-width", type=float, default=4.0, help="line width (points) of the largest force")
-    ap.add_argument("--title")
-    args = ap.parse_args()
-    pl.main(lambda: draw(args))
+
+
+def main():
+    pl.standard_cli(draw, __doc__, options)
 
 
 if __name__ == "__main__":

@@ -204,12 +204,23 @@ def save(fig, out: str) -> None:
     print(f"wrote {out}")
 
 
-def standard_cli(draw, doc: str) -> None:
-    """The command line every figure script shares: INPUT... -o PNG [--title T]."""
+def standard_cli(draw, doc: str, extra=None, inputs_help: str | None = None) -> None:
+    """The command line every figure script shares: INPUT... -o PNG [--title T], plus the
+    options `extra(parser)` adds."""
     import argparse
     ap = argparse.ArgumentParser(description=doc, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("inputs", nargs="+")
+    ap.add_argument("inputs", nargs="+", help=inputs_help)
     ap.add_argument("-o", "--output", required=True)
     ap.add_argument("--title")
+    if extra:
+        extra(ap)
     args = ap.parse_args()
     main(lambda: draw(args))
+
+
+def drag_axes(ax) -> None:
+    """Log-log axes of the normalised drag against V (Figs. 2, 3, 7)."""
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("$V$  [$d\\sqrt{k/m}$]")
+    ax.set_ylabel("$F_{\\rm drag} / \\{m_r (D+d)^2 \\varphi\\}$  [$k/d$]")

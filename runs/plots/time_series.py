@@ -6,7 +6,6 @@ intervals shaded. Reads an analysis file (granudrag analyze -o, with --segments)
 
     time_series.py ANALYSIS.h5 -o FIG.png [--window T0 T1] [--title T]
 """
-import argparse
 
 import numpy as np
 
@@ -65,13 +64,8 @@ def draw(args):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("inputs", nargs="+")
-    ap.add_argument("-o", "--output", required=True)
-    ap.add_argument("--window", nargs=2, type=float, metavar=("T0", "T1"))
-    ap.add_argument("--title")
-    args = ap.parse_args()
-    pl.main(lambda: draw(args))
+    pl.standard_cli(draw, __doc__, lambda ap: ap.add_argument(
+        "--window", nargs=2, type=float, metavar=("T0", "T1")))
 
 
 if __name__ == "__main__":

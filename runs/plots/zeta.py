@@ -39,10 +39,7 @@ def draw(args):
             if e < 1:
                 ax.plot(Vl, z / (1 - e) * Vl, "--", color=c, lw=1)
     ax.plot([], [], "--", color="grey", label="linear law $\\zeta V / (1-e)$")
-    ax.set_xscale("log")
-    ax.set_yscale("log")
-    ax.set_xlabel("$V$  [$d\\sqrt{k/m}$]")
-    ax.set_ylabel("$F_{\\rm drag} / \\{m_r (D+d)^2 \\varphi\\}$  [$k/d$]")
+    pl.drag_axes(ax)
     ax.set_title(args.title or "drag for several dissipation rates $\\zeta$")
     ax.legend(fontsize=7, frameon=False)
     pl.save(fig, args.output)

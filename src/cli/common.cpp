@@ -38,10 +38,6 @@ Packing prepare_packing(const Config& c) {
 }
 
 namespace {
-bool ends_with(const std::string& s, const std::string& tail) {
-  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
-}
-
 // A packing read from a file must be of the system the config describes.
 void check_matches(const Packing& p, const Config& c) {
   auto differ = [](double a, double b) { return std::abs(a - b) > 1e-9 * std::max(1.0, std::abs(b)); };
@@ -65,7 +61,7 @@ Packing starting_packing(const Config& c, Provenance& prov) {
   const std::string& path = c.packing.from;
   if (!std::filesystem::exists(path))
     throw ConfigError(c.source + ": key 'packing.from': file '" + path + "' does not exist");
-  Packing p = ends_with(path, ".data") ? read_lammps_data(path) : read_packing(path);
+  Packing p = path.ends_with(".data") ? read_lammps_data(path) : read_packing(path);
   check_matches(p, c);
   prov.inputs.emplace_back(path, file_hash(path));
   return p;

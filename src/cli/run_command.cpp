@@ -61,12 +61,8 @@ Snapshot snapshot_of(const System& s) {
   Snapshot f;
   f.step = s.steps();
   f.time = s.time();
-  f.position.resize(3 * g.size());
-  f.velocity.resize(3 * g.size());
-  for (std::size_t i = 0; i < g.size(); ++i) {
-    f.position[3 * i] = g.x[i], f.position[3 * i + 1] = g.y[i], f.position[3 * i + 2] = g.z[i];
-    f.velocity[3 * i] = g.vx[i], f.velocity[3 * i + 1] = g.vy[i], f.velocity[3 * i + 2] = g.vz[i];
-  }
+  f.position = interleave(g.x, g.y, g.z);
+  f.velocity = interleave(g.vx, g.vy, g.vz);
   const double ip[3] = {s.intruder_unwrapped_x(), in.y, in.z}, iv[3] = {in.vx, in.vy, in.vz};
   std::copy(ip, ip + 3, f.intruder_position);
   std::copy(iv, iv + 3, f.intruder_velocity);

@@ -22,13 +22,11 @@ Grains in_id_order(const Grains& g) {
   return out;
 }
 
-namespace {
 std::vector<double> interleave(const Doubles& a, const Doubles& b, const Doubles& c) {
   std::vector<double> v(3 * a.size());
   for (std::size_t i = 0; i < a.size(); ++i) v[3 * i] = a[i], v[3 * i + 1] = b[i], v[3 * i + 2] = c[i];
   return v;
 }
-}  // namespace
 
 void write_packing(const std::string& path, const Packing& p, const Provenance& prov,
                    Overwrite policy) {

@@ -4,6 +4,7 @@
 // minimiser's report), /parameters/config (the resolved config, TOML), /provenance.
 #pragma once
 #include <string>
+#include <vector>
 
 #include "atomic_file.hpp"
 #include "packing.hpp"
@@ -15,6 +16,9 @@ void write_packing(const std::string& path, const Packing& p, const Provenance& 
                    Overwrite policy);
 // Throws h5::IoError naming the file when it is not a packing file.
 Packing read_packing(const std::string& path);
+
+// Three component arrays as rows (a_i, b_i, c_i) of an N x 3 array, for output.
+std::vector<double> interleave(const Doubles& a, const Doubles& b, const Doubles& c);
 
 // Grain arrays of `g` in id order (ids 1..N), for output.
 Grains in_id_order(const Grains& g);
