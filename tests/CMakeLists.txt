@@ -15,22 +15,18 @@ foreach(src IN LISTS GRANUDRAG_TEST_SOURCES)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
 
-add_test(NAME cli.bad_configs
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_configs.sh $<TARGET_FILE:granudrag>
-                 ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_configs)
-add_test(NAME cli.bad_files
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_files.sh $<TARGET_FILE:granudrag>
-                 ${CMAKE_CURRENT_SOURCE_DIR}/data/small_run.toml)
-add_test(NAME cli.disk_full
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_disk_full.sh $<TARGET_FILE:granudrag>
-                 ${CMAKE_CURRENT_SOURCE_DIR}/data/small_run.toml)
-set_tests_properties(cli.disk_full PROPERTIES SKIP_RETURN_CODE 77)
-add_test(NAME cli.kill_resume
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_kill_resume.sh $<TARGET_FILE:granudrag>
-                 ${CMAKE_CURRENT_SOURCE_DIR}/data/small_run.toml)
-add_test(NAME cli.drag_table
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_drag_table.sh $<TARGET_FILE:granudrag>
-                 ${CMAKE_CURRENT_SOURCE_DIR}/data/small_run.toml)
+# Command-line tests: tests/cli_NAME.sh BIN INPUT, run on the built binary.
+function(granudrag_cli_test name input)
+  add_test(NAME cli.${name}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_${name}.sh $<TARGET_FILE:granudrag> ${input})
+endfunction()
+set(small ${CMAKE_CURRENT_SOURCE_DIR}/data/small_run.toml)
+granudrag_cli_test(bad_configs ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_configs)
+granudrag_cli_test(bad_files ${small})
+granudrag_cli_test(disk_full ${small})
+set_tests_properties(cli.disk_full PROPERTIES SKIP_RETURN_CODE 77)  # no tmpfs mount allowed
+granudrag_cli_test(kill_resume ${small})
+granudrag_cli_test(drag_table ${small})
 # Every committed run config is valid.
 file(GLOB GRANUDRAG_RUN_CONFIGS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/runs/*.toml
      ${PROJECT_SOURCE_DIR}/runs/table/*.toml)
