@@ -27,6 +27,21 @@ inline double contact_scale(const ContactLaw& law, double dij, double dx, double
   return delta > 0.0 ? s : 0.0;
 }
 
+// Force on a particle of radius a from the wall, added to (fy, fz). The inward normal
+// is -(y, z) / rho; the wall is at rest.
+inline void wall_contact(const ContactLaw& law, double radius, double a, double y, double z,
+                         double vy, double vz, double& fy, double& fz) {
+  const double rho = std::sqrt(y * y + z * z);
+  const double delta = rho + a - radius;
+  const double inv = 1.0 / rho;
+  const double vn = -(vy * y + vz * z) * inv;  // velocity along the inward normal
+  const double f = law.k * delta - law.zeta * vn;
+  // The select also discards the NaN of a particle on the axis (rho = 0), never in contact.
+  const double s = delta > 0.0 ? f * inv : 0.0;
+  fy -= s * y;
+  fz -= s * z;
+}
+
 // Overlap d_ij - r_ij of a pair (negative when apart); for observables.
 inline double overlap(double dij, double dx, double dy, double dz) {
   return dij - std::sqrt(dx * dx + dy * dy + dz * dz);

@@ -1,5 +1,7 @@
 #include "forces.hpp"
 
+#include "pair_kernel.hpp"
+
 #include <omp.h>
 
 #include <cmath>
@@ -115,50 +117,27 @@ void pair_forces_stored(const ContactLaw& law, const Cylinder& cyl, const Neighb
                         PairForces& pf, Grains& g) {
   const int n = int(g.size());
   const int m = int(nl.pairs());
-  pf.fx.resize(m);
-  pf.fy.resize(m);
-  pf.fz.resize(m);
+  pf.f.resize(pair_force_doubles(m));
   const int* __restrict start = nl.start().data();
   const int* __restrict idx = nl.index().data();
   const int* __restrict row = nl.pair_row().data();
   const int* __restrict cstart = nl.col_start().data();
   const int* __restrict cpairs = nl.col_pairs().data();
-  const PairReader pr(g);
-  double* __restrict px = pf.fx.data();
-  double* __restrict py = pf.fy.data();
-  double* __restrict pz = pf.fz.data();
+  double* __restrict f = pf.f.data();
   double* __restrict fx = g.fx.data();
   double* __restrict fy = g.fy.data();
   double* __restrict fz = g.fz.data();
+  pack_state(g, pf.packed);
+  const double* packed = pf.packed.data();
+  const int blocks = (m + kPairBlock - 1) / kPairBlock;
 #pragma omp parallel
   {
-#pragma omp for simd schedule(static)
-    for (int p = 0; p < m; ++p) {
-      double dx, dy, dz;
-      const double s = pr.scale(law, cyl, row[p], idx[p], dx, dy, dz);
-      px[p] = s * dx;
-      py[p] = s * dy;
-      pz[p] = s * dz;
-    }
-    // implicit barrier: every pair force is stored before any grain gathers
+    const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+    store_pair_forces(law, cyl, packed, row, idx, m, int((long long)blocks * t / nt),
+                      int((long long)blocks * (t + 1) / nt), f);
+#pragma omp barrier
 #pragma omp for schedule(static)
-    for (int i = 0; i < n; ++i) {
-      double sx = 0, sy = 0, sz = 0;
-      for (int p = start[i]; p < start[i + 1]; ++p) {
-        sx += px[p];
-        sy += py[p];
-        sz += pz[p];
-      }
-      for (int q = cstart[i]; q < cstart[i + 1]; ++q) {
-        const int p = cpairs[q];
-        sx -= px[p];
-        sy -= py[p];
-        sz -= pz[p];
-      }
-      fx[i] = sx;
-      fy[i] = sy;
-      fz[i] = sz;
-    }
+    for (int i = 0; i < n; ++i) sum_pair_forces(f, start, cstart, cpairs, i, fx[i], fy[i], fz[i]);
   }
 }
 
@@ -171,22 +150,6 @@ void pair_forces(ForceStrategy s, const ContactLaw& law, const Cylinder& cyl,
   }
 }
 
-namespace {
-// Force on a particle of radius a from the wall, added to (fy, fz). The inward normal
-// is -(y, z) / rho; the wall is at rest.
-inline void wall_contact(const ContactLaw& law, double radius, double a, double y, double z,
-                         double vy, double vz, double& fy, double& fz) {
-  const double rho = std::sqrt(y * y + z * z);
-  const double delta = rho + a - radius;
-  const double inv = 1.0 / rho;
-  const double vn = -(vy * y + vz * z) * inv;  // velocity along the inward normal
-  const double f = law.k * delta - law.zeta * vn;
-  // The select also discards the NaN of a particle on the axis (rho = 0), never in contact.
-  const double s = delta > 0.0 ? f * inv : 0.0;
-  fy -= s * y;
-  fz -= s * z;
-}
-}  // namespace
 
 void wall_forces(const ContactLaw& law, const Cylinder& cyl, std::span<const int> near,
                  Grains& g) {

@@ -30,7 +30,8 @@ void pair_forces_half(const ContactLaw& law, const Cylinder& cyl, const Neighbor
 
 // Per-pair force storage for the stored-pair kernel, reused between steps.
 struct PairForces {
-  Doubles fx, fy, fz;
+  Doubles f;       // (fx, fy, fz, 0) per pair, pair_kernel.hpp
+  Doubles packed;  // the grain state as pair_kernel.hpp reads it
 };
 
 // Half list, pair-parallel: one vectorised loop over all pairs stores f_ij, then each

@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "integrate.hpp"
+#include "pair_kernel.hpp"
 #include "state_hash.hpp"
 
 namespace gd {
@@ -40,7 +41,7 @@ System::System(const EngineParams& params, Grains grains, Intruder intruder)
       grid_(params.cylinder, kGrainDiameter + params.skin) {
   check_params();
   rebuild();
-  compute_forces();
+  compute_forces(false);
 }
 
 System::System(const EngineParams& params, const RestartState& r)
@@ -81,7 +82,10 @@ void System::check_params() const {
 
 void System::step() {
   const double h = 0.5 * p_.dt;
-  const double worst2 = kick_drift(g_, h, p_.dt, ref_x_, ref_y_, ref_z_);
+  const bool stored = p_.strategy == ForceStrategy::HalfListStored;
+  const double worst2 =
+      stored ? kick_drift_pack(g_, h, p_.dt, ref_x_, ref_y_, ref_z_, workspace_.pairs.packed)
+             : kick_drift(g_, h, p_.dt, ref_x_, ref_y_, ref_z_);
   if (!p_.hold_intruder) kick_drift(in_, h, p_.dt);
 
   // A list stays valid while any two particles have together moved less than the skin.
@@ -89,19 +93,30 @@ void System::step() {
   const double di = std::hypot(in_.x - ref_in_[0], in_.y - ref_in_[1], in_.z - ref_in_[2]);
   if (dg + std::max(dg, di) > p_.skin) rebuild();
 
-  compute_forces();
-  kick(g_, h);
+  if (stored) {
+    compute_forces(true);  // ends with the grains' closing half kick
+  } else {
+    compute_forces(false);
+    kick(g_, h);
+  }
   if (!p_.hold_intruder) kick(in_, h);
   ++steps_;
 }
 
-void System::compute_forces() {
-  pair_forces(p_.strategy, p_.law, p_.cylinder, nl_, workspace_, g_);
-  wall_forces(p_.law, p_.cylinder, wall_near_, g_);
+void System::compute_forces(bool kick_grains) {
+  const bool stored = p_.strategy == ForceStrategy::HalfListStored;
+  if (!stored) pair_forces(p_.strategy, p_.law, p_.cylinder, nl_, workspace_, g_);
+  if (!stored) wall_forces(p_.law, p_.cylinder, wall_near_, g_);
   in_.fx = p_.external_force;
   in_.fy = in_.fz = 0.0;
   wall_force_intruder(p_.law, p_.cylinder, in_);
-  intruder_forces(p_.law, p_.cylinder, intruder_near_, g_, in_);
+  if (stored) {
+    intruder_push(p_.law, p_.cylinder, intruder_near_, g_, in_, push_);
+    forces_stored(p_.law, p_.cylinder, nl_, wall_near_, intruder_near_, push_, kick_grains,
+                  0.5 * p_.dt, workspace_.pairs, g_);
+  } else {
+    intruder_forces(p_.law, p_.cylinder, intruder_near_, g_, in_);
+  }
 }
 
 void System::rebuild() {
@@ -126,6 +141,7 @@ void System::rebuild() {
   ref_in_[0] = in_.x;
   ref_in_[1] = in_.y;
   ref_in_[2] = in_.z;
+  if (p_.strategy == ForceStrategy::HalfListStored) pack_state(g_, workspace_.pairs.packed);
   ++rebuilds_;
 }
 

@@ -14,6 +14,7 @@
 #include "geometry.hpp"
 #include "neighbor_list.hpp"
 #include "particles.hpp"
+#include "stored_step.hpp"
 
 namespace gd {
 
@@ -78,7 +79,8 @@ class System {
  private:
   void rebuild();
   void check_params() const;
-  void compute_forces();
+  // Forces on everything; the stored strategy can end with the grains' half kick.
+  void compute_forces(bool kick_grains);
 
   EngineParams p_;
   Grains g_;
@@ -87,6 +89,7 @@ class System {
   CellList cells_;
   NeighborList nl_;
   ForceWorkspace workspace_;
+  IntruderPush push_;
   std::vector<int> intruder_near_, wall_near_;
   Doubles ref_x_, ref_y_, ref_z_;  // positions at the last rebuild
   double ref_in_[3] = {0, 0, 0};

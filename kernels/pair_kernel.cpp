@@ -1,0 +1,158 @@
+#include "pair_kernel.hpp"
+
+#include <algorithm>
+
+#if defined(__AVX512F__)
+#include <immintrin.h>
+#endif
+
+namespace gd {
+
+namespace {
+constexpr double kGrainContact = 1.0;  // d_ij of two grains of diameter 1
+}
+
+void pack_state(const Grains& g, Doubles& packed) {
+  const int n = int(g.size());
+  packed.resize(std::size_t(kPackedWidth) * n);
+  double* __restrict out = packed.data();
+  const double* __restrict x = g.x.data();
+  const double* __restrict y = g.y.data();
+  const double* __restrict z = g.z.data();
+  const double* __restrict vx = g.vx.data();
+  const double* __restrict vy = g.vy.data();
+  const double* __restrict vz = g.vz.data();
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < n; ++i) {
+    double* o = out + std::size_t(kPackedWidth) * i;
+    o[0] = x[i], o[1] = y[i], o[2] = z[i], o[3] = 0.0;
+    o[4] = vx[i], o[5] = vy[i], o[6] = vz[i], o[7] = 0.0;
+  }
+}
+
+#if defined(__AVX512F__)
+
+const char* pair_kernel_isa() { return "avx512"; }
+
+namespace {
+struct Lanes {
+  __m512d x, y, z, vx, vy, vz;
+};
+
+// The states of grains ids[0..7]: eight rows of the packed array, transposed to columns.
+// Three shuffle stages; the two padding columns are never formed (20 shuffles).
+inline Lanes load_columns(const double* packed, const int* ids) {
+  const __m512d r0 = _mm512_load_pd(packed + kPackedWidth * ids[0]);
+  const __m512d r1 = _mm512_load_pd(packed + kPackedWidth * ids[1]);
+  const __m512d r2 = _mm512_load_pd(packed + kPackedWidth * ids[2]);
+  const __m512d r3 = _mm512_load_pd(packed + kPackedWidth * ids[3]);
+  const __m512d r4 = _mm512_load_pd(packed + kPackedWidth * ids[4]);
+  const __m512d r5 = _mm512_load_pd(packed + kPackedWidth * ids[5]);
+  const __m512d r6 = _mm512_load_pd(packed + kPackedWidth * ids[6]);
+  const __m512d r7 = _mm512_load_pd(packed + kPackedWidth * ids[7]);
+  // t0 = (r0[0] r1[0] | r0[2] r1[2] | r0[4] r1[4] | r0[6] r1[6]), t1 the odd columns.
+  const __m512d t0 = _mm512_unpacklo_pd(r0, r1), t1 = _mm512_unpackhi_pd(r0, r1);
+  const __m512d t2 = _mm512_unpacklo_pd(r2, r3), t3 = _mm512_unpackhi_pd(r2, r3);
+  const __m512d t4 = _mm512_unpacklo_pd(r4, r5), t5 = _mm512_unpackhi_pd(r4, r5);
+  const __m512d t6 = _mm512_unpacklo_pd(r6, r7), t7 = _mm512_unpackhi_pd(r6, r7);
+  // 0x88 takes 128-bit lanes 0 and 2 of each source, 0xDD lanes 1 and 3.
+  // u0 = (r0[0] r1[0] | r0[4] r1[4] | r2[0] r3[0] | r2[4] r3[4]) and so on.
+  const __m512d u0 = _mm512_shuffle_f64x2(t0, t2, 0x88), u4 = _mm512_shuffle_f64x2(t4, t6, 0x88);
+  const __m512d u1 = _mm512_shuffle_f64x2(t1, t3, 0x88), u5 = _mm512_shuffle_f64x2(t5, t7, 0x88);
+  const __m512d u2 = _mm512_shuffle_f64x2(t0, t2, 0xDD), u6 = _mm512_shuffle_f64x2(t4, t6, 0xDD);
+  return {_mm512_shuffle_f64x2(u0, u4, 0x88), _mm512_shuffle_f64x2(u1, u5, 0x88),
+          _mm512_shuffle_f64x2(u2, u6, 0x88), _mm512_shuffle_f64x2(u0, u4, 0xDD),
+          _mm512_shuffle_f64x2(u1, u5, 0xDD), _mm512_shuffle_f64x2(u2, u6, 0xDD)};
+}
+
+// contact_scale() of contact.hpp on eight pairs, with the same operations in the same
+// order; the contact test is a mask.
+inline void block(const ContactLaw& law, const Cylinder& cyl, const double* packed,
+                  const int* rows, const int* cols, __m512d& fx, __m512d& fy, __m512d& fz) {
+  const Lanes a = load_columns(packed, rows);
+  const Lanes b = load_columns(packed, cols);
+  const __m512d length = _mm512_set1_pd(cyl.length);
+  const __m512d inv_length = _mm512_set1_pd(1.0 / cyl.length);
+  __m512d dx = _mm512_sub_pd(a.x, b.x);
+  const __m512d images = _mm512_roundscale_pd(_mm512_mul_pd(dx, inv_length),
+                                              _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
+  dx = _mm512_fnmadd_pd(length, images, dx);
+  const __m512d dy = _mm512_sub_pd(a.y, b.y);
+  const __m512d dz = _mm512_sub_pd(a.z, b.z);
+  const __m512d dvx = _mm512_sub_pd(a.vx, b.vx);
+  const __m512d dvy = _mm512_sub_pd(a.vy, b.vy);
+  const __m512d dvz = _mm512_sub_pd(a.vz, b.vz);
+  const __m512d r2 = _mm512_fmadd_pd(dz, dz, _mm512_fmadd_pd(dy, dy, _mm512_mul_pd(dx, dx)));
+  const __m512d inv_r = _mm512_div_pd(_mm512_set1_pd(1.0), _mm512_sqrt_pd(r2));
+  const __m512d delta = _mm512_fnmadd_pd(r2, inv_r, _mm512_set1_pd(kGrainContact));
+  const __m512d vn = _mm512_mul_pd(
+      _mm512_fmadd_pd(dz, dvz, _mm512_fmadd_pd(dy, dvy, _mm512_mul_pd(dx, dvx))), inv_r);
+  const __m512d f = _mm512_fmsub_pd(_mm512_set1_pd(law.k), delta,
+                                    _mm512_mul_pd(_mm512_set1_pd(law.zeta), vn));
+  const __mmask8 touching = _mm512_cmp_pd_mask(delta, _mm512_setzero_pd(), _CMP_GT_OQ);
+  const __m512d s = _mm512_maskz_mul_pd(touching, f, inv_r);
+  fx = _mm512_mul_pd(s, dx);
+  fy = _mm512_mul_pd(s, dy);
+  fz = _mm512_mul_pd(s, dz);
+}
+
+// Eight pairs' (fx, fy, fz) to eight (fx, fy, fz, 0) slots: twelve shuffles, four stores.
+inline void store_block(double* out, __m512d fx, __m512d fy, __m512d fz) {
+  const __m512d zero = _mm512_setzero_pd();
+  // a = (x0 y0 | x2 y2 | x4 y4 | x6 y6), b the odd pairs; c, d the same for (z, 0).
+  const __m512d a = _mm512_unpacklo_pd(fx, fy), b = _mm512_unpackhi_pd(fx, fy);
+  const __m512d c = _mm512_unpacklo_pd(fz, zero), d = _mm512_unpackhi_pd(fz, zero);
+  const __m512d lo_ac = _mm512_shuffle_f64x2(a, c, 0x44), lo_bd = _mm512_shuffle_f64x2(b, d, 0x44);
+  const __m512d hi_ac = _mm512_shuffle_f64x2(a, c, 0xEE), hi_bd = _mm512_shuffle_f64x2(b, d, 0xEE);
+  _mm512_store_pd(out, _mm512_shuffle_f64x2(lo_ac, lo_bd, 0x88));       // pairs 0, 1
+  _mm512_store_pd(out + 8, _mm512_shuffle_f64x2(lo_ac, lo_bd, 0xDD));   // pairs 2, 3
+  _mm512_store_pd(out + 16, _mm512_shuffle_f64x2(hi_ac, hi_bd, 0x88));  // pairs 4, 5
+  _mm512_store_pd(out + 24, _mm512_shuffle_f64x2(hi_ac, hi_bd, 0xDD));  // pairs 6, 7
+}
+}  // namespace
+
+void store_pair_forces(const ContactLaw& law, const Cylinder& cyl, const double* packed,
+                       const int* row, const int* idx, int m, int block_begin, int block_end,
+                       double* f) {
+  const int full = m / kPairBlock;
+  __m512d fx, fy, fz;
+  for (int b = block_begin; b < std::min(block_end, full); ++b) {
+    const int p = b * kPairBlock;
+    block(law, cyl, packed, row + p, idx + p, fx, fy, fz);
+    store_block(f + kForceWidth * p, fx, fy, fz);
+  }
+  if (block_end > full && block_begin <= full && m > full * kPairBlock) {
+    // The last, partial block: its lanes beyond m repeat the last pair.
+    const int p = full * kPairBlock, left = m - p;
+    int rows[kPairBlock], cols[kPairBlock];
+    for (int l = 0; l < kPairBlock; ++l) {
+      rows[l] = row[p + std::min(l, left - 1)];
+      cols[l] = idx[p + std::min(l, left - 1)];
+    }
+    block(law, cyl, packed, rows, cols, fx, fy, fz);
+    store_block(f + kForceWidth * p, fx, fy, fz);
+  }
+}
+
+#else
+
+const char* pair_kernel_isa() { return "portable"; }
+
+void store_pair_forces(const ContactLaw& law, const Cylinder& cyl, const double* packed,
+                       const int* row, const int* idx, int m, int block_begin, int block_end,
+                       double* f) {
+  const int end = std::min(m, block_end * kPairBlock);
+  for (int p = block_begin * kPairBlock; p < end; ++p) {
+    const double* a = packed + std::size_t(kPackedWidth) * row[p];
+    const double* b = packed + std::size_t(kPackedWidth) * idx[p];
+    const double dx = cyl.min_image(a[0] - b[0]), dy = a[1] - b[1], dz = a[2] - b[2];
+    const double s =
+        contact_scale(law, kGrainContact, dx, dy, dz, a[4] - b[4], a[5] - b[5], a[6] - b[6]);
+    double* out = f + std::size_t(kForceWidth) * p;
+    out[0] = s * dx, out[1] = s * dy, out[2] = s * dz, out[3] = 0.0;
+  }
+}
+
+#endif
+
+}  // namespace gd
