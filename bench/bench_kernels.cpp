@@ -69,7 +69,7 @@ void per_particle(benchmark::State& st, std::size_t n) {
   st.counters["threads"] = omp_get_max_threads();
 }
 
-constexpr double kSkin = 0.1;
+constexpr double kSkin = 0.05;  // the default of engine.skin
 const ContactLaw kLaw{1.0, 0.1};
 
 void BM_PairForces(benchmark::State& st, ForceStrategy strategy) {

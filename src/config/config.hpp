@@ -50,7 +50,7 @@ struct Config {
     std::string from;         // a packing HDF5 file or a LAMMPS data file
   } packing;
   struct Engine {
-    double skin = 0.1;
+    double skin = 0.05;
     std::string strategy = "half-stored";
     double max_overlap = 1.0;  // a larger overlap stops a run (health.hpp): a grain swallowed
   } engine;

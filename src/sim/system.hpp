@@ -26,7 +26,7 @@ struct EngineParams {
   Cylinder cylinder;
   ContactLaw law;
   double dt = 1e-3;
-  double skin = 0.1;
+  double skin = 0.05;
   double external_force = 0.0;  // along +x, on the intruder only
   bool hold_intruder = false;   // intruder fixed in place (packing preparation)
   ForceStrategy strategy = ForceStrategy::HalfListStored;  // see ARCHITECTURE.md
