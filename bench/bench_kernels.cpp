@@ -6,6 +6,7 @@
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
+#include <cmath>
 #include <map>
 #include <memory>
 
@@ -25,9 +26,31 @@ struct Packing {
   Intruder intruder;
 };
 
+// size 2: the large packing repeated 10 times along the periodic axis (Lx = 1200,
+// 998,200 grains, one intruder): a FIRE packing of a million grains takes hours, and
+// the copies have the same local structure, so the same work per grain.
+Packing tiled(const Packing& base, int copies) {
+  Packing t = base;
+  const std::size_t n = base.grains.size();
+  const double L = base.cyl.length;
+  t.cyl.length = L * copies;
+  t.grains.resize(n * copies);
+  for (int k = 0; k < copies; ++k)
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t s = k * n + i;
+      t.grains.x[s] = base.grains.x[i] + k * L;
+      t.grains.y[s] = base.grains.y[i], t.grains.z[s] = base.grains.z[i];
+      t.grains.vx[s] = base.grains.vx[i], t.grains.vy[s] = base.grains.vy[i];
+      t.grains.vz[s] = base.grains.vz[i];
+      t.grains.id[s] = int(k * n) + base.grains.id[i];
+    }
+  return t;
+}
+
 const Packing& packing(int size) {
   static std::map<int, std::unique_ptr<Packing>> cache;
   auto& p = cache[size];
+  if (!p && size == 2) p = std::make_unique<Packing>(tiled(packing(1), 10));
   if (!p) {
     const double R = size == 0 ? 7.5 : 15.0, L = size == 0 ? 60.0 : 120.0, D = size == 0 ? 5 : 10;
     p = std::make_unique<Packing>();
@@ -135,6 +158,8 @@ void BM_Step(benchmark::State& st, ForceStrategy strategy) {
   per_particle(st, p.grains.size() + 1);
   st.counters["steps_per_s"] = benchmark::Counter(1, benchmark::Counter::kIsIterationInvariantRate);
   st.counters["rebuild_every"] = double(s.steps()) / double(s.rebuilds());
+  st.counters["bytes_per_grain"] = double(s.memory_bytes()) / double(p.grains.size());
+  st.counters["grains"] = double(p.grains.size());
 }
 
 void sizes_and_threads(benchmark::internal::Benchmark* b) {
@@ -153,6 +178,42 @@ BENCHMARK(BM_WallForces)->Apply(sizes_and_threads);
 BENCHMARK_CAPTURE(BM_Step, full, ForceStrategy::FullList)->Apply(sizes_and_threads);
 BENCHMARK_CAPTURE(BM_Step, half_buffers, ForceStrategy::HalfListBuffers)->Apply(sizes_and_threads);
 BENCHMARK_CAPTURE(BM_Step, half_stored, ForceStrategy::HalfListStored)->Apply(sizes_and_threads);
+BENCHMARK_CAPTURE(BM_Step, half_stored, ForceStrategy::HalfListStored)
+    ->Args({2, 1})->Args({2, 2})->ArgNames({"large", "threads"})
+    ->Unit(benchmark::kMicrosecond)->UseRealTime();
+
+// The core's rates, for the limit estimate in bench/RESULTS.md.
+// 1 / sqrt(x) by a sqrt and a division (the pair law's), in full vectors from L1.
+void BM_RateSqrtDiv(benchmark::State& st) {
+  Doubles a(4096, 1.5);
+  for (auto _ : st) {
+    double* __restrict v = a.data();
+#pragma omp simd
+    for (std::size_t i = 0; i < a.size(); ++i) v[i] = 1.0 / std::sqrt(v[i] + 1.0);
+    benchmark::ClobberMemory();
+  }
+  st.counters["ns_per_element"] = benchmark::Counter(
+      double(a.size()) * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_RateSqrtDiv);
+
+// a = b + s c over arrays of range(0) KiB in all (one core): bytes moved per second at
+// that working-set size (24 bytes per element: two loads and a store).
+void BM_RateTriad(benchmark::State& st) {
+  const std::size_t n = std::size_t(st.range(0)) * 1024 / 24;
+  Doubles a(n, 0.0), b(n, 1.0), c(n, 2.0);
+  for (auto _ : st) {
+    double* __restrict pa = a.data();
+    const double* __restrict pb = b.data();
+    const double* __restrict pc = c.data();
+#pragma omp simd
+    for (std::size_t i = 0; i < n; ++i) pa[i] = pb[i] + 0.5 * pc[i];
+    benchmark::ClobberMemory();
+  }
+  st.counters["bytes_per_s"] =
+      benchmark::Counter(double(n) * 24, benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_RateTriad)->Arg(256)->Arg(2048)->Arg(8192)->Arg(262144)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace gd

@@ -28,6 +28,12 @@ template <class T>
 using AlignedVector = std::vector<T, AlignedAllocator<T>>;
 
 using Doubles = AlignedVector<double>;
+
+// Heap bytes a vector holds (its capacity), for memory accounting.
+template <class V>
+std::size_t heap_bytes(const V& v) {
+  return v.capacity() * sizeof(typename V::value_type);
+}
 using Ints = AlignedVector<int>;
 
 }  // namespace gd

@@ -8,17 +8,18 @@
 namespace gd {
 
 namespace {
-std::uint32_t spread3(std::uint32_t v) {  // insert two zero bits between the low 10 bits
-  v &= 0x3ff;
-  v = (v | (v << 16)) & 0x030000ff;
-  v = (v | (v << 8)) & 0x0300f00f;
-  v = (v | (v << 4)) & 0x030c30c3;
-  v = (v | (v << 2)) & 0x09249249;
+std::uint64_t spread3(std::uint64_t v) {  // insert two zero bits between the low 21 bits
+  v &= 0x1fffff;
+  v = (v | (v << 32)) & 0x1f00000000ffffULL;
+  v = (v | (v << 16)) & 0x1f0000ff0000ffULL;
+  v = (v | (v << 8)) & 0x100f00f00f00f00fULL;
+  v = (v | (v << 4)) & 0x10c30c30c30c30c3ULL;
+  v = (v | (v << 2)) & 0x1249249249249249ULL;
   return v;
 }
 }  // namespace
 
-std::uint32_t CellGrid::morton(std::uint32_t ix, std::uint32_t iy, std::uint32_t iz) {
+std::uint64_t CellGrid::morton(std::uint32_t ix, std::uint32_t iy, std::uint32_t iz) {
   return spread3(ix) | (spread3(iy) << 1) | (spread3(iz) << 2);
 }
 
@@ -26,13 +27,14 @@ CellGrid::CellGrid(const Cylinder& cyl, double range) {
   nx_ = int(std::floor(cyl.length / range));
   ny_ = nz_ = std::max(1, int(std::floor(2.0 * cyl.radius / range)));
   if (nx_ < 3) throw std::invalid_argument("cylinder length must be at least 3 interaction ranges");
-  if (nx_ > 1024 || ny_ > 1024) throw std::invalid_argument("cell grid larger than 1024 per axis");
+  if (nx_ > kMaxCells || ny_ > kMaxCells)
+    throw std::invalid_argument("cell grid larger than 2^21 cells per axis");
   lo_ = -cyl.radius;
   inv_w_[0] = nx_ / cyl.length;
   inv_w_[1] = inv_w_[2] = ny_ / (2.0 * cyl.radius);
 
   const int n = cell_count();
-  std::vector<std::pair<std::uint32_t, int>> code(n);
+  std::vector<std::pair<std::uint64_t, int>> code(n);
   for (int ix = 0; ix < nx_; ++ix)
     for (int iy = 0; iy < ny_; ++iy)
       for (int iz = 0; iz < nz_; ++iz) {

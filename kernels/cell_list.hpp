@@ -19,6 +19,7 @@ class CellGrid {
   CellGrid(const Cylinder& cyl, double range);
 
   int cell_count() const { return nx_ * ny_ * nz_; }
+  std::size_t bytes() const { return heap_bytes(rank_) + heap_bytes(nbr_start_) + heap_bytes(nbr_); }
   int nx() const { return nx_; }
   int ny() const { return ny_; }
   int nz() const { return nz_; }
@@ -32,8 +33,9 @@ class CellGrid {
   std::span<const int> neighbours(int c) const {
     return {nbr_.data() + nbr_start_[c], nbr_.data() + nbr_start_[c + 1]};
   }
-  // Morton code of integer cell coordinates (10 bits each), exposed for tests.
-  static std::uint32_t morton(std::uint32_t ix, std::uint32_t iy, std::uint32_t iz);
+  // Morton code of integer cell coordinates (21 bits each), exposed for tests.
+  static constexpr int kMaxCells = 1 << 21;
+  static std::uint64_t morton(std::uint32_t ix, std::uint32_t iy, std::uint32_t iz);
 
  private:
   static int clampi(int i, int n) { return i < 0 ? 0 : (i >= n ? n - 1 : i); }
@@ -56,6 +58,7 @@ class CellList {
   // Sorted slots [cell_start(c), cell_start(c + 1)) hold the grains of cell c.
   int cell_start(int c) const { return start_[c]; }
   std::span<const int> starts() const { return start_; }
+  std::size_t bytes() const { return heap_bytes(cell_) + heap_bytes(start_) + heap_bytes(order_); }
 
  private:
   std::vector<int> cell_, start_, order_;

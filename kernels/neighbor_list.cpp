@@ -55,6 +55,14 @@ void NeighborList::build(ListKind kind, double range, const Cylinder& cyl, const
   if (kind == ListKind::Half) build_transpose();
 }
 
+std::size_t NeighborList::bytes() const {
+  std::size_t b = heap_bytes(start_) + heap_bytes(index_) + heap_bytes(pair_row_) +
+                  heap_bytes(col_start_) + heap_bytes(col_pairs_);
+  for (const auto& v : part_index_) b += heap_bytes(v);
+  for (const auto& v : part_count_) b += heap_bytes(v);
+  return b;
+}
+
 void NeighborList::build_transpose() {
   const int n = int(rows());
   const int m = int(index_.size());

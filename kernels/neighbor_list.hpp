@@ -36,6 +36,7 @@ class NeighborList {
   std::span<const int> pair_row() const { return pair_row_; }
   std::span<const int> col_start() const { return col_start_; }
   std::span<const int> col_pairs() const { return col_pairs_; }
+  std::size_t bytes() const;  // heap bytes, per-thread build pieces included
 
  private:
   ListKind kind_ = ListKind::Full;

@@ -7,6 +7,12 @@ void Grains::resize(std::size_t n) {
   id.resize(n, 0);
 }
 
+std::size_t Grains::bytes() const {
+  std::size_t b = heap_bytes(id);
+  for (const Doubles* a : {&x, &y, &z, &vx, &vy, &vz, &fx, &fy, &fz}) b += heap_bytes(*a);
+  return b;
+}
+
 void Grains::permute(std::span<const int> order, Doubles& scratch, Ints& iscratch) {
   const std::size_t n = size();
   scratch.resize(n);

@@ -17,6 +17,7 @@ struct Grains {
   Ints id;
 
   std::size_t size() const { return x.size(); }
+  std::size_t bytes() const;  // heap bytes of all arrays
   void resize(std::size_t n);
   // Reorder every array so that new slot s holds the grain that was at old slot order[s].
   // scratch is reused between calls to avoid allocation at rebuilds.

@@ -1,5 +1,6 @@
 #include "run_command.hpp"
 
+#include <algorithm>
 #include <fmt/core.h>
 
 #include <chrono>
@@ -206,6 +207,9 @@ int run_command(const Config& c, const RunOptions& o, int argc, char** argv) {
   if (c.output.snapshot_every > 0) write_xdmf(o.output, Overwrite::Allow);
   fmt::print("time loop: {:.2f} s, {:.0f} steps/s, {} list rebuilds\n", st.wall_seconds,
              st.wall_seconds > 0 ? double(total) / st.wall_seconds : 0.0, sys->rebuilds());
+  fmt::print("memory: {:.1f} MB for the state and its lists ({:.0f} bytes per grain)\n",
+             double(sys->memory_bytes()) / 1e6,
+             double(sys->memory_bytes()) / double(std::max<std::size_t>(1, sys->grains().size())));
   fmt::print("final state hash {}; wrote {} (granudrag analyze {} --json)\n", st.state_hash,
              o.output, o.output);
   return 0;

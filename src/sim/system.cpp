@@ -165,6 +165,17 @@ void System::set_dt(double dt) {
   p_.dt = dt;
 }
 
+std::size_t System::memory_bytes() const {
+  std::size_t b = g_.bytes() + grid_.bytes() + cells_.bytes() + nl_.bytes() + heap_bytes(intruder_near_) +
+                  heap_bytes(wall_near_) + heap_bytes(ref_x_) + heap_bytes(ref_y_) +
+                  heap_bytes(ref_z_) + heap_bytes(scratch_) + heap_bytes(iscratch_) +
+                  heap_bytes(push_.fx) + heap_bytes(push_.fy) + heap_bytes(push_.fz) +
+                  heap_bytes(workspace_.pairs.f) + heap_bytes(workspace_.pairs.packed);
+  for (const auto* t : {&workspace_.threads.fx, &workspace_.threads.fy, &workspace_.threads.fz})
+    for (const Doubles& d : *t) b += heap_bytes(d);
+  return b;
+}
+
 std::uint64_t System::hash() const { return state_hash(p_.cylinder, g_, in_); }
 
 }  // namespace gd

@@ -71,6 +71,8 @@ class System {
   double time() const { return double(steps_) * p_.dt; }
   long rebuilds() const { return rebuilds_; }
   std::uint64_t hash() const;
+  // Heap bytes of the state and everything derived from it (lists, scratch, workspaces).
+  std::size_t memory_bytes() const;
 
   const NeighborList& neighbors() const { return nl_; }
   std::span<const int> intruder_near() const { return intruder_near_; }
