@@ -30,28 +30,16 @@ struct PairReader {
 }  // namespace
 
 void pair_forces_full(const ContactLaw& law, const Cylinder& cyl, const NeighborList& nl,
-                      Grains& g) {
+                      Doubles& packed, Grains& g) {
   const int n = int(g.size());
-  const int* __restrict start = nl.start().data();
-  const int* __restrict idx = nl.index().data();
-  const PairReader pr(g);
-  double* __restrict fx = g.fx.data();
-  double* __restrict fy = g.fy.data();
-  double* __restrict fz = g.fz.data();
-#pragma omp parallel for schedule(static)
-  for (int i = 0; i < n; ++i) {
-    double sx = 0, sy = 0, sz = 0;
-#pragma omp simd reduction(+ : sx, sy, sz)
-    for (int p = start[i]; p < start[i + 1]; ++p) {
-      double dx, dy, dz;
-      const double s = pr.scale(law, cyl, i, idx[p], dx, dy, dz);
-      sx += s * dx;
-      sy += s * dy;
-      sz += s * dz;
-    }
-    fx[i] = sx;
-    fy[i] = sy;
-    fz[i] = sz;
+  pack_state(g, packed);
+  const int blocks = (n + kGrainBlock - 1) / kGrainBlock;
+#pragma omp parallel
+  {
+    const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+    full_block_forces(law, cyl, packed.data(), nl.block_start().data(), nl.block_index().data(), n,
+                      int((long long)blocks * t / nt), int((long long)blocks * (t + 1) / nt),
+                      g.fx.data(), g.fy.data(), g.fz.data());
   }
 }
 
@@ -144,7 +132,7 @@ void pair_forces_stored(const ContactLaw& law, const Cylinder& cyl, const Neighb
 void pair_forces(ForceStrategy s, const ContactLaw& law, const Cylinder& cyl,
                  const NeighborList& nl, ForceWorkspace& ws, Grains& g) {
   switch (s) {
-    case ForceStrategy::FullList: pair_forces_full(law, cyl, nl, g); return;
+    case ForceStrategy::FullList: pair_forces_full(law, cyl, nl, ws.pairs.packed, g); return;
     case ForceStrategy::HalfListBuffers: pair_forces_half(law, cyl, nl, ws.threads, g); return;
     case ForceStrategy::HalfListStored: pair_forces_stored(law, cyl, nl, ws.pairs, g); return;
   }

@@ -14,9 +14,11 @@
 
 namespace gd {
 
-// Full list: thread owns rows i and writes only f_i. Bitwise the same for any thread count.
+// Full list: thread owns rows i and writes only f_i, eight grains per vector
+// (pair_kernel.hpp: full_block_forces). Bitwise the same for any thread count. `packed`
+// is scratch for the packed state.
 void pair_forces_full(const ContactLaw& law, const Cylinder& cyl, const NeighborList& nl,
-                      Grains& g);
+                      Doubles& packed, Grains& g);
 
 // Per-thread force buffers for the half-list kernel, reused between steps.
 struct ThreadForces {

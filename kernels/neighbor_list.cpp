@@ -2,6 +2,8 @@
 
 #include <omp.h>
 
+#include <algorithm>
+
 namespace gd {
 
 void NeighborList::build(ListKind kind, double range, const Cylinder& cyl, const CellGrid& grid,
@@ -53,11 +55,35 @@ void NeighborList::build(ListKind kind, double range, const Cylinder& cyl, const
     std::copy(idx.begin(), idx.end(), index_.begin() + off);
   }
   if (kind == ListKind::Half) build_transpose();
+  if (kind == ListKind::Full) build_blocks();
+}
+
+void NeighborList::build_blocks() {
+  const int n = int(rows());
+  const int nb = (n + kGrainBlock - 1) / kGrainBlock;
+  block_start_.assign(nb + 1, 0);
+  for (int b = 0; b < nb; ++b) {
+    int width = 0;
+    for (int i = b * kGrainBlock; i < std::min(n, (b + 1) * kGrainBlock); ++i)
+      width = std::max(width, start_[i + 1] - start_[i]);
+    block_start_[b + 1] = block_start_[b] + width;
+  }
+  block_index_.resize(std::size_t(kGrainBlock) * block_start_[nb]);
+#pragma omp parallel for schedule(static)
+  for (int b = 0; b < nb; ++b)
+    for (int k = 0; k < block_start_[b + 1] - block_start_[b]; ++k)
+      for (int l = 0; l < kGrainBlock; ++l) {
+        const int i = b * kGrainBlock + l;
+        const bool has = i < n && k < start_[i + 1] - start_[i];
+        block_index_[std::size_t(kGrainBlock) * (block_start_[b] + k) + l] =
+            has ? index_[start_[i] + k] : n;
+      }
 }
 
 std::size_t NeighborList::bytes() const {
   std::size_t b = heap_bytes(start_) + heap_bytes(index_) + heap_bytes(pair_row_) +
-                  heap_bytes(col_start_) + heap_bytes(col_pairs_);
+                  heap_bytes(col_start_) + heap_bytes(col_pairs_) + heap_bytes(block_start_) +
+                  heap_bytes(block_index_);
   for (const auto& v : part_index_) b += heap_bytes(v);
   for (const auto& v : part_count_) b += heap_bytes(v);
   return b;

@@ -17,6 +17,9 @@ enum class ListKind {
   Half,  // every pair once, in the row of the lower slot
 };
 
+// Grains per block of the full list's blocked form (pair_kernel.hpp's vector width).
+inline constexpr int kGrainBlock = 8;
+
 class NeighborList {
  public:
   // Pairs of grains closer than `range`. grains must be in the order of `cells`.
@@ -36,14 +39,23 @@ class NeighborList {
   std::span<const int> pair_row() const { return pair_row_; }
   std::span<const int> col_start() const { return col_start_; }
   std::span<const int> col_pairs() const { return col_pairs_; }
+  // Full lists only, blocked: grains 8b .. 8b+7 form block b; its slots
+  // [block_start(b), block_start(b + 1)) each hold kGrainBlock indices, slot k the k-th
+  // neighbour of each grain of the block in row order, or the sentinel index rows()
+  // where a row is shorter (and for lanes beyond the last grain).
+  std::span<const int> block_start() const { return block_start_; }
+  std::span<const int> block_index() const { return block_index_; }
   std::size_t bytes() const;  // heap bytes, per-thread build pieces included
 
  private:
   ListKind kind_ = ListKind::Full;
   void build_transpose();
+  void build_blocks();
 
   std::vector<int> start_, index_;
   std::vector<int> pair_row_, col_start_, col_pairs_;
+  std::vector<int> block_start_;
+  Ints block_index_;
   std::vector<std::vector<int>> part_index_;  // per-thread pieces, kept to avoid reallocation
   std::vector<std::vector<int>> part_count_;
 };

@@ -1,5 +1,7 @@
 #include "pair_kernel.hpp"
 
+#include "neighbor_list.hpp"
+
 #include <algorithm>
 
 #if defined(__AVX512F__)
@@ -12,9 +14,16 @@ namespace {
 constexpr double kGrainContact = 1.0;  // d_ij of two grains of diameter 1
 }
 
+void write_sentinel(double* packed, std::size_t n) {
+  double* o = packed + kPackedWidth * n;
+  for (int c = 0; c < kPackedWidth; ++c) o[c] = 0.0;
+  o[1] = 1e6;  // y: a million radii away
+}
+
 void pack_state(const Grains& g, Doubles& packed) {
   const int n = int(g.size());
-  packed.resize(std::size_t(kPackedWidth) * n);
+  packed.resize(packed_doubles(n));
+  write_sentinel(packed.data(), n);
   double* __restrict out = packed.data();
   const double* __restrict x = g.x.data();
   const double* __restrict y = g.y.data();
@@ -67,10 +76,8 @@ inline Lanes load_columns(const double* packed, const int* ids) {
 
 // contact_scale() of contact.hpp on eight pairs, with the same operations in the same
 // order; the contact test is a mask.
-inline void block(const ContactLaw& law, const Cylinder& cyl, const double* packed,
-                  const int* rows, const int* cols, __m512d& fx, __m512d& fy, __m512d& fz) {
-  const Lanes a = load_columns(packed, rows);
-  const Lanes b = load_columns(packed, cols);
+inline void pair_lanes(const ContactLaw& law, const Cylinder& cyl, const Lanes& a, const Lanes& b,
+                       __m512d& fx, __m512d& fy, __m512d& fz) {
   const __m512d length = _mm512_set1_pd(cyl.length);
   const __m512d inv_length = _mm512_set1_pd(1.0 / cyl.length);
   __m512d dx = _mm512_sub_pd(a.x, b.x);
@@ -94,6 +101,11 @@ inline void block(const ContactLaw& law, const Cylinder& cyl, const double* pack
   fx = _mm512_mul_pd(s, dx);
   fy = _mm512_mul_pd(s, dy);
   fz = _mm512_mul_pd(s, dz);
+}
+
+inline void block(const ContactLaw& law, const Cylinder& cyl, const double* packed,
+                  const int* rows, const int* cols, __m512d& fx, __m512d& fy, __m512d& fz) {
+  pair_lanes(law, cyl, load_columns(packed, rows), load_columns(packed, cols), fx, fy, fz);
 }
 
 // Eight pairs' (fx, fy, fz) to eight (fx, fy, fz, 0) slots: twelve shuffles, four stores.
@@ -134,9 +146,53 @@ void store_pair_forces(const ContactLaw& law, const Cylinder& cyl, const double*
   }
 }
 
+static_assert(kGrainBlock == 8, "one grain per lane of a 512-bit vector");
+
+void full_block_forces(const ContactLaw& law, const Cylinder& cyl, const double* packed,
+                       const int* block_start, const int* block_index, int n, int block_begin,
+                       int block_end, double* fx, double* fy, double* fz) {
+  for (int b = block_begin; b < block_end; ++b) {
+    const int i0 = b * kGrainBlock;
+    int ids[kGrainBlock];
+    for (int l = 0; l < kGrainBlock; ++l) ids[l] = std::min(i0 + l, n);  // n: the sentinel
+    const Lanes a = load_columns(packed, ids);
+    __m512d sx = _mm512_setzero_pd(), sy = _mm512_setzero_pd(), sz = _mm512_setzero_pd();
+    for (int k = block_start[b]; k < block_start[b + 1]; ++k) {
+      __m512d px, py, pz;
+      pair_lanes(law, cyl, a, load_columns(packed, block_index + kGrainBlock * k), px, py, pz);
+      sx = _mm512_add_pd(sx, px);
+      sy = _mm512_add_pd(sy, py);
+      sz = _mm512_add_pd(sz, pz);
+    }
+    const __mmask8 keep = n - i0 >= kGrainBlock ? 0xFF : __mmask8((1u << (n - i0)) - 1);
+    _mm512_mask_storeu_pd(fx + i0, keep, sx);
+    _mm512_mask_storeu_pd(fy + i0, keep, sy);
+    _mm512_mask_storeu_pd(fz + i0, keep, sz);
+  }
+}
+
 #else
 
 const char* pair_kernel_isa() { return "portable"; }
+
+void full_block_forces(const ContactLaw& law, const Cylinder& cyl, const double* packed,
+                       const int* block_start, const int* block_index, int n, int block_begin,
+                       int block_end, double* fx, double* fy, double* fz) {
+  for (int b = block_begin; b < block_end; ++b)
+    for (int l = 0; l < kGrainBlock && b * kGrainBlock + l < n; ++l) {
+      const int i = b * kGrainBlock + l;
+      const double* a = packed + std::size_t(kPackedWidth) * i;
+      double sx = 0, sy = 0, sz = 0;
+      for (int k = block_start[b]; k < block_start[b + 1]; ++k) {
+        const double* o = packed + std::size_t(kPackedWidth) * block_index[kGrainBlock * k + l];
+        const double dx = cyl.min_image(a[0] - o[0]), dy = a[1] - o[1], dz = a[2] - o[2];
+        const double s =
+            contact_scale(law, kGrainContact, dx, dy, dz, a[4] - o[4], a[5] - o[5], a[6] - o[6]);
+        sx += s * dx, sy += s * dy, sz += s * dz;
+      }
+      fx[i] = sx, fy[i] = sy, fz[i] = sz;
+    }
+}
 
 void store_pair_forces(const ContactLaw& law, const Cylinder& cyl, const double* packed,
                        const int* row, const int* idx, int m, int block_begin, int block_end,

@@ -21,8 +21,12 @@ namespace gd {
 // Doubles per grain in the packed state: x y z 0 vx vy vz 0.
 inline constexpr int kPackedWidth = 8;
 
-// packed[8 i + c] = (x, y, z, 0, vx, vy, vz, 0)[c] of grain slot i.
+// packed[8 i + c] = (x, y, z, 0, vx, vy, vz, 0)[c] of grain slot i, for i < n; row n is
+// a sentinel far outside the cylinder, in contact with nothing (the padding of the
+// blocked full list points to it). packed_doubles(n) is the size.
 void pack_state(const Grains& g, Doubles& packed);
+inline std::size_t packed_doubles(std::size_t n) { return kPackedWidth * (n + 1); }
+void write_sentinel(double* packed, std::size_t n);
 
 // Pairs come in blocks of kPairBlock; a thread takes whole blocks, and every pair is
 // evaluated by the same instructions whichever block or thread it falls in, so the
@@ -69,6 +73,15 @@ inline void sum_pair_forces(const double* __restrict f, const int* __restrict st
   fx = sx, fy = sy, fz = sz;
 #endif
 }
+
+// The full-list kernel on the blocked list (NeighborList::block_start/block_index):
+// for the grains of blocks [block_begin, block_end), f_i = sum over its row, in row order,
+// one grain per vector lane. Each grain's sum is its own, so the result does not depend on
+// the thread count; f_ji is computed as exactly -f_ij (every operation is odd in r_ij and
+// v_ij), so momentum is conserved to the last bit.
+void full_block_forces(const ContactLaw& law, const Cylinder& cyl, const double* packed,
+                       const int* block_start, const int* block_index, int n, int block_begin,
+                       int block_end, double* fx, double* fy, double* fz);
 
 // Which inner loop this build runs ("avx512" or "portable"), for benchmark reports.
 const char* pair_kernel_isa();

@@ -23,8 +23,13 @@
 
 namespace gd {
 
-// First grain of thread t's block when n grains are shared by nt threads.
-inline int grain_share(int n, int t, int nt) { return int((long long)n * t / nt); }
+// First grain of thread t's share when n grains are shared by nt threads, in whole
+// blocks of kGrainBlock.
+inline int grain_share(int n, int t, int nt) {
+  const int blocks = (n + kGrainBlock - 1) / kGrainBlock;
+  const int b = int((long long)blocks * t / nt);
+  return b * kGrainBlock < n ? b * kGrainBlock : n;
+}
 
 // Pass 1. Returns the largest squared displacement from (rx, ry, rz).
 double kick_drift_pack(Grains& g, double h, double dt, const Doubles& rx, const Doubles& ry,

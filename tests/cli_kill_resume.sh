@@ -9,7 +9,7 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work"
 field() { "$bin" analyze "$1" --json | sed -n "s/^  \"$2\": \"\{0,1\}\([^\",]*\)\"\{0,1\},\{0,1\}$/\1/p"; }
-args=(--set run.steps=12000 --set output.checkpoint_every=300 --set output.snapshot_every=1000)
+args=(--set run.steps=30000 --set output.checkpoint_every=300 --set output.snapshot_every=1000)
 
 "$bin" pack "$config" -o pack.h5 > /dev/null 2>&1
 args+=(--set packing.from=pack.h5)

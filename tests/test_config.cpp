@@ -38,7 +38,8 @@ TEST(Config, DefaultsOfDesignMd) {
   const EngineParams p = c.engine_params();
   EXPECT_EQ(p.cylinder.radius, 7.5);
   EXPECT_EQ(p.external_force, 0.1);
-  EXPECT_EQ(p.strategy, ForceStrategy::HalfListStored);
+  EXPECT_EQ(p.strategy, ForceStrategy::FullList);
+  EXPECT_EQ(p.skin, 0.05);
 }
 
 TEST(Config, DurationGivesSteps) {

@@ -168,12 +168,15 @@ int run_command(const Config& c, const RunOptions& o, int argc, char** argv) {
   };
 
   const long every = c.output.sample_every, snap = c.output.snapshot_every, ck = c.output.checkpoint_every;
+  const EnergyBalance balance(*sys);
   while (sys->steps() < total) {
     sys->step();
     const long s = sys->steps();
     if (s % every == 0) {
       // Faults never reach a checkpoint: the file keeps the last good state.
-      if (const std::string fault = health_fault(*sys, c.engine.max_overlap); !fault.empty()) {
+      std::string fault = health_fault(*sys, c.engine.max_overlap);
+      if (fault.empty()) fault = balance.check(*sys);
+      if (!fault.empty()) {
         bar.finish();
         throw NumericalFault(
             have_checkpoint ? fmt::format("{}; {} keeps the last good checkpoint (step {})", fault,

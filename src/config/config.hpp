@@ -51,7 +51,7 @@ struct Config {
   } packing;
   struct Engine {
     double skin = 0.05;
-    std::string strategy = "half-stored";
+    std::string strategy = "full";
     double max_overlap = 1.0;  // a larger overlap stops a run (health.hpp): a grain swallowed
   } engine;
 

@@ -49,4 +49,19 @@ std::string health_fault(const System& s, double overlap_limit) {
   return {};
 }
 
+EnergyBalance::EnergyBalance(const System& s)
+    : e0_(energies(s).total()), x0_(s.intruder_unwrapped_x()) {}
+
+std::string EnergyBalance::check(const System& s) const {
+  const double e = energies(s).total();
+  const double work = s.params().external_force * (s.intruder_unwrapped_x() - x0_);
+  // The floor keeps rounding of sums over N grains at rest from counting as growth.
+  const double allowed = kSlack * (std::abs(e0_) + std::abs(work)) + 1e-12 * double(s.grains().size());
+  if (!(e - e0_ - work <= allowed))
+    return fmt::format("step {}: the energy grew from {:.6g} to {:.6g}, {:.3g} more than the drive's "
+                       "work {:.6g} (a time step too large for the forces: lower run.dt)",
+                       s.steps(), e0_, e, e - e0_ - work, work);
+  return {};
+}
+
 }  // namespace gd

@@ -14,6 +14,10 @@ namespace gd {
 
 namespace {
 constexpr double kGrainDiameter = 1.0;
+// The strategies whose step runs as the two passes of kernels/stored_step.hpp.
+bool fused_step(ForceStrategy s) {
+  return s == ForceStrategy::HalfListStored || s == ForceStrategy::FullList;
+}
 constexpr std::pair<ForceStrategy, const char*> kStrategyNames[] = {
     {ForceStrategy::FullList, "full"},
     {ForceStrategy::HalfListBuffers, "half-buffers"},
@@ -82,7 +86,7 @@ void System::check_params() const {
 
 void System::step() {
   const double h = 0.5 * p_.dt;
-  const bool stored = p_.strategy == ForceStrategy::HalfListStored;
+  const bool stored = fused_step(p_.strategy);
   const double worst2 =
       stored ? kick_drift_pack(g_, h, p_.dt, ref_x_, ref_y_, ref_z_, workspace_.pairs.packed)
              : kick_drift(g_, h, p_.dt, ref_x_, ref_y_, ref_z_);
@@ -104,7 +108,7 @@ void System::step() {
 }
 
 void System::compute_forces(bool kick_grains) {
-  const bool stored = p_.strategy == ForceStrategy::HalfListStored;
+  const bool stored = fused_step(p_.strategy);
   if (!stored) pair_forces(p_.strategy, p_.law, p_.cylinder, nl_, workspace_, g_);
   if (!stored) wall_forces(p_.law, p_.cylinder, wall_near_, g_);
   in_.fx = p_.external_force;
@@ -141,7 +145,7 @@ void System::rebuild() {
   ref_in_[0] = in_.x;
   ref_in_[1] = in_.y;
   ref_in_[2] = in_.z;
-  if (p_.strategy == ForceStrategy::HalfListStored) pack_state(g_, workspace_.pairs.packed);
+  if (fused_step(p_.strategy)) pack_state(g_, workspace_.pairs.packed);
   ++rebuilds_;
 }
 

@@ -29,7 +29,7 @@ struct EngineParams {
   double skin = 0.05;
   double external_force = 0.0;  // along +x, on the intruder only
   bool hold_intruder = false;   // intruder fixed in place (packing preparation)
-  ForceStrategy strategy = ForceStrategy::HalfListStored;  // see ARCHITECTURE.md
+  ForceStrategy strategy = ForceStrategy::FullList;  // see ARCHITECTURE.md
 };
 
 // Everything a System needs to continue bit for bit: the arrays in memory order, the
