@@ -42,6 +42,7 @@ struct StopSignals {
 };
 
 constexpr double kCheckpointSeconds = 600;  // output.checkpoint_every = 0
+constexpr long kEnergySamples = 10;         // samples between energy-balance checks
 
 Sample sample_of(const System& s) {
   const Intruder& in = s.intruder();
@@ -172,10 +173,15 @@ int run_command(const Config& c, const RunOptions& o, int argc, char** argv) {
   while (sys->steps() < total) {
     sys->step();
     const long s = sys->steps();
-    if (s % every == 0) {
-      // Faults never reach a checkpoint: the file keeps the last good state.
+    const bool due = ck > 0 ? s % ck == 0
+                            : std::chrono::duration<double>(Clock::now() - last_checkpoint).count() > kCheckpointSeconds;
+    if (s % every == 0 || due) {
+      // Faults never reach a checkpoint: the file keeps the last good state. The energy
+      // balance costs a pass over the pairs: every kEnergySamples samples and before
+      // each checkpoint (a dt too large grows the energy exponentially, so it is caught
+      // within a few of its checks).
       std::string fault = health_fault(*sys, c.engine.max_overlap);
-      if (fault.empty()) fault = balance.check(*sys);
+      if (fault.empty() && (due || s % (kEnergySamples * every) == 0)) fault = balance.check(*sys);
       if (!fault.empty()) {
         bar.finish();
         throw NumericalFault(
@@ -183,11 +189,9 @@ int run_command(const Config& c, const RunOptions& o, int argc, char** argv) {
                                           o.output, st.steps_done)
                             : fmt::format("{}; no checkpoint had been written", fault));
       }
-      writer.add(sample_of(*sys));
+      if (s % every == 0) writer.add(sample_of(*sys));
     }
     if (snap > 0 && s % snap == 0) writer.add(snapshot_of(*sys));
-    const bool due = ck > 0 ? s % ck == 0
-                            : std::chrono::duration<double>(Clock::now() - last_checkpoint).count() > kCheckpointSeconds;
     if (g_stop_signal) {
       checkpoint(false);
       bar.finish();
