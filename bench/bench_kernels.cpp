@@ -178,7 +178,10 @@ BENCHMARK(BM_WallForces)->Apply(sizes_and_threads);
 BENCHMARK_CAPTURE(BM_Step, full, ForceStrategy::FullList)->Apply(sizes_and_threads);
 BENCHMARK_CAPTURE(BM_Step, half_buffers, ForceStrategy::HalfListBuffers)->Apply(sizes_and_threads);
 BENCHMARK_CAPTURE(BM_Step, half_stored, ForceStrategy::HalfListStored)->Apply(sizes_and_threads);
-BENCHMARK_CAPTURE(BM_Step, half_stored, ForceStrategy::HalfListStored)
+BENCHMARK_CAPTURE(BM_Step, full, ForceStrategy::FullList)
+    ->Args({2, 1})->Args({2, 2})->ArgNames({"large", "threads"})
+    ->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_PairForces, full, ForceStrategy::FullList)
     ->Args({2, 1})->Args({2, 2})->ArgNames({"large", "threads"})
     ->Unit(benchmark::kMicrosecond)->UseRealTime();
 

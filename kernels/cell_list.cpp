@@ -43,26 +43,26 @@ CellGrid::CellGrid(const Cylinder& cyl, double range) {
       }
   std::sort(code.begin(), code.end());
   rank_.resize(n);
-  std::vector<int> linear_of(n);
+  linear_of_.resize(n);
   for (int r = 0; r < n; ++r) {
     rank_[code[r].second] = r;
-    linear_of[r] = code[r].second;
+    linear_of_[r] = code[r].second;
   }
+}
 
-  nbr_start_.assign(1, 0);
-  for (int r = 0; r < n; ++r) {
-    const int l = linear_of[r];
-    const int ix = l / (ny_ * nz_), iy = (l / nz_) % ny_, iz = l % nz_;
-    for (int dx = -1; dx <= 1; ++dx)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dz = -1; dz <= 1; ++dz) {
-          const int jy = iy + dy, jz = iz + dz;
-          if (jy < 0 || jy >= ny_ || jz < 0 || jz >= nz_) continue;
-          const int jx = (ix + dx + nx_) % nx_;
-          nbr_.push_back(rank_[linear(jx, jy, jz)]);
-        }
-    nbr_start_.push_back(int(nbr_.size()));
-  }
+CellNeighbours CellGrid::neighbours(int c) const {
+  CellNeighbours nb;
+  const int l = linear_of_[c];
+  const int ix = l / (ny_ * nz_), iy = (l / nz_) % ny_, iz = l % nz_;
+  for (int dx = -1; dx <= 1; ++dx)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dz = -1; dz <= 1; ++dz) {
+        const int jy = iy + dy, jz = iz + dz;
+        if (jy < 0 || jy >= ny_ || jz < 0 || jz >= nz_) continue;
+        const int jx = (ix + dx + nx_) % nx_;
+        nb.cell[nb.count++] = rank_[linear(jx, jy, jz)];
+      }
+  return nb;
 }
 
 void CellList::build(const CellGrid& grid, const Grains& g) {

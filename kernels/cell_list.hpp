@@ -12,6 +12,15 @@
 
 namespace gd {
 
+// The cells adjacent to (and including) one cell, in a fixed order.
+struct CellNeighbours {
+  int cell[27];
+  int count = 0;
+  const int* begin() const { return cell; }
+  const int* end() const { return cell + count; }
+  std::size_t size() const { return std::size_t(count); }
+};
+
 class CellGrid {
  public:
   // Cells at least `range` wide in every direction; needs Lx >= 3 * range so that the
@@ -19,7 +28,7 @@ class CellGrid {
   CellGrid(const Cylinder& cyl, double range);
 
   int cell_count() const { return nx_ * ny_ * nz_; }
-  std::size_t bytes() const { return heap_bytes(rank_) + heap_bytes(nbr_start_) + heap_bytes(nbr_); }
+  std::size_t bytes() const { return heap_bytes(rank_) + heap_bytes(linear_of_); }
   int nx() const { return nx_; }
   int ny() const { return ny_; }
   int nz() const { return nz_; }
@@ -29,10 +38,9 @@ class CellGrid {
     return rank_[linear(clampi(int(x * inv_w_[0]), nx_), clampi(int((y - lo_) * inv_w_[1]), ny_),
                         clampi(int((z - lo_) * inv_w_[2]), nz_))];
   }
-  // Ranks of the cells adjacent to (and including) cell c, in a fixed order.
-  std::span<const int> neighbours(int c) const {
-    return {nbr_.data() + nbr_start_[c], nbr_.data() + nbr_start_[c + 1]};
-  }
+  // Ranks of the cells adjacent to (and including) cell c, in a fixed order: computed,
+  // not stored (a table of them was a fifth of the memory per grain).
+  CellNeighbours neighbours(int c) const;
   // Morton code of integer cell coordinates (21 bits each), exposed for tests.
   static constexpr int kMaxCells = 1 << 21;
   static std::uint64_t morton(std::uint32_t ix, std::uint32_t iy, std::uint32_t iz);
@@ -45,7 +53,7 @@ class CellGrid {
   double lo_;
   double inv_w_[3];
   std::vector<int> rank_;  // linear cell index -> Morton rank
-  std::vector<int> nbr_start_, nbr_;
+  std::vector<int> linear_of_;  // Morton rank -> linear cell index
 };
 
 // Particles binned by cell. After build(), order[s] is the current slot of the grain that

@@ -53,6 +53,9 @@ void NeighborList::build(ListKind kind, double range, const Cylinder& cyl, const
     }
     const int off = start_[lo];
     std::copy(idx.begin(), idx.end(), index_.begin() + off);
+    // Rebuilds are rare: the pieces are freed rather than kept (a whole list's worth).
+    std::vector<int>().swap(idx);
+    std::vector<int>().swap(cnt);
   }
   if (kind == ListKind::Half) build_transpose();
   if (kind == ListKind::Full) build_blocks();

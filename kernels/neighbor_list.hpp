@@ -56,7 +56,7 @@ class NeighborList {
   std::vector<int> pair_row_, col_start_, col_pairs_;
   std::vector<int> block_start_;
   Ints block_index_;
-  std::vector<std::vector<int>> part_index_;  // per-thread pieces, kept to avoid reallocation
+  std::vector<std::vector<int>> part_index_;  // per-thread pieces of a build, freed after it
   std::vector<std::vector<int>> part_count_;
 };
 

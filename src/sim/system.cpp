@@ -134,6 +134,9 @@ void System::rebuild() {
 
   cells_.build(grid_, g_);
   g_.permute(cells_.order(), scratch_, iscratch_);
+  // Rebuilds are rare: the permutation's scratch is freed rather than kept.
+  Doubles().swap(scratch_);
+  Ints().swap(iscratch_);
   nl_.build(list_kind(p_.strategy), kGrainDiameter + p_.skin, cyl, grid_, cells_, g_);
   build_intruder_list(in_, 0.5 * (in_.diameter + kGrainDiameter) + p_.skin, cyl, g_,
                       intruder_near_);
