@@ -30,6 +30,14 @@ expect "text.h5" "$bin" analyze text.h5
 expect "pack.h5" "$bin" analyze pack.h5                      # a packing is not a run
 expect "no-such-folder" "$bin" pack "$config" -o no-such-folder/p.h5
 expect "pack.h5" "$bin" pack "$config" -o pack.h5             # exists, no --force
+# Folders that cannot be written: /proc refuses new files even to root; a read-only
+# folder refuses them to everybody else. Both are found before any work is done.
+expect "/proc" "$bin" pack "$config" -o /proc/p.h5
+expect "/proc" "$bin" run "$config" -o /proc/r.h5 --set packing.from=pack.h5
+if [ "$(id -u)" -ne 0 ]; then
+  mkdir ro && chmod 555 ro
+  expect "ro/r.h5" "$bin" run "$config" -o ro/r.h5 --set packing.from=pack.h5
+fi
 expect "r.h5" "$bin" run "$config" -o r.h5 --resume            # nothing to resume
 "$bin" run "$config" -o r.h5 --set packing.from=pack.h5 --set run.steps=500 > /dev/null 2>&1
 before=$(sha256sum r.h5 pack.h5)

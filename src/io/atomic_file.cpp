@@ -29,6 +29,15 @@ AtomicFile::AtomicFile(std::string path, Overwrite policy) : path_(std::move(pat
   if (access(dir.c_str(), W_OK) != 0) throw IoError(path_ + ": folder '" + dir + "' is not writable");
   if (fs::exists(path_) && policy == Overwrite::Refuse)
     throw IoError(path_ + ": exists; pass --force to replace it");
+  // access() says yes to root almost everywhere; only creating a file tells (/proc, /sys,
+  // read-only mounts), and a run should know before hours of work, not at its first
+  // checkpoint.
+  const std::string probe = path_ + ".probe" + std::to_string(getpid());
+  const int fd = ::open(probe.c_str(), O_CREAT | O_WRONLY | O_TRUNC, 0644);
+  if (fd < 0)
+    throw IoError(path_ + ": cannot create files in folder '" + dir + "': " + std::strerror(errno));
+  ::close(fd);
+  ::unlink(probe.c_str());
   temp_ = path_ + ".tmp" + std::to_string(getpid());
   remove_stale_temps();
 }
