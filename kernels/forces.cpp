@@ -160,24 +160,41 @@ void wall_force_intruder(const ContactLaw& law, const Cylinder& cyl, Intruder& i
   wall_contact(law, cyl.radius, 0.5 * in.diameter, in.y, in.z, in.vy, in.vz, in.fy, in.fz);
 }
 
-void intruder_forces(const ContactLaw& law, const Cylinder& cyl, std::span<const int> near,
-                     Grains& g, Intruder& in) {
+void intruder_push(const ContactLaw& law, const Cylinder& cyl, std::span<const int> near,
+                   const Grains& g, Intruder& in, IntruderPush& push) {
+  const std::size_t m = near.size();
+  push.fx.resize(m);
+  push.fy.resize(m);
+  push.fz.resize(m);
   const double dij = 0.5 * (in.diameter + 1.0);
   double sx = 0, sy = 0, sz = 0;
-  for (int j : near) {
+  for (std::size_t k = 0; k < m; ++k) {
+    const int j = near[k];
     const double dx = cyl.min_image(in.x - g.x[j]), dy = in.y - g.y[j], dz = in.z - g.z[j];
     const double s =
         contact_scale(law, dij, dx, dy, dz, in.vx - g.vx[j], in.vy - g.vy[j], in.vz - g.vz[j]);
     sx += s * dx;
     sy += s * dy;
     sz += s * dz;
-    g.fx[j] -= s * dx;
-    g.fy[j] -= s * dy;
-    g.fz[j] -= s * dz;
+    push.fx[k] = s * dx;
+    push.fy[k] = s * dy;
+    push.fz[k] = s * dz;
   }
   in.fx += sx;
   in.fy += sy;
   in.fz += sz;
+}
+
+void intruder_forces(const ContactLaw& law, const Cylinder& cyl, std::span<const int> near,
+                     Grains& g, Intruder& in) {
+  IntruderPush push;
+  intruder_push(law, cyl, near, g, in, push);
+  for (std::size_t k = 0; k < near.size(); ++k) {
+    const int j = near[k];
+    g.fx[j] -= push.fx[k];
+    g.fy[j] -= push.fy[k];
+    g.fz[j] -= push.fz[k];
+  }
 }
 
 }  // namespace gd

@@ -69,6 +69,14 @@ void pair_forces(ForceStrategy s, const ContactLaw& law, const Cylinder& cyl,
 void wall_forces(const ContactLaw& law, const Cylinder& cyl, std::span<const int> near, Grains& g);
 void wall_force_intruder(const ContactLaw& law, const Cylinder& cyl, Intruder& in);
 
+// The intruder's contacts with the grains of `near` (serial, list order): the force
+// -f_j on each of them goes to (gx, gy, gz)[k] for near[k]; their sum is added to in.f.
+struct IntruderPush {
+  Doubles fx, fy, fz;
+};
+void intruder_push(const ContactLaw& law, const Cylinder& cyl, std::span<const int> near,
+                   const Grains& g, Intruder& in, IntruderPush& push);
+
 // Intruder-grain contacts over the grains in `near` (serial, in list order). Adds -f to
 // each grain and the sum of f to the intruder's force.
 void intruder_forces(const ContactLaw& law, const Cylinder& cyl, std::span<const int> near,

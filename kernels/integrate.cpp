@@ -1,12 +1,21 @@
 #include "integrate.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
+
+#include "neighbor_list.hpp"
+#include "pair_kernel.hpp"
 
 namespace gd {
 
 double kick_drift(Grains& g, double h, double dt, const Doubles& rx, const Doubles& ry,
-                  const Doubles& rz) {
+                  const Doubles& rz, Doubles* packed) {
   const int n = int(g.size());
+  if (packed) {
+    packed->resize(packed_doubles(n));
+    write_sentinel(packed->data(), n);
+  }
   double* __restrict x = g.x.data();
   double* __restrict y = g.y.data();
   double* __restrict z = g.z.data();
@@ -19,17 +28,28 @@ double kick_drift(Grains& g, double h, double dt, const Doubles& rx, const Doubl
   const double* __restrict x0 = rx.data();
   const double* __restrict y0 = ry.data();
   const double* __restrict z0 = rz.data();
+  double* __restrict out = packed ? packed->data() : nullptr;
   double worst = 0.0;  // max is exact, so the reduction order does not matter
-#pragma omp parallel for simd schedule(static) reduction(max : worst)
-  for (int i = 0; i < n; ++i) {
-    vx[i] += h * fx[i];
-    vy[i] += h * fy[i];
-    vz[i] += h * fz[i];
-    x[i] += dt * vx[i];
-    y[i] += dt * vy[i];
-    z[i] += dt * vz[i];
-    const double dx = x[i] - x0[i], dy = y[i] - y0[i], dz = z[i] - z0[i];
-    worst = std::max(worst, dx * dx + dy * dy + dz * dz);
+#pragma omp parallel reduction(max : worst)
+  {
+    const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+    const int lo = grain_share(n, t, nt), hi = grain_share(n, t + 1, nt);
+#pragma omp simd reduction(max : worst)
+    for (int i = lo; i < hi; ++i) {
+      vx[i] += h * fx[i];
+      vy[i] += h * fy[i];
+      vz[i] += h * fz[i];
+      x[i] += dt * vx[i];
+      y[i] += dt * vy[i];
+      z[i] += dt * vz[i];
+      const double dx = x[i] - x0[i], dy = y[i] - y0[i], dz = z[i] - z0[i];
+      worst = std::max(worst, dx * dx + dy * dy + dz * dz);
+    }
+    for (int i = lo; out && i < hi; ++i) {
+      double* o = out + std::size_t(kPackedWidth) * i;
+      o[0] = x[i], o[1] = y[i], o[2] = z[i], o[3] = 0.0;
+      o[4] = vx[i], o[5] = vy[i], o[6] = vz[i], o[7] = 0.0;
+    }
   }
   return worst;
 }

@@ -8,8 +8,10 @@
 namespace gd {
 
 // v += h f; x += dt v. Returns the largest squared displacement from (rx, ry, rz).
+// With `packed`, also writes the packed state of pair_kernel.hpp (the first pass of the
+// step of stored_step.hpp). Threads take the blocks of grain_share().
 double kick_drift(Grains& g, double h, double dt, const Doubles& rx, const Doubles& ry,
-                  const Doubles& rz);
+                  const Doubles& rz, Doubles* packed = nullptr);
 // v += h f.
 void kick(Grains& g, double h);
 

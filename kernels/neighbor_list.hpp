@@ -20,6 +20,14 @@ enum class ListKind {
 // Grains per block of the full list's blocked form (pair_kernel.hpp's vector width).
 inline constexpr int kGrainBlock = 8;
 
+// First grain of thread t's share when n grains are shared by nt threads, in whole
+// blocks of kGrainBlock.
+inline int grain_share(int n, int t, int nt) {
+  const int blocks = (n + kGrainBlock - 1) / kGrainBlock;
+  const int b = int((long long)blocks * t / nt);
+  return b * kGrainBlock < n ? b * kGrainBlock : n;
+}
+
 class NeighborList {
  public:
   // Pairs of grains closer than `range`. grains must be in the order of `cells`.

@@ -1,14 +1,15 @@
-// kernels/stored_step.hpp: the time step of the stored-pair strategy (the default) in
-// two parallel passes over the grains instead of one per kernel:
+// kernels/stored_step.hpp: the time step of the `full` (default) and `half-stored`
+// strategies in two parallel passes over the grains instead of one per kernel:
 //
-//   pass 1: v += h f, x += dt v, the packed state of pair_kernel.hpp, the largest
-//           displacement since the list build;
+//   pass 1: kick_drift() of integrate.hpp with the packed state of pair_kernel.hpp;
 //   (serial: list rebuild if needed, the intruder's contacts)
-//   pass 2: pair forces stored, then per grain: its pair sum, the wall, the intruder's
-//           push, and the closing v += h f.
+//   pass 2: pair forces (`full`: each grain's row in registers; `half-stored`: stored per
+//           pair, then summed per grain), the wall, the intruder's push, and the closing
+//           v += h f.
 //
-// Each thread owns the same block of grains in both passes and the pairs of their rows,
-// so a grain's data stays in the cache of the core that updates it. The sums are the
+// Each thread owns the same blocks of grains in both passes (grain_share()) and, for
+// `half-stored`, the pairs of their rows, so a grain's data stays in the cache of the core
+// that updates it. The sums are the
 // ones of pair_forces_stored(), wall_forces() and intruder_forces(), in the same order:
 // the forces are bitwise those of the separate kernels, for any thread count.
 #pragma once
@@ -23,28 +24,8 @@
 
 namespace gd {
 
-// First grain of thread t's share when n grains are shared by nt threads, in whole
-// blocks of kGrainBlock.
-inline int grain_share(int n, int t, int nt) {
-  const int blocks = (n + kGrainBlock - 1) / kGrainBlock;
-  const int b = int((long long)blocks * t / nt);
-  return b * kGrainBlock < n ? b * kGrainBlock : n;
-}
-
-// Pass 1. Returns the largest squared displacement from (rx, ry, rz).
-double kick_drift_pack(Grains& g, double h, double dt, const Doubles& rx, const Doubles& ry,
-                       const Doubles& rz, Doubles& packed);
-
-// The intruder's contacts with the grains of `near` (serial, list order): the force
-// -f_j on each of them goes to (gx, gy, gz)[k] for near[k]; their sum is added to in.f.
-struct IntruderPush {
-  Doubles fx, fy, fz;
-};
-void intruder_push(const ContactLaw& law, const Cylinder& cyl, std::span<const int> near,
-                   const Grains& g, Intruder& in, IntruderPush& push);
-
-// Pass 2. Reads pf.packed (written by pass 1 or pack_state). Overwrites the grain
-// forces; with kick, then v += h f.
+// Pass 2. Reads pf.packed (written by pass 1 or pack_state) and the intruder's push
+// (intruder_push() of forces.hpp). Overwrites the grain forces; with kick, then v += h f.
 void forces_stored(const ContactLaw& law, const Cylinder& cyl, const NeighborList& nl,
                    std::span<const int> wall_near, std::span<const int> intruder_near,
                    const IntruderPush& push, bool kick, double h, PairForces& pf, Grains& g);

@@ -88,8 +88,7 @@ void System::step() {
   const double h = 0.5 * p_.dt;
   const bool stored = fused_step(p_.strategy);
   const double worst2 =
-      stored ? kick_drift_pack(g_, h, p_.dt, ref_x_, ref_y_, ref_z_, workspace_.pairs.packed)
-             : kick_drift(g_, h, p_.dt, ref_x_, ref_y_, ref_z_);
+      kick_drift(g_, h, p_.dt, ref_x_, ref_y_, ref_z_, stored ? &workspace_.pairs.packed : nullptr);
   if (!p_.hold_intruder) kick_drift(in_, h, p_.dt);
 
   // A list stays valid while any two particles have together moved less than the skin.
