@@ -75,19 +75,23 @@ def turn_to_z(text):
 
 
 def run_granudrag(gd, pack, threads, steps, work, force=FORCE, sets=()):
+    """steps/s of one run's time loop."""
+    return timed_run(gd, pack, threads, steps, work, force, sets)[0]
+
+
+def timed_run(gd, pack, threads, steps, work, force=FORCE, sets=()):
+    """(steps/s of the time loop, list rebuilds) of one `granudrag run` from `pack`."""
     extra = [a for kv in sets for a in ("--set", kv)]
     r = sh([str(gd), "run", str(CONFIG), "-o", str(work / "gd_run.h5"), "--force",
             "--set", f"packing.from={pack}", "--set", f"run.threads={threads}",
             "--set", f"run.steps={steps}", "--set", "run.duration=0",
             "--set", f"drive.force={force}", "--set", "output.checkpoint_every=0",
             "--set", "output.snapshot_every=0"] + extra)
-    m = re.search(r"time loop: ([0-9.]+) s, ([0-9.]+) steps/s", r.stdout + r.stderr)
+    m = re.search(r"time loop: ([0-9.]+) s, ([0-9.]+) steps/s, (\d+) list rebuilds", r.stdout)
     if not m:
         raise RuntimeError("no 'time loop' line in granudrag's output:\n" + r.stdout + r.stderr)
-    return steps / float(m.group(1)) if float(m.group(1)) > 0 else float(m.group(2))
-
-
-
+    seconds = float(m.group(1))
+    return (steps / seconds if seconds > 0 else float(m.group(2))), int(m.group(3))
 
 def platform_line():
     try:

@@ -1,6 +1,7 @@
 #include "forces.hpp"
 
 #include "pair_kernel.hpp"
+#include "stored_step.hpp"
 
 #include <omp.h>
 
@@ -30,17 +31,9 @@ struct PairReader {
 }  // namespace
 
 void pair_forces_full(const ContactLaw& law, const Cylinder& cyl, const NeighborList& nl,
-                      Doubles& packed, Grains& g) {
-  const int n = int(g.size());
-  pack_state(g, packed);
-  const int blocks = (n + kGrainBlock - 1) / kGrainBlock;
-#pragma omp parallel
-  {
-    const int t = omp_get_thread_num(), nt = omp_get_num_threads();
-    full_block_forces(law, cyl, packed.data(), nl.block_start().data(), nl.block_index().data(), n,
-                      int((long long)blocks * t / nt), int((long long)blocks * (t + 1) / nt),
-                      g.fx.data(), g.fy.data(), g.fz.data());
-  }
+                      PairForces& pf, Grains& g) {
+  pack_state(g, pf.packed);
+  forces_stored(law, cyl, nl, {}, {}, IntruderPush{}, false, 0.0, pf, g);
 }
 
 void pair_forces_half(const ContactLaw& law, const Cylinder& cyl, const NeighborList& nl,
@@ -103,36 +96,14 @@ void pair_forces_half(const ContactLaw& law, const Cylinder& cyl, const Neighbor
 
 void pair_forces_stored(const ContactLaw& law, const Cylinder& cyl, const NeighborList& nl,
                         PairForces& pf, Grains& g) {
-  const int n = int(g.size());
-  const int m = int(nl.pairs());
-  pf.f.resize(pair_force_doubles(m));
-  const int* __restrict start = nl.start().data();
-  const int* __restrict idx = nl.index().data();
-  const int* __restrict row = nl.pair_row().data();
-  const int* __restrict cstart = nl.col_start().data();
-  const int* __restrict cpairs = nl.col_pairs().data();
-  double* __restrict f = pf.f.data();
-  double* __restrict fx = g.fx.data();
-  double* __restrict fy = g.fy.data();
-  double* __restrict fz = g.fz.data();
   pack_state(g, pf.packed);
-  const double* packed = pf.packed.data();
-  const int blocks = (m + kPairBlock - 1) / kPairBlock;
-#pragma omp parallel
-  {
-    const int t = omp_get_thread_num(), nt = omp_get_num_threads();
-    store_pair_forces(law, cyl, packed, row, idx, m, int((long long)blocks * t / nt),
-                      int((long long)blocks * (t + 1) / nt), f);
-#pragma omp barrier
-#pragma omp for schedule(static)
-    for (int i = 0; i < n; ++i) sum_pair_forces(f, start, cstart, cpairs, i, fx[i], fy[i], fz[i]);
-  }
+  forces_stored(law, cyl, nl, {}, {}, IntruderPush{}, false, 0.0, pf, g);
 }
 
 void pair_forces(ForceStrategy s, const ContactLaw& law, const Cylinder& cyl,
                  const NeighborList& nl, ForceWorkspace& ws, Grains& g) {
   switch (s) {
-    case ForceStrategy::FullList: pair_forces_full(law, cyl, nl, ws.pairs.packed, g); return;
+    case ForceStrategy::FullList: pair_forces_full(law, cyl, nl, ws.pairs, g); return;
     case ForceStrategy::HalfListBuffers: pair_forces_half(law, cyl, nl, ws.threads, g); return;
     case ForceStrategy::HalfListStored: pair_forces_stored(law, cyl, nl, ws.pairs, g); return;
   }
@@ -186,8 +157,7 @@ void intruder_push(const ContactLaw& law, const Cylinder& cyl, std::span<const i
 }
 
 void intruder_forces(const ContactLaw& law, const Cylinder& cyl, std::span<const int> near,
-                     Grains& g, Intruder& in) {
-  IntruderPush push;
+                     Grains& g, Intruder& in, IntruderPush& push) {
   intruder_push(law, cyl, near, g, in, push);
   for (std::size_t k = 0; k < near.size(); ++k) {
     const int j = near[k];

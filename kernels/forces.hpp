@@ -14,11 +14,13 @@
 
 namespace gd {
 
+struct PairForces;
+
 // Full list: thread owns rows i and writes only f_i, eight grains per vector
-// (pair_kernel.hpp: full_block_forces). Bitwise the same for any thread count. `packed`
-// is scratch for the packed state.
+// (pair_kernel.hpp: full_block_forces). Bitwise the same for any thread count. Uses
+// pf.packed as scratch. The pair part of forces_stored() (stored_step.hpp), alone.
 void pair_forces_full(const ContactLaw& law, const Cylinder& cyl, const NeighborList& nl,
-                      Doubles& packed, Grains& g);
+                      PairForces& pf, Grains& g);
 
 // Per-thread force buffers for the half-list kernel, reused between steps.
 struct ThreadForces {
@@ -78,8 +80,8 @@ void intruder_push(const ContactLaw& law, const Cylinder& cyl, std::span<const i
                    const Grains& g, Intruder& in, IntruderPush& push);
 
 // Intruder-grain contacts over the grains in `near` (serial, in list order). Adds -f to
-// each grain and the sum of f to the intruder's force.
+// each grain and the sum of f to the intruder's force; `push` is scratch.
 void intruder_forces(const ContactLaw& law, const Cylinder& cyl, std::span<const int> near,
-                     Grains& g, Intruder& in);
+                     Grains& g, Intruder& in, IntruderPush& push);
 
 }  // namespace gd

@@ -9,9 +9,10 @@
 //
 // Each thread owns the same blocks of grains in both passes (grain_share()) and, for
 // `half-stored`, the pairs of their rows, so a grain's data stays in the cache of the core
-// that updates it. The sums are the
-// ones of pair_forces_stored(), wall_forces() and intruder_forces(), in the same order:
-// the forces are bitwise those of the separate kernels, for any thread count.
+// that updates it. The wall and intruder sums are those of wall_forces() and
+// intruder_forces(), in the same order: the forces are bitwise those of the separate
+// kernels (pair_forces_full/pair_forces_stored are this pass without wall, intruder and
+// kick), for any thread count.
 #pragma once
 #include <span>
 

@@ -86,9 +86,9 @@ void System::check_params() const {
 
 void System::step() {
   const double h = 0.5 * p_.dt;
-  const bool stored = fused_step(p_.strategy);
+  const bool fused = fused_step(p_.strategy);
   const double worst2 =
-      kick_drift(g_, h, p_.dt, ref_x_, ref_y_, ref_z_, stored ? &workspace_.pairs.packed : nullptr);
+      kick_drift(g_, h, p_.dt, ref_x_, ref_y_, ref_z_, fused ? &workspace_.pairs.packed : nullptr);
   if (!p_.hold_intruder) kick_drift(in_, h, p_.dt);
 
   // A list stays valid while any two particles have together moved less than the skin.
@@ -96,7 +96,7 @@ void System::step() {
   const double di = std::hypot(in_.x - ref_in_[0], in_.y - ref_in_[1], in_.z - ref_in_[2]);
   if (dg + std::max(dg, di) > p_.skin) rebuild();
 
-  if (stored) {
+  if (fused) {
     compute_forces(true);  // ends with the grains' closing half kick
   } else {
     compute_forces(false);
@@ -107,18 +107,17 @@ void System::step() {
 }
 
 void System::compute_forces(bool kick_grains) {
-  const bool stored = fused_step(p_.strategy);
-  if (!stored) pair_forces(p_.strategy, p_.law, p_.cylinder, nl_, workspace_, g_);
-  if (!stored) wall_forces(p_.law, p_.cylinder, wall_near_, g_);
   in_.fx = p_.external_force;
   in_.fy = in_.fz = 0.0;
   wall_force_intruder(p_.law, p_.cylinder, in_);
-  if (stored) {
+  if (fused_step(p_.strategy)) {
     intruder_push(p_.law, p_.cylinder, intruder_near_, g_, in_, push_);
     forces_stored(p_.law, p_.cylinder, nl_, wall_near_, intruder_near_, push_, kick_grains,
                   0.5 * p_.dt, workspace_.pairs, g_);
   } else {
-    intruder_forces(p_.law, p_.cylinder, intruder_near_, g_, in_);
+    pair_forces(p_.strategy, p_.law, p_.cylinder, nl_, workspace_, g_);
+    wall_forces(p_.law, p_.cylinder, wall_near_, g_);
+    intruder_forces(p_.law, p_.cylinder, intruder_near_, g_, in_, push_);
   }
 }
 
