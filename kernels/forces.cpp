@@ -5,6 +5,7 @@
 
 #include <omp.h>
 
+#include <array>
 #include <cmath>
 
 namespace gd {
@@ -131,8 +132,11 @@ void wall_force_intruder(const ContactLaw& law, const Cylinder& cyl, Intruder& i
   wall_contact(law, cyl.radius, 0.5 * in.diameter, in.y, in.z, in.vy, in.vz, in.fy, in.fz);
 }
 
-void intruder_push(const ContactLaw& law, const Cylinder& cyl, std::span<const int> near,
-                   const Grains& g, Intruder& in, IntruderPush& push) {
+namespace {
+// The loop of intruder_push() over grain states read by `grain(j)` (x y z vx vy vz).
+template <class State>
+void push_from(const ContactLaw& law, const Cylinder& cyl, std::span<const int> near,
+               State grain, Intruder& in, IntruderPush& push) {
   const std::size_t m = near.size();
   push.fx.resize(m);
   push.fy.resize(m);
@@ -140,10 +144,10 @@ void intruder_push(const ContactLaw& law, const Cylinder& cyl, std::span<const i
   const double dij = 0.5 * (in.diameter + 1.0);
   double sx = 0, sy = 0, sz = 0;
   for (std::size_t k = 0; k < m; ++k) {
-    const int j = near[k];
-    const double dx = cyl.min_image(in.x - g.x[j]), dy = in.y - g.y[j], dz = in.z - g.z[j];
+    const std::array<double, 6> q = grain(near[k]);
+    const double dx = cyl.min_image(in.x - q[0]), dy = in.y - q[1], dz = in.z - q[2];
     const double s =
-        contact_scale(law, dij, dx, dy, dz, in.vx - g.vx[j], in.vy - g.vy[j], in.vz - g.vz[j]);
+        contact_scale(law, dij, dx, dy, dz, in.vx - q[3], in.vy - q[4], in.vz - q[5]);
     sx += s * dx;
     sy += s * dy;
     sz += s * dz;
@@ -154,6 +158,22 @@ void intruder_push(const ContactLaw& law, const Cylinder& cyl, std::span<const i
   in.fx += sx;
   in.fy += sy;
   in.fz += sz;
+}
+}  // namespace
+
+void intruder_push(const ContactLaw& law, const Cylinder& cyl, std::span<const int> near,
+                   const Grains& g, Intruder& in, IntruderPush& push) {
+  push_from(law, cyl, near, [&](int j) {
+    return std::array<double, 6>{g.x[j], g.y[j], g.z[j], g.vx[j], g.vy[j], g.vz[j]};
+  }, in, push);
+}
+
+void intruder_push(const ContactLaw& law, const Cylinder& cyl, std::span<const int> near,
+                   const Doubles& packed, Intruder& in, IntruderPush& push) {
+  push_from(law, cyl, near, [&](int j) {
+    const double* r = packed.data() + std::size_t(kPackedWidth) * j;
+    return std::array<double, 6>{r[0], r[1], r[2], r[4], r[5], r[6]};
+  }, in, push);
 }
 
 void intruder_forces(const ContactLaw& law, const Cylinder& cyl, std::span<const int> near,

@@ -36,6 +36,7 @@ void pair_forces_half(const ContactLaw& law, const Cylinder& cyl, const Neighbor
 struct PairForces {
   Doubles f;       // (fx, fy, fz, 0) per pair, pair_kernel.hpp
   Doubles packed;  // the grain state as pair_kernel.hpp reads it
+  Doubles next;    // the state forces_kick_drift() writes (stored_step.hpp)
 };
 
 // Half list, pair-parallel: one vectorised loop over all pairs stores f_ij, then each
@@ -78,6 +79,9 @@ struct IntruderPush {
 };
 void intruder_push(const ContactLaw& law, const Cylinder& cyl, std::span<const int> near,
                    const Grains& g, Intruder& in, IntruderPush& push);
+// The same, reading the grains from a packed state (pair_kernel.hpp).
+void intruder_push(const ContactLaw& law, const Cylinder& cyl, std::span<const int> near,
+                   const Doubles& packed, Intruder& in, IntruderPush& push);
 
 // Intruder-grain contacts over the grains in `near` (serial, in list order). Adds -f to
 // each grain and the sum of f to the intruder's force; `push` is scratch.

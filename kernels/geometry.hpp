@@ -21,4 +21,8 @@ struct Cylinder {
   }
 };
 
+// Squared length; the one expression of every displacement test, so that each compiles
+// to the same operations (the list rebuilds depend on its last bit).
+inline double squared(double dx, double dy, double dz) { return dx * dx + dy * dy + dz * dz; }
+
 }  // namespace gd

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "geometry.hpp"
 #include "neighbor_list.hpp"
 #include "pair_kernel.hpp"
 
@@ -42,8 +43,7 @@ double kick_drift(Grains& g, double h, double dt, const Doubles& rx, const Doubl
       x[i] += dt * vx[i];
       y[i] += dt * vy[i];
       z[i] += dt * vz[i];
-      const double dx = x[i] - x0[i], dy = y[i] - y0[i], dz = z[i] - z0[i];
-      worst = std::max(worst, dx * dx + dy * dy + dz * dz);
+      worst = std::max(worst, squared(x[i] - x0[i], y[i] - y0[i], z[i] - z0[i]));
     }
     for (int i = lo; out && i < hi; ++i) {
       double* o = out + std::size_t(kPackedWidth) * i;

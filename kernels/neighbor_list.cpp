@@ -81,6 +81,7 @@ void NeighborList::build_blocks() {
         block_index_[std::size_t(kGrainBlock) * (block_start_[b] + k) + l] =
             has ? index_[start_[i] + k] : n;
       }
+  std::vector<int>().swap(index_);  // row() reads the blocked form
 }
 
 std::size_t NeighborList::bytes() const {

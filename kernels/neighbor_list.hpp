@@ -3,6 +3,7 @@
 // intruder and near the wall. All lists use the same skin: they stay valid while no two
 // particles have together moved more than the skin since the build.
 #pragma once
+#include <cstddef>
 #include <span>
 #include <vector>
 
@@ -36,18 +37,19 @@ class NeighborList {
 
   ListKind kind() const { return kind_; }
   std::size_t rows() const { return start_.empty() ? 0 : start_.size() - 1; }
-  std::size_t pairs() const { return index_.size(); }
+  std::size_t pairs() const { return start_.empty() ? 0 : std::size_t(start_.back()); }
   std::span<const int> start() const { return start_; }
-  std::span<const int> index() const { return index_; }
-  std::span<const int> row(int i) const {
-    return {index_.data() + start_[i], index_.data() + start_[i + 1]};
-  }
+  std::span<const int> index() const { return index_; }  // half lists only
+  // The neighbours of grain i in list order (for a full list read from the blocked form).
+  class Row;
+  Row row(int i) const;
   // Half lists only: the row of each stored pair, and the transpose (for each grain j,
   // the pairs (i, j) with j in row i, in ascending pair order).
   std::span<const int> pair_row() const { return pair_row_; }
   std::span<const int> col_start() const { return col_start_; }
   std::span<const int> col_pairs() const { return col_pairs_; }
-  // Full lists only, blocked: grains 8b .. 8b+7 form block b; its slots
+  // Full lists only, blocked (their CSR index is freed once this is built; start() stays):
+  // grains 8b .. 8b+7 form block b; its slots
   // [block_start(b), block_start(b + 1)) each hold kGrainBlock indices, slot k the k-th
   // neighbour of each grain of the block in row order, or the sentinel index rows()
   // where a row is shorter (and for lanes beyond the last grain).
@@ -67,6 +69,37 @@ class NeighborList {
   std::vector<std::vector<int>> part_index_;  // per-thread pieces of a build, freed after it
   std::vector<std::vector<int>> part_count_;
 };
+
+// Indices `count` apart from `first` on: a row of the CSR (stride 1) or blocked form.
+class NeighborList::Row {
+ public:
+  struct Iter {
+    const int* p;
+    int stride;
+    int operator*() const { return *p; }
+    Iter& operator++() {
+      p += stride;
+      return *this;
+    }
+    bool operator!=(const Iter& o) const { return p != o.p; }
+  };
+  Row(const int* first, int stride, int count) : first_(first), stride_(stride), count_(count) {}
+  Iter begin() const { return {first_, stride_}; }
+  Iter end() const { return {first_ + std::ptrdiff_t(stride_) * count_, stride_}; }
+  int size() const { return count_; }
+
+ private:
+  const int* first_;
+  int stride_, count_;
+};
+
+inline NeighborList::Row NeighborList::row(int i) const {
+  const int count = start_[i + 1] - start_[i];
+  if (kind_ == ListKind::Half) return {index_.data() + start_[i], 1, count};
+  const int b = i / kGrainBlock;
+  return {block_index_.data() + std::size_t(kGrainBlock) * block_start_[b] + i % kGrainBlock,
+          kGrainBlock, count};
+}
 
 // Slots of the grains whose centre is within `range` of the intruder's centre, ascending.
 void build_intruder_list(const Intruder& in, double range, const Cylinder& cyl, const Grains& g,

@@ -39,6 +39,23 @@ void pack_state(const Grains& g, Doubles& packed) {
   }
 }
 
+void unpack_state(const Doubles& packed, Grains& g) {
+  const int n = int(g.size());
+  const double* __restrict in = packed.data();
+  double* __restrict x = g.x.data();
+  double* __restrict y = g.y.data();
+  double* __restrict z = g.z.data();
+  double* __restrict vx = g.vx.data();
+  double* __restrict vy = g.vy.data();
+  double* __restrict vz = g.vz.data();
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < n; ++i) {
+    const double* r = in + std::size_t(kPackedWidth) * i;
+    x[i] = r[0], y[i] = r[1], z[i] = r[2];
+    vx[i] = r[4], vy[i] = r[5], vz[i] = r[6];
+  }
+}
+
 #if defined(__AVX512F__)
 
 const char* pair_kernel_isa() { return "avx512"; }
@@ -165,9 +182,10 @@ void full_block_forces(const ContactLaw& law, const Cylinder& cyl, const double*
       sz = _mm512_add_pd(sz, pz);
     }
     const __mmask8 keep = n - i0 >= kGrainBlock ? 0xFF : __mmask8((1u << (n - i0)) - 1);
-    _mm512_mask_storeu_pd(fx + i0, keep, sx);
-    _mm512_mask_storeu_pd(fy + i0, keep, sy);
-    _mm512_mask_storeu_pd(fz + i0, keep, sz);
+    const int o = i0 - block_begin * kGrainBlock;
+    _mm512_mask_storeu_pd(fx + o, keep, sx);
+    _mm512_mask_storeu_pd(fy + o, keep, sy);
+    _mm512_mask_storeu_pd(fz + o, keep, sz);
   }
 }
 
@@ -190,7 +208,8 @@ void full_block_forces(const ContactLaw& law, const Cylinder& cyl, const double*
             contact_scale(law, kGrainContact, dx, dy, dz, a[4] - o[4], a[5] - o[5], a[6] - o[6]);
         sx += s * dx, sy += s * dy, sz += s * dz;
       }
-      fx[i] = sx, fy[i] = sy, fz[i] = sz;
+      const int o = i - block_begin * kGrainBlock;
+      fx[o] = sx, fy[o] = sy, fz[o] = sz;
     }
 }
 

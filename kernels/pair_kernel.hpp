@@ -27,6 +27,8 @@ inline constexpr int kPackedWidth = 8;
 void pack_state(const Grains& g, Doubles& packed);
 inline std::size_t packed_doubles(std::size_t n) { return kPackedWidth * (n + 1); }
 void write_sentinel(double* packed, std::size_t n);
+// The positions and velocities of a packed state back into the grain arrays.
+void unpack_state(const Doubles& packed, Grains& g);
 
 // Pairs come in blocks of kPairBlock; a thread takes whole blocks, and every pair is
 // evaluated by the same instructions whichever block or thread it falls in, so the
@@ -76,7 +78,7 @@ inline void sum_pair_forces(const double* __restrict f, const int* __restrict st
 
 // The full-list kernel on the blocked list (NeighborList::block_start/block_index):
 // for the grains of blocks [block_begin, block_end), f_i = sum over its row, in row order,
-// one grain per vector lane. Each grain's sum is its own, so the result does not depend on
+// one grain per vector lane, stored at fx[i - kGrainBlock * block_begin] (and fy, fz). Each grain's sum is its own, so the result does not depend on
 // the thread count; f_ji is computed as exactly -f_ij (every operation is odd in r_ij and
 // v_ij), so momentum is conserved to the last bit.
 void full_block_forces(const ContactLaw& law, const Cylinder& cyl, const double* packed,

@@ -1,18 +1,24 @@
 // kernels/stored_step.hpp: the time step of the `full` (default) and `half-stored`
-// strategies in two parallel passes over the grains instead of one per kernel:
+// strategies as parallel passes over the grains instead of one per kernel:
 //
 //   pass 1: kick_drift() of integrate.hpp with the packed state of pair_kernel.hpp;
 //   (serial: list rebuild if needed, the intruder's contacts)
-//   pass 2: pair forces (`full`: each grain's row in registers; `half-stored`: stored per
-//           pair, then summed per grain), the wall, the intruder's push, and the closing
-//           v += h f.
+//   pass 2: forces_stored(): pair forces (`full`: each grain's row in registers;
+//           `half-stored`: stored per pair, then summed per grain), the wall, the
+//           intruder's push, and the closing v += h f.
 //
-// Each thread owns the same blocks of grains in both passes (grain_share()) and, for
+// Between two steps whose full-step velocities nobody reads, pass 2 and the next pass 1
+// run as one: forces_kick_drift() reads the packed state, never the grain arrays, and
+// writes the next packed state. That halves the bytes a step moves (bench/RESULTS.md);
+// System::advance() decides when it applies.
+//
+// Each thread owns the same blocks of grains in every pass (grain_share()) and, for
 // `half-stored`, the pairs of their rows, so a grain's data stays in the cache of the core
 // that updates it. The wall and intruder sums are those of wall_forces() and
 // intruder_forces(), in the same order: the forces are bitwise those of the separate
-// kernels (pair_forces_full/pair_forces_stored are this pass without wall, intruder and
-// kick), for any thread count.
+// kernels (pair_forces_full/pair_forces_stored are pass 2 without wall, intruder and
+// kick), for any thread count, and forces_kick_drift() does the operations of pass 2 and
+// pass 1 in their order, so the trajectory does not depend on which passes ran.
 #pragma once
 #include <span>
 
@@ -30,5 +36,14 @@ namespace gd {
 void forces_stored(const ContactLaw& law, const Cylinder& cyl, const NeighborList& nl,
                    std::span<const int> wall_near, std::span<const int> intruder_near,
                    const IntruderPush& push, bool kick, double h, PairForces& pf, Grains& g);
+
+// Pass 2 and the next pass 1 of n grains. pf.packed holds positions x and half-step
+// velocities v; with the forces f of that state: v' = (v + h f) + h f, x' = x + dt v',
+// written to pf.next, which is then swapped with pf.packed. Returns the largest squared
+// displacement of x' from (rx, ry, rz). The grain arrays are not touched.
+double forces_kick_drift(const ContactLaw& law, const Cylinder& cyl, const NeighborList& nl,
+                         std::span<const int> wall_near, std::span<const int> intruder_near,
+                         const IntruderPush& push, double h, double dt, const Doubles& rx,
+                         const Doubles& ry, const Doubles& rz, int n, PairForces& pf);
 
 }  // namespace gd

@@ -9,13 +9,17 @@
 namespace gd {
 namespace {
 
-std::uint64_t run(ForceStrategy st, int threads) {
-  omp_set_num_threads(threads);
+System start(ForceStrategy st) {
   EngineParams p;
   p.cylinder = Cylinder{4.0, 16.0};
   p.external_force = 0.2;
   p.strategy = st;
-  System s = test::relaxed_system(p, 0.62, 3.0, 0.05, 21);
+  return test::relaxed_system(p, 0.62, 3.0, 0.05, 21);
+}
+
+std::uint64_t run(ForceStrategy st, int threads) {
+  omp_set_num_threads(threads);
+  System s = start(st);
   s.advance(3000);
   EXPECT_GT(s.rebuilds(), 2);
   return s.hash();
@@ -36,6 +40,21 @@ TEST_P(Determinism, OneAndTwoThreads) {
   if (GetParam() != ForceStrategy::HalfListBuffers) {
     EXPECT_EQ(a, b);
   }
+}
+
+// advance(k) runs its inner steps as one fused pass each (stored_step.hpp) and step() as
+// two: the trajectory must not depend on how a run is cut into calls.
+TEST_P(Determinism, OneCallOrManyCalls) {
+  omp_set_num_threads(2);
+  System one = start(GetParam()), many = start(GetParam());
+  one.advance(3000);
+  const long pieces[] = {1, 2, 1, 7, 500, 1, 0, 1288, 3, 197};
+  long done = 0;
+  for (long k : pieces) many.advance(k), done += k;
+  while (done < 3000) many.step(), ++done;
+  EXPECT_EQ(many.steps(), one.steps());
+  EXPECT_EQ(many.rebuilds(), one.rebuilds());
+  EXPECT_EQ(hash_hex(many.hash()), hash_hex(one.hash()));
 }
 
 INSTANTIATE_TEST_SUITE_P(Strategies, Determinism,

@@ -43,6 +43,7 @@ struct StopSignals {
 
 constexpr double kCheckpointSeconds = 600;  // output.checkpoint_every = 0
 constexpr long kEnergySamples = 10;         // samples between energy-balance checks
+constexpr long kProgressEvery = 500;        // steps between progress-line updates
 
 Sample sample_of(const System& s) {
   const Intruder& in = s.intruder();
@@ -170,8 +171,19 @@ int run_command(const Config& c, const RunOptions& o, int argc, char** argv) {
 
   const long every = c.output.sample_every, snap = c.output.snapshot_every, ck = c.output.checkpoint_every;
   const EnergyBalance balance(*sys);
+  // The system advances from one step where it is read (a sample, snapshot, checkpoint or
+  // progress line) to the next: System::advance() is faster over longer stretches. The
+  // progress interval bounds a stretch, so signals and timed checkpoints are seen within
+  // kProgressEvery steps (a fraction of a second).
+  auto next_multiple = [](long s, long k) { return (s / k + 1) * k; };
+  auto next_event = [&](long s) {
+    long e = std::min(total, next_multiple(s, kProgressEvery));
+    for (long k : {every, snap, ck})
+      if (k > 0) e = std::min(e, next_multiple(s, k));
+    return e;
+  };
   while (sys->steps() < total) {
-    sys->step();
+    sys->advance(next_event(sys->steps()) - sys->steps());
     const long s = sys->steps();
     const bool due = ck > 0 ? s % ck == 0
                             : std::chrono::duration<double>(Clock::now() - last_checkpoint).count() > kCheckpointSeconds;
@@ -201,7 +213,7 @@ int run_command(const Config& c, const RunOptions& o, int argc, char** argv) {
       return 128 + sig;
     }
     if (due && s < total) checkpoint(false);
-    if (s % 500 == 0 || s == total) {
+    if (s % kProgressEvery == 0 || s == total) {
       const double t = sys->time(), x = sys->intruder_unwrapped_x();
       if (t > t_prev) v_recent = (x - x_prev) / (t - t_prev);
       if (s % 5000 == 0) x_prev = x, t_prev = t;

@@ -84,37 +84,76 @@ void System::check_params() const {
   if (!(p_.dt > 0.0)) throw std::invalid_argument("time step must be positive");
 }
 
-void System::step() {
-  const double h = 0.5 * p_.dt;
-  const bool fused = fused_step(p_.strategy);
-  const double worst2 =
-      kick_drift(g_, h, p_.dt, ref_x_, ref_y_, ref_z_, fused ? &workspace_.pairs.packed : nullptr);
-  if (!p_.hold_intruder) kick_drift(in_, h, p_.dt);
-
-  // A list stays valid while any two particles have together moved less than the skin.
-  const double dg = std::sqrt(worst2);
-  const double di = std::hypot(in_.x - ref_in_[0], in_.y - ref_in_[1], in_.z - ref_in_[2]);
-  if (dg + std::max(dg, di) > p_.skin) rebuild();
-
-  if (fused) {
-    compute_forces(true);  // ends with the grains' closing half kick
-  } else {
-    compute_forces(false);
-    kick(g_, h);
+void System::advance(long steps) {
+  if (steps <= 0) return;
+  if (!fused_step(p_.strategy)) {
+    for (long s = 0; s < steps; ++s) separate_step();
+    return;
   }
+  // Pass 1, then (steps - 1) times pass 2 fused with the next pass 1, then pass 2: the
+  // full-step velocities exist only at the end, where a caller can read them.
+  const double h = 0.5 * p_.dt;
+  const double worst2 = kick_drift(g_, h, p_.dt, ref_x_, ref_y_, ref_z_, &workspace_.pairs.packed);
+  if (!p_.hold_intruder) kick_drift(in_, h, p_.dt);
+  bool stale = false;  // the grain arrays' x and v lag the packed state
+  rebuild_if_moved(worst2, stale);
+  for (long s = 1; s < steps; ++s) {
+    intruder_contacts();
+    const double w2 =
+        forces_kick_drift(p_.law, p_.cylinder, nl_, wall_near_, intruder_near_, push_, h, p_.dt,
+                          ref_x_, ref_y_, ref_z_, int(g_.size()), workspace_.pairs);
+    stale = true;
+    if (!p_.hold_intruder) {
+      kick(in_, h);
+      kick_drift(in_, h, p_.dt);
+    }
+    ++steps_;
+    rebuild_if_moved(w2, stale);
+  }
+  if (stale) unpack_state(workspace_.pairs.packed, g_);
+  compute_forces(true);  // ends with the grains' closing half kick
   if (!p_.hold_intruder) kick(in_, h);
   ++steps_;
 }
 
-void System::compute_forces(bool kick_grains) {
+void System::separate_step() {
+  const double h = 0.5 * p_.dt;
+  const double worst2 = kick_drift(g_, h, p_.dt, ref_x_, ref_y_, ref_z_);
+  if (!p_.hold_intruder) kick_drift(in_, h, p_.dt);
+  bool stale = false;
+  rebuild_if_moved(worst2, stale);
+  compute_forces(false);
+  kick(g_, h);
+  if (!p_.hold_intruder) kick(in_, h);
+  ++steps_;
+}
+
+void System::rebuild_if_moved(double worst2, bool& stale) {
+  // A list stays valid while any two particles have together moved less than the skin.
+  const double dg = std::sqrt(worst2);
+  const double di = std::hypot(in_.x - ref_in_[0], in_.y - ref_in_[1], in_.z - ref_in_[2]);
+  if (dg + std::max(dg, di) <= p_.skin) return;
+  if (stale) unpack_state(workspace_.pairs.packed, g_);
+  stale = false;
+  rebuild();
+}
+
+void System::intruder_contacts() {
   in_.fx = p_.external_force;
   in_.fy = in_.fz = 0.0;
   wall_force_intruder(p_.law, p_.cylinder, in_);
+  intruder_push(p_.law, p_.cylinder, intruder_near_, workspace_.pairs.packed, in_, push_);
+}
+
+void System::compute_forces(bool kick_grains) {
   if (fused_step(p_.strategy)) {
-    intruder_push(p_.law, p_.cylinder, intruder_near_, g_, in_, push_);
+    intruder_contacts();
     forces_stored(p_.law, p_.cylinder, nl_, wall_near_, intruder_near_, push_, kick_grains,
                   0.5 * p_.dt, workspace_.pairs, g_);
   } else {
+    in_.fx = p_.external_force;
+    in_.fy = in_.fz = 0.0;
+    wall_force_intruder(p_.law, p_.cylinder, in_);
     pair_forces(p_.strategy, p_.law, p_.cylinder, nl_, workspace_, g_);
     wall_forces(p_.law, p_.cylinder, wall_near_, g_);
     intruder_forces(p_.law, p_.cylinder, intruder_near_, g_, in_, push_);
@@ -175,7 +214,8 @@ std::size_t System::memory_bytes() const {
                   heap_bytes(wall_near_) + heap_bytes(ref_x_) + heap_bytes(ref_y_) +
                   heap_bytes(ref_z_) + heap_bytes(scratch_) + heap_bytes(iscratch_) +
                   heap_bytes(push_.fx) + heap_bytes(push_.fy) + heap_bytes(push_.fz) +
-                  heap_bytes(workspace_.pairs.f) + heap_bytes(workspace_.pairs.packed);
+                  heap_bytes(workspace_.pairs.f) + heap_bytes(workspace_.pairs.packed) +
+                  heap_bytes(workspace_.pairs.next);
   for (const auto* t : {&workspace_.threads.fx, &workspace_.threads.fy, &workspace_.threads.fz})
     for (const Doubles& d : *t) b += heap_bytes(d);
   return b;

@@ -51,10 +51,11 @@ class System {
   System(const EngineParams& params, const RestartState& restart);
   RestartState restart_state() const;
 
-  void step();
-  void advance(long steps) {
-    for (long s = 0; s < steps; ++s) step();
-  }
+  // `steps` steps; the same trajectory however a run is divided into calls, but a longer
+  // call is faster: between its first and last step the grain arrays are not updated
+  // (stored_step.hpp), so read the state at the ends of calls.
+  void advance(long steps);
+  void step() { advance(1); }
   // Multiply all velocities by `factor`.
   void scale_velocities(double factor);
   // Grain velocities v = a v + b f (energy minimisation, src/setup/fire.cpp).
@@ -80,6 +81,13 @@ class System {
 
  private:
   void rebuild();
+  // Rebuild when the grains' largest squared displacement worst2 (or the intruder's) has
+  // used up the skin; first the grain arrays are brought up to the packed state if stale.
+  void rebuild_if_moved(double worst2, bool& stale);
+  void separate_step();  // the step of the half-buffers strategy
+  // The intruder's force from the drive, the wall and the grains of the packed state; the
+  // grains' share of it goes to push_.
+  void intruder_contacts();
   void check_params() const;
   // Forces on everything; the stored strategy can end with the grains' half kick.
   void compute_forces(bool kick_grains);
