@@ -35,7 +35,8 @@ endif()
 # The hot loops: no I/O, no allocation in a step.
 add_library(granudrag_kernels STATIC
   kernels/particles.cpp kernels/cell_list.cpp kernels/neighbor_list.cpp
-  kernels/forces.cpp kernels/pair_kernel.cpp kernels/stored_step.cpp kernels/integrate.cpp kernels/state_hash.cpp)
+  kernels/forces.cpp kernels/pair_kernel.cpp kernels/stored_step.cpp kernels/integrate.cpp kernels/state_hash.cpp
+  kernels/grain_shares.cpp)
 target_include_directories(granudrag_kernels PUBLIC kernels)
 target_link_libraries(granudrag_kernels PUBLIC OpenMP::OpenMP_CXX PRIVATE granudrag_warnings)
 

@@ -154,9 +154,13 @@ void BM_Step(benchmark::State& st, ForceStrategy strategy) {
   ep.external_force = 0.5;
   ep.strategy = strategy;
   System s(ep, p.grains, p.intruder);
-  for (auto _ : st) s.step();
-  per_particle(st, p.grains.size() + 1);
-  st.counters["steps_per_s"] = benchmark::Counter(1, benchmark::Counter::kIsIterationInvariantRate);
+  // An iteration is the stretch between two samples of a run at output.sample_every's
+  // default, as `granudrag run` advances it (its inner steps are fused passes).
+  constexpr long kStretch = 100;
+  for (auto _ : st) s.advance(kStretch);
+  per_particle(st, kStretch * (p.grains.size() + 1));
+  st.counters["steps_per_s"] =
+      benchmark::Counter(double(kStretch), benchmark::Counter::kIsIterationInvariantRate);
   st.counters["rebuild_every"] = double(s.steps()) / double(s.rebuilds());
   st.counters["bytes_per_grain"] = double(s.memory_bytes()) / double(p.grains.size());
   st.counters["grains"] = double(p.grains.size());

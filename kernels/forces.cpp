@@ -34,7 +34,8 @@ struct PairReader {
 void pair_forces_full(const ContactLaw& law, const Cylinder& cyl, const NeighborList& nl,
                       PairForces& pf, Grains& g) {
   pack_state(g, pf.packed);
-  forces_stored(law, cyl, nl, {}, {}, IntruderPush{}, false, 0.0, pf, g);
+  GrainShares shares = equal_shares(int(g.size()));
+  forces_stored(law, cyl, nl, {}, {}, IntruderPush{}, false, 0.0, shares, pf, g);
 }
 
 void pair_forces_half(const ContactLaw& law, const Cylinder& cyl, const NeighborList& nl,
@@ -98,7 +99,8 @@ void pair_forces_half(const ContactLaw& law, const Cylinder& cyl, const Neighbor
 void pair_forces_stored(const ContactLaw& law, const Cylinder& cyl, const NeighborList& nl,
                         PairForces& pf, Grains& g) {
   pack_state(g, pf.packed);
-  forces_stored(law, cyl, nl, {}, {}, IntruderPush{}, false, 0.0, pf, g);
+  GrainShares shares = equal_shares(int(g.size()));
+  forces_stored(law, cyl, nl, {}, {}, IntruderPush{}, false, 0.0, shares, pf, g);
 }
 
 void pair_forces(ForceStrategy s, const ContactLaw& law, const Cylinder& cyl,

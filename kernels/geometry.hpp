@@ -23,6 +23,14 @@ struct Cylinder {
 
 // Squared length; the one expression of every displacement test, so that each compiles
 // to the same operations (the list rebuilds depend on its last bit).
-inline double squared(double dx, double dy, double dz) { return dx * dx + dy * dy + dz * dz; }
+// With FMA the fused form is spelled out: contraction may fuse either product first, and
+// the vector kernels must match the scalar loops bit for bit.
+inline double squared(double dx, double dy, double dz) {
+#if defined(__FMA__)
+  return std::fma(dz, dz, std::fma(dy, dy, dx * dx));
+#else
+  return dx * dx + dy * dy + dz * dz;
+#endif
+}
 
 }  // namespace gd

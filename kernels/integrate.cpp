@@ -11,7 +11,7 @@
 namespace gd {
 
 double kick_drift(Grains& g, double h, double dt, const Doubles& rx, const Doubles& ry,
-                  const Doubles& rz, Doubles* packed) {
+                  const Doubles& rz, const GrainShares& shares, Doubles* packed) {
   const int n = int(g.size());
   if (packed) {
     packed->resize(packed_doubles(n));
@@ -31,10 +31,10 @@ double kick_drift(Grains& g, double h, double dt, const Doubles& rx, const Doubl
   const double* __restrict z0 = rz.data();
   double* __restrict out = packed ? packed->data() : nullptr;
   double worst = 0.0;  // max is exact, so the reduction order does not matter
-#pragma omp parallel reduction(max : worst)
+#pragma omp parallel num_threads(shares.threads()) reduction(max : worst)
   {
-    const int t = omp_get_thread_num(), nt = omp_get_num_threads();
-    const int lo = grain_share(n, t, nt), hi = grain_share(n, t + 1, nt);
+    const int t = omp_get_thread_num();
+    const int lo = shares.lo(t), hi = shares.hi(t);
 #pragma omp simd reduction(max : worst)
     for (int i = lo; i < hi; ++i) {
       vx[i] += h * fx[i];

@@ -3,15 +3,16 @@
 // dashpot sees v(t + dt/2).
 #pragma once
 #include "aligned.hpp"
+#include "grain_shares.hpp"
 #include "particles.hpp"
 
 namespace gd {
 
 // v += h f; x += dt v. Returns the largest squared displacement from (rx, ry, rz).
 // With `packed`, also writes the packed state of pair_kernel.hpp (the first pass of the
-// step of stored_step.hpp). Threads take the blocks of grain_share().
+// step of stored_step.hpp). Threads take the grains of `shares`.
 double kick_drift(Grains& g, double h, double dt, const Doubles& rx, const Doubles& ry,
-                  const Doubles& rz, Doubles* packed = nullptr);
+                  const Doubles& rz, const GrainShares& shares, Doubles* packed = nullptr);
 // v += h f.
 void kick(Grains& g, double h);
 

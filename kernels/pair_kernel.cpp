@@ -56,6 +56,27 @@ void unpack_state(const Doubles& packed, Grains& g) {
   }
 }
 
+namespace {
+// One grain of kick_kick_drift_rows(), as forces_stored() and kick_drift() write it.
+inline double kick_kick_drift_row(const double* a, double fx, double fy, double fz, double h,
+                                  double dt, double x0, double y0, double z0, double* o) {
+  double vx = a[4], vy = a[5], vz = a[6];
+  vx += h * fx;
+  vy += h * fy;
+  vz += h * fz;
+  vx += h * fx;
+  vy += h * fy;
+  vz += h * fz;
+  double x = a[0], y = a[1], z = a[2];
+  x += dt * vx;
+  y += dt * vy;
+  z += dt * vz;
+  o[0] = x, o[1] = y, o[2] = z, o[3] = 0.0;
+  o[4] = vx, o[5] = vy, o[6] = vz, o[7] = 0.0;
+  return squared(x - x0, y - y0, z - z0);
+}
+}  // namespace
+
 #if defined(__AVX512F__)
 
 const char* pair_kernel_isa() { return "avx512"; }
@@ -140,6 +161,61 @@ inline void store_block(double* out, __m512d fx, __m512d fy, __m512d fz) {
 }
 }  // namespace
 
+namespace {
+// In place 8x8 transpose: rows to columns and back (the network of load_columns, all
+// eight outputs; 24 shuffles).
+inline void transpose8(__m512d r[8]) {
+  const __m512d t0 = _mm512_unpacklo_pd(r[0], r[1]), t1 = _mm512_unpackhi_pd(r[0], r[1]);
+  const __m512d t2 = _mm512_unpacklo_pd(r[2], r[3]), t3 = _mm512_unpackhi_pd(r[2], r[3]);
+  const __m512d t4 = _mm512_unpacklo_pd(r[4], r[5]), t5 = _mm512_unpackhi_pd(r[4], r[5]);
+  const __m512d t6 = _mm512_unpacklo_pd(r[6], r[7]), t7 = _mm512_unpackhi_pd(r[6], r[7]);
+  const __m512d u0 = _mm512_shuffle_f64x2(t0, t2, 0x88), u4 = _mm512_shuffle_f64x2(t4, t6, 0x88);
+  const __m512d u1 = _mm512_shuffle_f64x2(t1, t3, 0x88), u5 = _mm512_shuffle_f64x2(t5, t7, 0x88);
+  const __m512d u2 = _mm512_shuffle_f64x2(t0, t2, 0xDD), u6 = _mm512_shuffle_f64x2(t4, t6, 0xDD);
+  const __m512d u3 = _mm512_shuffle_f64x2(t1, t3, 0xDD), u7 = _mm512_shuffle_f64x2(t5, t7, 0xDD);
+  r[0] = _mm512_shuffle_f64x2(u0, u4, 0x88), r[4] = _mm512_shuffle_f64x2(u0, u4, 0xDD);
+  r[1] = _mm512_shuffle_f64x2(u1, u5, 0x88), r[5] = _mm512_shuffle_f64x2(u1, u5, 0xDD);
+  r[2] = _mm512_shuffle_f64x2(u2, u6, 0x88), r[6] = _mm512_shuffle_f64x2(u2, u6, 0xDD);
+  r[3] = _mm512_shuffle_f64x2(u3, u7, 0x88), r[7] = _mm512_shuffle_f64x2(u3, u7, 0xDD);
+}
+}  // namespace
+
+double kick_kick_drift_rows(const double* cur, const double* fx, const double* fy,
+                            const double* fz, int first, int last, double h, double dt,
+                            const double* x0, const double* y0, const double* z0, double* next) {
+  const __m512d vh = _mm512_set1_pd(h), vdt = _mm512_set1_pd(dt);
+  __m512d worst = _mm512_setzero_pd();
+  int i = first;
+  for (; i + kGrainBlock <= last; i += kGrainBlock) {
+    const double* a = cur + std::size_t(kPackedWidth) * i;
+    __m512d r[8];
+    for (int l = 0; l < 8; ++l) r[l] = _mm512_load_pd(a + kPackedWidth * l);
+    transpose8(r);  // r[c] = column c of the eight rows
+    const int k = i - first;
+    const __m512d f[3] = {_mm512_load_pd(fx + k), _mm512_load_pd(fy + k), _mm512_load_pd(fz + k)};
+    __m512d d2 = _mm512_setzero_pd();
+    for (int c = 0; c < 3; ++c) {
+      r[4 + c] = _mm512_fmadd_pd(vh, f[c], r[4 + c]);
+      r[4 + c] = _mm512_fmadd_pd(vh, f[c], r[4 + c]);
+      r[c] = _mm512_fmadd_pd(vdt, r[4 + c], r[c]);
+    }
+    const __m512d dx = _mm512_sub_pd(r[0], _mm512_loadu_pd(x0 + i));
+    const __m512d dy = _mm512_sub_pd(r[1], _mm512_loadu_pd(y0 + i));
+    const __m512d dz = _mm512_sub_pd(r[2], _mm512_loadu_pd(z0 + i));
+    d2 = _mm512_fmadd_pd(dz, dz, _mm512_fmadd_pd(dy, dy, _mm512_mul_pd(dx, dx)));
+    worst = _mm512_max_pd(worst, d2);
+    transpose8(r);  // back to rows; columns 3 and 7 stay the rows' zeros
+    double* o = next + std::size_t(kPackedWidth) * i;
+    for (int l = 0; l < 8; ++l) _mm512_store_pd(o + kPackedWidth * l, r[l]);
+  }
+  double w = _mm512_reduce_max_pd(worst);
+  for (; i < last; ++i)
+    w = std::max(w, kick_kick_drift_row(cur + std::size_t(kPackedWidth) * i, fx[i - first],
+                                        fy[i - first], fz[i - first], h, dt, x0[i], y0[i], z0[i],
+                                        next + std::size_t(kPackedWidth) * i));
+  return w;
+}
+
 void store_pair_forces(const ContactLaw& law, const Cylinder& cyl, const double* packed,
                        const int* row, const int* idx, int m, int block_begin, int block_end,
                        double* f) {
@@ -192,6 +268,17 @@ void full_block_forces(const ContactLaw& law, const Cylinder& cyl, const double*
 #else
 
 const char* pair_kernel_isa() { return "portable"; }
+
+double kick_kick_drift_rows(const double* cur, const double* fx, const double* fy,
+                            const double* fz, int first, int last, double h, double dt,
+                            const double* x0, const double* y0, const double* z0, double* next) {
+  double w = 0.0;
+  for (int i = first; i < last; ++i)
+    w = std::max(w, kick_kick_drift_row(cur + std::size_t(kPackedWidth) * i, fx[i - first],
+                                        fy[i - first], fz[i - first], h, dt, x0[i], y0[i], z0[i],
+                                        next + std::size_t(kPackedWidth) * i));
+  return w;
+}
 
 void full_block_forces(const ContactLaw& law, const Cylinder& cyl, const double* packed,
                        const int* block_start, const int* block_index, int n, int block_begin,

@@ -85,6 +85,14 @@ void full_block_forces(const ContactLaw& law, const Cylinder& cyl, const double*
                        const int* block_start, const int* block_index, int n, int block_begin,
                        int block_end, double* fx, double* fy, double* fz);
 
+// The end of a fused step (stored_step.hpp) for grains [first, last): with the forces
+// fx[i - first] (fy, fz) and the rows of `cur`, v' = (v + h f) + h f and x' = x + dt v'
+// go to the rows of `next`. Returns the largest squared() displacement of x' from
+// (x0, y0, z0)[i]. Eight grains per vector where the rows allow.
+double kick_kick_drift_rows(const double* cur, const double* fx, const double* fy,
+                            const double* fz, int first, int last, double h, double dt,
+                            const double* x0, const double* y0, const double* z0, double* next);
+
 // Which inner loop this build runs ("avx512" or "portable"), for benchmark reports.
 const char* pair_kernel_isa();
 

@@ -13,13 +13,16 @@ namespace {
 // Grains whose forces a thread computes before finishing them: the forces stay in L1.
 constexpr int kChunk = 8 * kGrainBlock;
 
-// The force part both passes share: for each grain i of the calling thread's share, its
-// force (pairs, wall, intruder's push) goes to finish(i, row_i, fx, fy, fz), which
-// returns a squared displacement; the largest is returned. Runs the parallel region.
+// The force part both passes share: for the calling thread's share of the grains, chunk
+// by chunk, the forces (pairs, then wall, then the intruder's push) go to buffers and
+// finish(first, last, fx, fy, fz) takes the chunk's grains [first, last) (fx[i - first]
+// for grain i) and returns a squared displacement; the largest is returned. Runs the
+// parallel region and times each thread's share.
 template <class Finish>
 double force_pass(const ContactLaw& law, const Cylinder& cyl, const NeighborList& nl,
                   std::span<const int> wall_near, std::span<const int> intruder_near,
-                  const IntruderPush& push, int n, PairForces& pf, Finish finish) {
+                  const IntruderPush& push, int n, GrainShares& shares, PairForces& pf,
+                  Finish finish) {
   const bool full = nl.kind() == ListKind::Full;
   const int m = full ? 0 : int(nl.pairs());
   if (!full) pf.f.resize(pair_force_doubles(m));
@@ -32,10 +35,11 @@ double force_pass(const ContactLaw& law, const Cylinder& cyl, const NeighborList
   double* __restrict f = pf.f.data();
   const int blocks = (m + kPairBlock - 1) / kPairBlock;
   double worst = 0.0;  // max is exact, so the reduction order does not matter
-#pragma omp parallel reduction(max : worst)
+#pragma omp parallel num_threads(shares.threads()) reduction(max : worst)
   {
+    const double t0 = omp_get_wtime();
     const int t = omp_get_thread_num(), nt = omp_get_num_threads();
-    const int lo = grain_share(n, t, nt), hi = grain_share(n, t + 1, nt);
+    const int lo = shares.lo(t), hi = shares.hi(t);
     if (!full) {
       // The blocks holding this thread's rows (a block across two threads' rows goes to
       // the first).
@@ -52,32 +56,27 @@ double force_pass(const ContactLaw& law, const Cylinder& cyl, const NeighborList
     alignas(64) double bx[kChunk], by[kChunk], bz[kChunk];
     for (int first = lo; first < hi; first += kChunk) {  // lo is a whole block
       const int last = std::min(first + kChunk, hi);
-      // Each grain sums its own row: no pair forces to share, no barrier.
-      if (full)
+      if (full) {
+        // Each grain sums its own row: no pair forces to share, no barrier.
         full_block_forces(law, cyl, packed, nl.block_start().data(), nl.block_index().data(), n,
                           first / kGrainBlock, (last + kGrainBlock - 1) / kGrainBlock, bx, by, bz);
-      for (int i = first; i < last; ++i) {
-        const double* a = packed + std::size_t(kPackedWidth) * i;
-        double fx, fy, fz;
-        if (full) {
-          fx = bx[i - first], fy = by[i - first], fz = bz[i - first];
-        } else {
-          sum_pair_forces(f, start, cstart, cpairs, i, fx, fy, fz);
-        }
-        if (w != w_end && *w == i) {
-          wall_contact(law, cyl.radius, 0.5, a[1], a[2], a[5], a[6], fy, fz);
-          ++w;
-        }
-        if (c != c_end && *c == i) {
-          const std::size_t k = std::size_t(c - c0);
-          fx -= push.fx[k];
-          fy -= push.fy[k];
-          fz -= push.fz[k];
-          ++c;
-        }
-        worst = std::max(worst, finish(i, a, fx, fy, fz));
+      } else {
+        for (int i = first; i < last; ++i)
+          sum_pair_forces(f, start, cstart, cpairs, i, bx[i - first], by[i - first], bz[i - first]);
       }
+      for (; w != w_end && *w < last; ++w) {
+        const double* a = packed + std::size_t(kPackedWidth) * *w;
+        wall_contact(law, cyl.radius, 0.5, a[1], a[2], a[5], a[6], by[*w - first], bz[*w - first]);
+      }
+      for (; c != c_end && *c < last; ++c) {
+        const std::size_t k = std::size_t(c - c0);
+        bx[*c - first] -= push.fx[k];
+        by[*c - first] -= push.fy[k];
+        bz[*c - first] -= push.fz[k];
+      }
+      worst = std::max(worst, finish(first, last, bx, by, bz));
     }
+    shares.record(t, omp_get_wtime() - t0);
   }
   return worst;
 }
@@ -85,16 +84,19 @@ double force_pass(const ContactLaw& law, const Cylinder& cyl, const NeighborList
 
 void forces_stored(const ContactLaw& law, const Cylinder& cyl, const NeighborList& nl,
                    std::span<const int> wall_near, std::span<const int> intruder_near,
-                   const IntruderPush& push, bool kick, double h, PairForces& pf, Grains& g) {
-  force_pass(law, cyl, nl, wall_near, intruder_near, push, int(g.size()), pf,
-             [&](int i, const double*, double fx, double fy, double fz) {
-               g.fx[i] = fx;
-               g.fy[i] = fy;
-               g.fz[i] = fz;
-               if (kick) {
-                 g.vx[i] += h * fx;
-                 g.vy[i] += h * fy;
-                 g.vz[i] += h * fz;
+                   const IntruderPush& push, bool kick, double h, GrainShares& shares,
+                   PairForces& pf, Grains& g) {
+  force_pass(law, cyl, nl, wall_near, intruder_near, push, int(g.size()), shares, pf,
+             [&](int first, int last, const double* fx, const double* fy, const double* fz) {
+               for (int i = first; i < last; ++i) {
+                 g.fx[i] = fx[i - first];
+                 g.fy[i] = fy[i - first];
+                 g.fz[i] = fz[i - first];
+               }
+               for (int i = first; kick && i < last; ++i) {
+                 g.vx[i] += h * fx[i - first];
+                 g.vy[i] += h * fy[i - first];
+                 g.vz[i] += h * fz[i - first];
                }
                return 0.0;
              });
@@ -103,33 +105,17 @@ void forces_stored(const ContactLaw& law, const Cylinder& cyl, const NeighborLis
 double forces_kick_drift(const ContactLaw& law, const Cylinder& cyl, const NeighborList& nl,
                          std::span<const int> wall_near, std::span<const int> intruder_near,
                          const IntruderPush& push, double h, double dt, const Doubles& rx,
-                         const Doubles& ry, const Doubles& rz, int n, PairForces& pf) {
+                         const Doubles& ry, const Doubles& rz, int n, GrainShares& shares,
+                         PairForces& pf) {
   pf.next.resize(packed_doubles(n));
   write_sentinel(pf.next.data(), n);
-  double* __restrict out = pf.next.data();
-  const double* __restrict x0 = rx.data();
-  const double* __restrict y0 = ry.data();
-  const double* __restrict z0 = rz.data();
+  const double* cur = pf.packed.data();
+  double* out = pf.next.data();
   const double worst = force_pass(
-      law, cyl, nl, wall_near, intruder_near, push, n, pf,
-      [&](int i, const double* a, double fx, double fy, double fz) {
-        // The closing kick of this step, then the opening kick and drift of the next, as
-        // forces_stored() and kick_drift() write them.
-        double vx = a[4], vy = a[5], vz = a[6];
-        vx += h * fx;
-        vy += h * fy;
-        vz += h * fz;
-        vx += h * fx;
-        vy += h * fy;
-        vz += h * fz;
-        double x = a[0], y = a[1], z = a[2];
-        x += dt * vx;
-        y += dt * vy;
-        z += dt * vz;
-        double* o = out + std::size_t(kPackedWidth) * i;
-        o[0] = x, o[1] = y, o[2] = z, o[3] = 0.0;
-        o[4] = vx, o[5] = vy, o[6] = vz, o[7] = 0.0;
-        return squared(x - x0[i], y - y0[i], z - z0[i]);
+      law, cyl, nl, wall_near, intruder_near, push, n, shares, pf,
+      [&](int first, int last, const double* fx, const double* fy, const double* fz) {
+        return kick_kick_drift_rows(cur, fx, fy, fz, first, last, h, dt, rx.data(), ry.data(),
+                                    rz.data(), out);
       });
   std::swap(pf.packed, pf.next);
   return worst;

@@ -12,7 +12,8 @@
 // writes the next packed state. That halves the bytes a step moves (bench/RESULTS.md);
 // System::advance() decides when it applies.
 //
-// Each thread owns the same blocks of grains in every pass (grain_share()) and, for
+// Each thread owns the same blocks of grains in every pass (grain_shares.hpp; both
+// passes record their threads' times there) and, for
 // `half-stored`, the pairs of their rows, so a grain's data stays in the cache of the core
 // that updates it. The wall and intruder sums are those of wall_forces() and
 // intruder_forces(), in the same order: the forces are bitwise those of the separate
@@ -26,6 +27,7 @@
 #include "contact.hpp"
 #include "forces.hpp"
 #include "geometry.hpp"
+#include "grain_shares.hpp"
 #include "neighbor_list.hpp"
 #include "particles.hpp"
 
@@ -35,7 +37,8 @@ namespace gd {
 // (intruder_push() of forces.hpp). Overwrites the grain forces; with kick, then v += h f.
 void forces_stored(const ContactLaw& law, const Cylinder& cyl, const NeighborList& nl,
                    std::span<const int> wall_near, std::span<const int> intruder_near,
-                   const IntruderPush& push, bool kick, double h, PairForces& pf, Grains& g);
+                   const IntruderPush& push, bool kick, double h, GrainShares& shares,
+                   PairForces& pf, Grains& g);
 
 // Pass 2 and the next pass 1 of n grains. pf.packed holds positions x and half-step
 // velocities v; with the forces f of that state: v' = (v + h f) + h f, x' = x + dt v',
@@ -44,6 +47,7 @@ void forces_stored(const ContactLaw& law, const Cylinder& cyl, const NeighborLis
 double forces_kick_drift(const ContactLaw& law, const Cylinder& cyl, const NeighborList& nl,
                          std::span<const int> wall_near, std::span<const int> intruder_near,
                          const IntruderPush& push, double h, double dt, const Doubles& rx,
-                         const Doubles& ry, const Doubles& rz, int n, PairForces& pf);
+                         const Doubles& ry, const Doubles& rz, int n, GrainShares& shares,
+                         PairForces& pf);
 
 }  // namespace gd

@@ -93,7 +93,10 @@ void System::advance(long steps) {
   // Pass 1, then (steps - 1) times pass 2 fused with the next pass 1, then pass 2: the
   // full-step velocities exist only at the end, where a caller can read them.
   const double h = 0.5 * p_.dt;
-  const double worst2 = kick_drift(g_, h, p_.dt, ref_x_, ref_y_, ref_z_, &workspace_.pairs.packed);
+  const int n = int(g_.size());
+  shares_.fit(n);
+  const double worst2 =
+      kick_drift(g_, h, p_.dt, ref_x_, ref_y_, ref_z_, shares_, &workspace_.pairs.packed);
   if (!p_.hold_intruder) kick_drift(in_, h, p_.dt);
   bool stale = false;  // the grain arrays' x and v lag the packed state
   rebuild_if_moved(worst2, stale);
@@ -101,7 +104,8 @@ void System::advance(long steps) {
     intruder_contacts();
     const double w2 =
         forces_kick_drift(p_.law, p_.cylinder, nl_, wall_near_, intruder_near_, push_, h, p_.dt,
-                          ref_x_, ref_y_, ref_z_, int(g_.size()), workspace_.pairs);
+                          ref_x_, ref_y_, ref_z_, n, shares_, workspace_.pairs);
+    shares_.rebalance(nl_.block_start());
     stale = true;
     if (!p_.hold_intruder) {
       kick(in_, h);
@@ -118,7 +122,8 @@ void System::advance(long steps) {
 
 void System::separate_step() {
   const double h = 0.5 * p_.dt;
-  const double worst2 = kick_drift(g_, h, p_.dt, ref_x_, ref_y_, ref_z_);
+  shares_.fit(int(g_.size()));
+  const double worst2 = kick_drift(g_, h, p_.dt, ref_x_, ref_y_, ref_z_, shares_);
   if (!p_.hold_intruder) kick_drift(in_, h, p_.dt);
   bool stale = false;
   rebuild_if_moved(worst2, stale);
@@ -148,8 +153,10 @@ void System::intruder_contacts() {
 void System::compute_forces(bool kick_grains) {
   if (fused_step(p_.strategy)) {
     intruder_contacts();
+    shares_.fit(int(g_.size()));
     forces_stored(p_.law, p_.cylinder, nl_, wall_near_, intruder_near_, push_, kick_grains,
-                  0.5 * p_.dt, workspace_.pairs, g_);
+                  0.5 * p_.dt, shares_, workspace_.pairs, g_);
+    shares_.rebalance(nl_.block_start());
   } else {
     in_.fx = p_.external_force;
     in_.fy = in_.fz = 0.0;

@@ -100,6 +100,7 @@ class System {
   NeighborList nl_;
   ForceWorkspace workspace_;
   IntruderPush push_;
+  GrainShares shares_;  // the threads' grains in the passes of a step
   std::vector<int> intruder_near_, wall_near_;
   Doubles ref_x_, ref_y_, ref_z_;  // positions at the last rebuild
   double ref_in_[3] = {0, 0, 0};
