@@ -11,6 +11,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 CONFIG = ROOT / "runs/table/phi0.620_D5.toml"
 IN_SPEED = ROOT / "bench/lammps/in.speed"
+IN_SPEED_LIGGGHTS = ROOT / "bench/liggghts/in.speed"
 FORCE = 0.5
 
 
@@ -18,13 +19,14 @@ def sh(cmd, **kw):
     return subprocess.run(cmd, check=True, text=True, capture_output=True, **kw)
 
 
-def ensure_lammps():
-    if shutil.which("lmp") and shutil.which("mpirun"):
+def ensure_debian(exe, packages):
+    """Install Debian `packages` unless `exe` and mpirun are on PATH."""
+    if shutil.which(exe) and shutil.which("mpirun"):
         return
-    print("installing LAMMPS from Debian (lammps, openmpi-bin) ...", flush=True)
+    print(f"installing {', '.join(packages)} from Debian ...", flush=True)
     env = dict(os.environ, DEBIAN_FRONTEND="noninteractive")
     subprocess.run(["apt-get", "update", "-qq"], check=True, env=env)
-    subprocess.run(["apt-get", "install", "-y", "-qq", "lammps", "openmpi-bin"], check=True, env=env)
+    subprocess.run(["apt-get", "install", "-y", "-qq", *packages], check=True, env=env)
 
 
 def ensure_granudrag(path):
