@@ -121,9 +121,12 @@ double max_overlap(const System& s) {
   const Grains& g = s.grains();
   const Intruder& in = s.intruder();
   const Cylinder& cyl = s.params().cylinder;
-  double worst = 0;
-  for (std::size_t i = 0; i < g.size(); ++i)
-    for (int j : s.neighbors().row(int(i)))
+  double worst = 0;  // max is exact: the reduction's order does not matter
+  const NeighborList& nl = s.neighbors();
+  const int n = int(g.size());
+#pragma omp parallel for schedule(static) reduction(max : worst)
+  for (int i = 0; i < n; ++i)
+    for (int j : nl.row(i))
       worst = std::max(worst, overlap(1.0, cyl.min_image(g.x[i] - g.x[j]), g.y[i] - g.y[j],
                                       g.z[i] - g.z[j]));
   const double dij = 0.5 * (in.diameter + 1.0);
