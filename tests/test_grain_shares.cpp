@@ -21,7 +21,9 @@ void expect_cover(const GrainShares& s, int n) {
   for (int t = 0; t < s.threads(); ++t) {
     EXPECT_LE(s.lo(t), s.hi(t));
     EXPECT_EQ(s.lo(t) % kGrainBlock, 0);
-    if (t > 0) EXPECT_EQ(s.lo(t), s.hi(t - 1));
+    if (t > 0) {
+      EXPECT_EQ(s.lo(t), s.hi(t - 1));
+    }
   }
 }
 
