@@ -1,5 +1,5 @@
-// GCC 12 warns that the AVX-512 intrinsics' own undefined-vector temporaries "are" or "may be
-// used" uninitialized (GCC bug 105593, fixed in GCC 13): silenced here, where they are inlined.
+// GCC 12 warns that the AVX-512 intrinsics' own placeholder vectors (_mm512_undefined_pd) "are"
+// or "may be used" uninitialized, a false positive: silenced here, where they are inlined.
 #if defined(__GNUC__) && !defined(__clang__) && __GNUC__ < 13
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #pragma GCC diagnostic ignored "-Wuninitialized"
