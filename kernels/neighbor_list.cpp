@@ -72,6 +72,10 @@ void NeighborList::build_blocks() {
     block_start_[b + 1] = block_start_[b] + width;
   }
   block_index_.resize(std::size_t(kGrainBlock) * block_start_[nb]);
+  // The list's size follows the packing; capacity left by a larger list at an earlier
+  // rebuild is given back (rebuilds are rare, a copy is cheap against one).
+  if (block_index_.capacity() > block_index_.size() + block_index_.size() / 8)
+    block_index_.shrink_to_fit();
 #pragma omp parallel for schedule(static)
   for (int b = 0; b < nb; ++b)
     for (int k = 0; k < block_start_[b + 1] - block_start_[b]; ++k)
