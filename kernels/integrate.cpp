@@ -13,10 +13,7 @@ namespace gd {
 double kick_drift(Grains& g, double h, double dt, const Doubles& rx, const Doubles& ry,
                   const Doubles& rz, const GrainShares& shares, Doubles* packed) {
   const int n = int(g.size());
-  if (packed) {
-    packed->resize(packed_doubles(n));
-    write_sentinel(packed->data(), n);
-  }
+  if (packed) size_packed(*packed, n);
   double* __restrict x = g.x.data();
   double* __restrict y = g.y.data();
   double* __restrict z = g.z.data();

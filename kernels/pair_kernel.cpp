@@ -20,16 +20,17 @@ namespace {
 constexpr double kGrainContact = 1.0;  // d_ij of two grains of diameter 1
 }
 
-void write_sentinel(double* packed, std::size_t n) {
-  double* o = packed + kPackedWidth * n;
+void size_packed(Doubles& packed, std::size_t n) {
+  if (packed.size() == packed_doubles(n)) return;
+  packed.resize(packed_doubles(n));
+  double* o = packed.data() + kPackedWidth * n;
   for (int c = 0; c < kPackedWidth; ++c) o[c] = 0.0;
   o[1] = 1e6;  // y: a million radii away
 }
 
 void pack_state(const Grains& g, Doubles& packed) {
   const int n = int(g.size());
-  packed.resize(packed_doubles(n));
-  write_sentinel(packed.data(), n);
+  size_packed(packed, n);
   double* __restrict out = packed.data();
   const double* __restrict x = g.x.data();
   const double* __restrict y = g.y.data();

@@ -26,7 +26,9 @@ inline constexpr int kPackedWidth = 8;
 // blocked full list points to it). packed_doubles(n) is the size.
 void pack_state(const Grains& g, Doubles& packed);
 inline std::size_t packed_doubles(std::size_t n) { return kPackedWidth * (n + 1); }
-void write_sentinel(double* packed, std::size_t n);
+// Sizes a packed state for n grains; its sentinel row is written when the size changes
+// (no kernel writes row n, so it stays).
+void size_packed(Doubles& packed, std::size_t n);
 // The positions and velocities of a packed state back into the grain arrays.
 void unpack_state(const Doubles& packed, Grains& g);
 

@@ -107,8 +107,7 @@ double forces_kick_drift(const ContactLaw& law, const Cylinder& cyl, const Neigh
                          const IntruderPush& push, double h, double dt, const Doubles& rx,
                          const Doubles& ry, const Doubles& rz, int n, GrainShares& shares,
                          PairForces& pf) {
-  pf.next.resize(packed_doubles(n));
-  write_sentinel(pf.next.data(), n);
+  size_packed(pf.next, n);
   const double* cur = pf.packed.data();
   double* out = pf.next.data();
   const double worst = force_pass(

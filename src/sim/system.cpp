@@ -45,6 +45,7 @@ System::System(const EngineParams& params, Grains grains, Intruder intruder)
       grid_(params.cylinder, kGrainDiameter + params.skin) {
   check_params();
   rebuild();
+  shares_.fit(int(g_.size()));
   compute_forces(false);
 }
 
@@ -85,82 +86,72 @@ void System::check_params() const {
 }
 
 void System::advance(long steps) {
-  if (steps <= 0) return;
-  if (!fused_step(p_.strategy)) {
-    for (long s = 0; s < steps; ++s) separate_step();
-    return;
-  }
-  // Pass 1, then (steps - 1) times pass 2 fused with the next pass 1, then pass 2: the
-  // full-step velocities exist only at the end, where a caller can read them.
+  // Fused strategies: pass 1, then (steps - 1) times pass 2 fused with the next pass 1,
+  // then pass 2; the full-step velocities exist only at the end, where a caller can read
+  // them. Otherwise every step is pass 1 and the separate kernels.
+  const bool fused = fused_step(p_.strategy);
+  const long stretch = fused ? steps : 1;
   const double h = 0.5 * p_.dt;
   const int n = int(g_.size());
   shares_.fit(n);
-  const double worst2 =
-      kick_drift(g_, h, p_.dt, ref_x_, ref_y_, ref_z_, shares_, &workspace_.pairs.packed);
-  if (!p_.hold_intruder) kick_drift(in_, h, p_.dt);
-  bool stale = false;  // the grain arrays' x and v lag the packed state
-  rebuild_if_moved(worst2, stale);
-  for (long s = 1; s < steps; ++s) {
-    intruder_contacts();
-    const double w2 =
-        forces_kick_drift(p_.law, p_.cylinder, nl_, wall_near_, intruder_near_, push_, h, p_.dt,
-                          ref_x_, ref_y_, ref_z_, n, shares_, workspace_.pairs);
-    shares_.rebalance(nl_.block_start());
-    stale = true;
-    if (!p_.hold_intruder) {
-      kick(in_, h);
-      kick_drift(in_, h, p_.dt);
+  for (long done = 0; done < steps; done += stretch) {
+    const double worst2 = kick_drift(g_, h, p_.dt, ref_x_, ref_y_, ref_z_, shares_,
+                                     fused ? &workspace_.pairs.packed : nullptr);
+    if (!p_.hold_intruder) kick_drift(in_, h, p_.dt);
+    if (needs_rebuild(worst2)) rebuild();
+    bool stale = false;  // the grain arrays' x and v lag the packed state
+    for (long s = 1; s < stretch; ++s) {
+      intruder_contacts();
+      const double w2 =
+          forces_kick_drift(p_.law, p_.cylinder, nl_, wall_near_, intruder_near_, push_, h, p_.dt,
+                            ref_x_, ref_y_, ref_z_, n, shares_, workspace_.pairs);
+      shares_.rebalance(nl_.block_start());
+      stale = true;
+      if (!p_.hold_intruder) {
+        kick(in_, h);
+        kick_drift(in_, h, p_.dt);
+      }
+      ++steps_;
+      if (needs_rebuild(w2)) {
+        unpack_state(workspace_.pairs.packed, g_);
+        stale = false;
+        rebuild();
+      }
     }
+    if (stale) unpack_state(workspace_.pairs.packed, g_);
+    compute_forces(fused);  // the fused pass 2 ends with the grains' closing half kick
+    if (!fused) kick(g_, h);
+    if (!p_.hold_intruder) kick(in_, h);
     ++steps_;
-    rebuild_if_moved(w2, stale);
   }
-  if (stale) unpack_state(workspace_.pairs.packed, g_);
-  compute_forces(true);  // ends with the grains' closing half kick
-  if (!p_.hold_intruder) kick(in_, h);
-  ++steps_;
 }
 
-void System::separate_step() {
-  const double h = 0.5 * p_.dt;
-  shares_.fit(int(g_.size()));
-  const double worst2 = kick_drift(g_, h, p_.dt, ref_x_, ref_y_, ref_z_, shares_);
-  if (!p_.hold_intruder) kick_drift(in_, h, p_.dt);
-  bool stale = false;
-  rebuild_if_moved(worst2, stale);
-  compute_forces(false);
-  kick(g_, h);
-  if (!p_.hold_intruder) kick(in_, h);
-  ++steps_;
-}
-
-void System::rebuild_if_moved(double worst2, bool& stale) {
+bool System::needs_rebuild(double worst2) const {
   // A list stays valid while any two particles have together moved less than the skin.
   const double dg = std::sqrt(worst2);
   const double di = std::hypot(in_.x - ref_in_[0], in_.y - ref_in_[1], in_.z - ref_in_[2]);
-  if (dg + std::max(dg, di) <= p_.skin) return;
-  if (stale) unpack_state(workspace_.pairs.packed, g_);
-  stale = false;
-  rebuild();
+  return dg + std::max(dg, di) > p_.skin;
 }
 
-void System::intruder_contacts() {
+void System::drive_and_wall() {
   in_.fx = p_.external_force;
   in_.fy = in_.fz = 0.0;
   wall_force_intruder(p_.law, p_.cylinder, in_);
+}
+
+void System::intruder_contacts() {
+  drive_and_wall();
   intruder_push(p_.law, p_.cylinder, intruder_near_, workspace_.pairs.packed, in_, push_);
 }
 
 void System::compute_forces(bool kick_grains) {
   if (fused_step(p_.strategy)) {
     intruder_contacts();
-    shares_.fit(int(g_.size()));
     forces_stored(p_.law, p_.cylinder, nl_, wall_near_, intruder_near_, push_, kick_grains,
                   0.5 * p_.dt, shares_, workspace_.pairs, g_);
     shares_.rebalance(nl_.block_start());
   } else {
-    in_.fx = p_.external_force;
-    in_.fy = in_.fz = 0.0;
-    wall_force_intruder(p_.law, p_.cylinder, in_);
+    drive_and_wall();
     pair_forces(p_.strategy, p_.law, p_.cylinder, nl_, workspace_, g_);
     wall_forces(p_.law, p_.cylinder, wall_near_, g_);
     intruder_forces(p_.law, p_.cylinder, intruder_near_, g_, in_, push_);

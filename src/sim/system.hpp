@@ -81,12 +81,12 @@ class System {
 
  private:
   void rebuild();
-  // Rebuild when the grains' largest squared displacement worst2 (or the intruder's) has
-  // used up the skin; first the grain arrays are brought up to the packed state if stale.
-  void rebuild_if_moved(double worst2, bool& stale);
-  void separate_step();  // the step of the half-buffers strategy
-  // The intruder's force from the drive, the wall and the grains of the packed state; the
-  // grains' share of it goes to push_.
+  // Whether the grains' largest squared displacement worst2 (or the intruder's) since the
+  // last build has used up the skin.
+  bool needs_rebuild(double worst2) const;
+  void drive_and_wall();  // the intruder's force from F_ex and the wall
+  // That, and the grains' push on the intruder read from the packed state; the grains'
+  // share of the push goes to push_.
   void intruder_contacts();
   void check_params() const;
   // Forces on everything; the stored strategy can end with the grains' half kick.
