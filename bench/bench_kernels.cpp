@@ -1,7 +1,8 @@
 // bench/bench_kernels.cpp: the engine's kernels on relaxed packings at phi = 0.62:
 //   small: R = 7.5, Lx = 60, D = 5 (the paper's cylinder), N = 12,478
 //   large: R = 15, Lx = 120, D = 10 (the paper's D = 10 cylinder), N = 99,820
-// Arguments: /size (0 small, 1 large)/threads. Counters: ns per particle (per step for
+//   large 2: R = 15, Lx = 1200, D = 1, ~1,004,000 grains (see tiled())
+// Arguments: /size (0 small, 1 large, 2 a million)/threads. Counters: ns per particle (per step for
 // the step benchmark) and steps/s. Packings are made once per process, seed 1.
 #include <benchmark/benchmark.h>
 #include <omp.h>
@@ -26,33 +27,40 @@ struct Packing {
   Intruder intruder;
 };
 
-// size 2: the large packing repeated 10 times along the periodic axis (Lx = 1200,
-// 998,200 grains, one intruder): a FIRE packing of a million grains takes hours, and
-// the copies have the same local structure, so the same work per grain.
+// size 2: a packing of the large cylinder with a D = 1 intruder, repeated 10 times along
+// the periodic axis (Lx = 1200, ~1,004,000 grains): a FIRE packing of a million grains
+// takes hours. The intruder is one grain's size, so a grain put in its place in every
+// copy but the first leaves the copies as relaxed as the base (a D = 10 intruder's copies
+// left holes that the packing fell into, rebuilding the lists every 100 steps).
 Packing tiled(const Packing& base, int copies) {
   Packing t = base;
-  const std::size_t n = base.grains.size();
+  const std::size_t n = base.grains.size(), m = n + 1;
   const double L = base.cyl.length;
   t.cyl.length = L * copies;
-  t.grains.resize(n * copies);
-  for (int k = 0; k < copies; ++k)
-    for (std::size_t i = 0; i < n; ++i) {
-      const std::size_t s = k * n + i;
-      t.grains.x[s] = base.grains.x[i] + k * L;
-      t.grains.y[s] = base.grains.y[i], t.grains.z[s] = base.grains.z[i];
-      t.grains.vx[s] = base.grains.vx[i], t.grains.vy[s] = base.grains.vy[i];
-      t.grains.vz[s] = base.grains.vz[i];
-      t.grains.id[s] = int(k * n) + base.grains.id[i];
-    }
+  t.grains.resize(n + (copies - 1) * m);
+  auto put = [&](std::size_t s, double x, double y, double z, int id) {
+    t.grains.x[s] = x, t.grains.y[s] = y, t.grains.z[s] = z;
+    t.grains.vx[s] = t.grains.vy[s] = t.grains.vz[s] = 0.0;
+    t.grains.id[s] = id;
+  };
+  for (int k = 0; k < copies; ++k) {
+    const std::size_t first = k == 0 ? 0 : n + (k - 1) * m;
+    for (std::size_t i = 0; i < n; ++i)
+      put(first + i, base.grains.x[i] + k * L, base.grains.y[i], base.grains.z[i],
+          int(first + i));
+    if (k > 0) put(first + n, base.intruder.x + k * L, base.intruder.y, base.intruder.z,
+                   int(first + n));
+  }
   return t;
 }
 
 const Packing& packing(int size) {
   static std::map<int, std::unique_ptr<Packing>> cache;
   auto& p = cache[size];
-  if (!p && size == 2) p = std::make_unique<Packing>(tiled(packing(1), 10));
+  if (!p && size == 2) p = std::make_unique<Packing>(tiled(packing(3), 10));
   if (!p) {
-    const double R = size == 0 ? 7.5 : 15.0, L = size == 0 ? 60.0 : 120.0, D = size == 0 ? 5 : 10;
+    const double R = size == 0 ? 7.5 : 15.0, L = size == 0 ? 60.0 : 120.0;
+    const double D = size == 0 ? 5 : size == 1 ? 10 : 1;
     p = std::make_unique<Packing>();
     p->cyl = Cylinder{R, L};
     auto [g, in] = random_placement(p->cyl, grain_count(0.62, R, L, D), D, 1);
@@ -105,6 +113,7 @@ void BM_PairForces(benchmark::State& st, ForceStrategy strategy) {
   }
   per_particle(st, l.pk.grains.size());
   st.counters["pairs_per_particle"] = double(l.nl.pairs()) / double(l.pk.grains.size());
+  st.counters["reach"] = l.nl.reach();  // full lists only
 }
 
 void BM_MortonSort(benchmark::State& st) {

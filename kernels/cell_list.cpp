@@ -34,12 +34,13 @@ CellGrid::CellGrid(const Cylinder& cyl, double range) {
   inv_w_[1] = inv_w_[2] = ny_ / (2.0 * cyl.radius);
 
   const int n = cell_count();
+  slabs_ = ny_ * nz_ <= kMaxSlabCells;
   std::vector<std::pair<std::uint64_t, int>> code(n);
   for (int ix = 0; ix < nx_; ++ix)
     for (int iy = 0; iy < ny_; ++iy)
       for (int iz = 0; iz < nz_; ++iz) {
         const int l = linear(ix, iy, iz);
-        code[l] = {morton(ix, iy, iz), l};
+        code[l] = {slabs_ ? (std::uint64_t(ix) << 42) | morton(0, iy, iz) : morton(ix, iy, iz), l};
       }
   std::sort(code.begin(), code.end());
   rank_.resize(n);

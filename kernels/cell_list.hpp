@@ -2,6 +2,16 @@
 // built as count -> exclusive scan -> scatter. Cells are numbered in Morton (Z-order) so
 // that particles sorted by cell are close in memory when they are close in space.
 // The permutation is kept apart from the particle data; the caller applies it.
+//
+// Slabs: where a cross-section of the grid has at most kMaxSlabCells cells (the study's
+// cylinders, R up to ~30), cells are numbered slab by slab along the axis, in Morton order
+// of (y, z) inside a slab. A grain's 27 neighbour cells then lie in three consecutive
+// slabs, so a sweep in memory order touches each grain first within about a slab's
+// distance ahead (a few tens of KiB, in order) and drops it a slab behind. In 3-D Morton
+// order of a long cylinder, neighbours are up to a 32-cell cube apart (2 MB at R = 15), the
+// first touches jump about inside it, and once the state outgrows the last-level cache each
+// is a memory round trip: the pair kernel cost 2.8x more per grain at a million grains than
+// at 100,000 (bench/RESULTS.md). Fatter cross-sections keep 3-D Morton order.
 #pragma once
 #include <cstdint>
 #include <span>
@@ -32,7 +42,7 @@ class CellGrid {
   int nx() const { return nx_; }
   int ny() const { return ny_; }
   int nz() const { return nz_; }
-  // Morton rank of the cell holding a point with x in [0, Lx); y, z are clamped to the
+  // Rank (place in the numbering) of the cell holding a point with x in [0, Lx); y, z are clamped to the
   // grid, so a point outside the cylinder still lands in a valid (edge) cell.
   int cell_of(double x, double y, double z) const {
     return rank_[linear(clampi(int(x * inv_w_[0]), nx_), clampi(int((y - lo_) * inv_w_[1]), ny_),
@@ -43,6 +53,11 @@ class CellGrid {
   CellNeighbours neighbours(int c) const;
   // Morton code of integer cell coordinates (21 bits each), exposed for tests.
   static constexpr int kMaxCells = 1 << 21;
+  // Largest cross-section (ny * nz cells) numbered in slabs: 64 x 64 cells, at most
+  // ~5,600 grains (360 KB of packed state) per slab, so three slabs fit a 1 MB L2.
+  static constexpr int kMaxSlabCells = 64 * 64;
+  // Whether cells are numbered slab by slab (true) or in 3-D Morton order.
+  bool slabs() const { return slabs_; }
   static std::uint64_t morton(std::uint32_t ix, std::uint32_t iy, std::uint32_t iz);
 
  private:
@@ -50,10 +65,11 @@ class CellGrid {
   int linear(int ix, int iy, int iz) const { return (ix * ny_ + iy) * nz_ + iz; }
 
   int nx_, ny_, nz_;
+  bool slabs_ = false;
   double lo_;
   double inv_w_[3];
-  std::vector<int> rank_;  // linear cell index -> Morton rank
-  std::vector<int> linear_of_;  // Morton rank -> linear cell index
+  std::vector<int> rank_;  // linear cell index -> rank
+  std::vector<int> linear_of_;  // rank -> linear cell index
 };
 
 // Particles binned by cell. After build(), order[s] is the current slot of the grain that

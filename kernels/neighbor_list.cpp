@@ -1,10 +1,81 @@
+// GCC 12's false uninitialized warnings from the AVX-512 intrinsics' placeholder vectors,
+// as in pair_kernel.cpp.
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ < 13
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#pragma GCC diagnostic ignored "-Wuninitialized"
+#endif
 #include "neighbor_list.hpp"
 
 #include <omp.h>
 
 #include <algorithm>
 
+#if defined(__AVX512F__)
+#include <immintrin.h>
+#endif
+
 namespace gd {
+
+namespace {
+// The candidates of one cell: the grains of its neighbour cells, in neighbours() order
+// and ascending inside a cell, with their positions side by side; padded to a whole
+// vector with slot -1 at a far point (never selected).
+struct Candidates {
+  std::vector<int> j;
+  Doubles x, y, z;
+  int count = 0;
+  void gather(const CellGrid& grid, const CellList& cells, const Grains& g, int c) {
+    const CellNeighbours nb = grid.neighbours(c);
+    count = 0;
+    for (int cc : nb) count += cells.cell_start(cc + 1) - cells.cell_start(cc);
+    const std::size_t padded = (std::size_t(count) + 7) / 8 * 8;
+    j.resize(padded), x.resize(padded), y.resize(padded), z.resize(padded);
+    int q = 0;
+    for (int cc : nb)
+      for (int s = cells.cell_start(cc); s < cells.cell_start(cc + 1); ++s, ++q)
+        j[q] = s, x[q] = g.x[s], y[q] = g.y[s], z[q] = g.z[s];
+    for (; q < int(padded); ++q) j[q] = -1, x[q] = 0.0, y[q] = 1e6, z[q] = 0.0;
+  }
+};
+
+// Writes to out, in candidate order, the candidates j >= first, j != i, closer to
+// (xi, yi, zi) than sqrt(r2max); returns how many. out has room for count + 8 slots (the
+// vector path stores whole vectors). No branch on the test: a row's pairs are a coin
+// toss among its candidates, and mispredicted branches were most of the build.
+int select_in_range(const Candidates& c, const Cylinder& cyl, double r2max, int i, int first,
+                    double xi, double yi, double zi, int* out) {
+  int k = 0;
+#if defined(__AVX512F__) && defined(__AVX512VL__)
+  const __m512d vx = _mm512_set1_pd(xi), vy = _mm512_set1_pd(yi), vz = _mm512_set1_pd(zi);
+  const __m512d length = _mm512_set1_pd(cyl.length), inv = _mm512_set1_pd(1.0 / cyl.length);
+  const __m512d limit = _mm512_set1_pd(r2max);
+  const __m256i vi = _mm256_set1_epi32(i), vfirst = _mm256_set1_epi32(first);
+  for (int q = 0; q < c.count; q += 8) {
+    __m512d dx = _mm512_sub_pd(vx, _mm512_loadu_pd(c.x.data() + q));
+    const __m512d images =
+        _mm512_roundscale_pd(_mm512_mul_pd(dx, inv), _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
+    dx = _mm512_fnmadd_pd(length, images, dx);
+    const __m512d dy = _mm512_sub_pd(vy, _mm512_loadu_pd(c.y.data() + q));
+    const __m512d dz = _mm512_sub_pd(vz, _mm512_loadu_pd(c.z.data() + q));
+    const __m512d r2 = _mm512_fmadd_pd(dz, dz, _mm512_fmadd_pd(dy, dy, _mm512_mul_pd(dx, dx)));
+    const __m256i j = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(c.j.data() + q));
+    const __mmask8 take = _mm512_cmp_pd_mask(r2, limit, _CMP_LT_OQ) &
+                          _mm256_cmpneq_epi32_mask(j, vi) &
+                          _mm256_cmpge_epi32_mask(j, vfirst);
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(out + k), _mm256_maskz_compress_epi32(take, j));
+    k += __builtin_popcount(take);
+  }
+#else
+  for (int q = 0; q < c.count; ++q) {
+    const int j = c.j[q];
+    const double dx = cyl.min_image(xi - c.x[q]), dy = yi - c.y[q], dz = zi - c.z[q];
+    out[k] = j;
+    k += int(squared(dx, dy, dz) < r2max) & int(j != i) & int(j >= first);
+  }
+#endif
+  return k;
+}
+}  // namespace
 
 void NeighborList::build(ListKind kind, double range, const Cylinder& cyl, const CellGrid& grid,
                          const CellList& cells, const Grains& g) {
@@ -17,7 +88,8 @@ void NeighborList::build(ListKind kind, double range, const Cylinder& cyl, const
   start_.resize(n + 1);
 
   // Each thread lists a contiguous block of rows; blocks are concatenated in thread
-  // order, so the list is the same for any thread count.
+  // order, so the list is the same for any thread count. The grains are in cell order,
+  // so the candidates are gathered once per cell, not once per grain.
 #pragma omp parallel num_threads(nt)
   {
     const int t = omp_get_thread_num();
@@ -29,19 +101,20 @@ void NeighborList::build(ListKind kind, double range, const Cylinder& cyl, const
     const double* x = g.x.data();
     const double* y = g.y.data();
     const double* z = g.z.data();
+    Candidates cand;
+    int cell = -1;
+    std::size_t used = 0;
     for (int i = lo; i < hi; ++i) {
       const int ci = grid.cell_of(cyl.wrap(x[i]), y[i], z[i]);
-      const std::size_t before = idx.size();
-      for (int c : grid.neighbours(ci)) {
-        const int b = cells.cell_start(c), e = cells.cell_start(c + 1);
-        for (int j = (kind == ListKind::Half && b <= i) ? i + 1 : b; j < e; ++j) {
-          if (j == i) continue;
-          const double dx = cyl.min_image(x[i] - x[j]), dy = y[i] - y[j], dz = z[i] - z[j];
-          if (dx * dx + dy * dy + dz * dz < r2max) idx.push_back(j);
-        }
-      }
-      cnt[i - lo] = int(idx.size() - before);
+      if (ci != cell) cand.gather(grid, cells, g, cell = ci);
+      if (idx.size() < used + cand.j.size() + 8)
+        idx.resize(std::max(2 * idx.size(), used + cand.j.size() + 8));
+      const int first = kind == ListKind::Half ? i + 1 : 0;
+      const int k = select_in_range(cand, cyl, r2max, i, first, x[i], y[i], z[i], idx.data() + used);
+      used += std::size_t(k);
+      cnt[i - lo] = k;
     }
+    idx.resize(used);
 #pragma omp barrier
 #pragma omp single
     {
@@ -76,15 +149,19 @@ void NeighborList::build_blocks() {
   // rebuild is given back (rebuilds are rare, a copy is cheap against one).
   if (block_index_.capacity() > block_index_.size() + block_index_.size() / 8)
     block_index_.shrink_to_fit();
-#pragma omp parallel for schedule(static)
+  int reach = 0;
+#pragma omp parallel for schedule(static) reduction(max : reach)
   for (int b = 0; b < nb; ++b)
     for (int k = 0; k < block_start_[b + 1] - block_start_[b]; ++k)
       for (int l = 0; l < kGrainBlock; ++l) {
         const int i = b * kGrainBlock + l;
         const bool has = i < n && k < start_[i + 1] - start_[i];
-        block_index_[std::size_t(kGrainBlock) * (block_start_[b] + k) + l] =
-            has ? index_[start_[i] + k] : n;
+        const int j = has ? index_[start_[i] + k] : n;
+        block_index_[std::size_t(kGrainBlock) * (block_start_[b] + k) + l] = j;
+        // Neighbours across the periodic seam sit at the far end: not ahead of the sweep.
+        if (has && j - b * kGrainBlock < n / 2) reach = std::max(reach, j - b * kGrainBlock);
       }
+  reach_ = reach;
   std::vector<int>().swap(index_);  // row() reads the blocked form
 }
 

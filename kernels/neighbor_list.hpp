@@ -55,6 +55,10 @@ class NeighborList {
   // where a row is shorter (and for lanes beyond the last grain).
   std::span<const int> block_start() const { return block_start_; }
   std::span<const int> block_index() const { return block_index_; }
+  // Full lists only: the largest j - 8b over the neighbours j of block b's grains, leaving
+  // out those across the periodic seam. A sweep in slot order that has reached block b has
+  // touched no grain beyond 8b + reach(): how far ahead its first touches run.
+  int reach() const { return reach_; }
   std::size_t bytes() const;  // heap bytes, per-thread build pieces included
 
  private:
@@ -66,6 +70,7 @@ class NeighborList {
   std::vector<int> pair_row_, col_start_, col_pairs_;
   std::vector<int> block_start_;
   Ints block_index_;
+  int reach_ = 0;
   std::vector<std::vector<int>> part_index_;  // per-thread pieces of a build, freed after it
   std::vector<std::vector<int>> part_count_;
 };

@@ -64,6 +64,13 @@ void unpack_state(const Doubles& packed, Grains& g) {
 }
 
 namespace {
+// Asks for the rows of slots [first, first + kGrainBlock) (at most the sentinel, n) to be
+// brought into cache; it changes no result.
+inline void prefetch_rows(const double* packed, int first, int n) {
+  for (int l = 0; l < kGrainBlock; ++l)
+    __builtin_prefetch(packed + std::size_t(kPackedWidth) * std::min(first + l, n));
+}
+
 // One grain of kick_kick_drift_rows(), as forces_stored() and kick_drift() write it.
 inline double kick_kick_drift_row(const double* a, double fx, double fy, double fz, double h,
                                   double dt, double x0, double y0, double z0, double* o) {
@@ -250,9 +257,10 @@ static_assert(kGrainBlock == 8, "one grain per lane of a 512-bit vector");
 
 void full_block_forces(const ContactLaw& law, const Cylinder& cyl, const double* packed,
                        const int* block_start, const int* block_index, int n, int block_begin,
-                       int block_end, double* fx, double* fy, double* fz) {
+                       int block_end, int ahead, double* fx, double* fy, double* fz) {
   for (int b = block_begin; b < block_end; ++b) {
     const int i0 = b * kGrainBlock;
+    if (ahead > 0) prefetch_rows(packed, i0 + ahead, n);
     int ids[kGrainBlock];
     for (int l = 0; l < kGrainBlock; ++l) ids[l] = std::min(i0 + l, n);  // n: the sentinel
     const Lanes a = load_columns(packed, ids);
@@ -289,8 +297,9 @@ double kick_kick_drift_rows(const double* cur, const double* fx, const double* f
 
 void full_block_forces(const ContactLaw& law, const Cylinder& cyl, const double* packed,
                        const int* block_start, const int* block_index, int n, int block_begin,
-                       int block_end, double* fx, double* fy, double* fz) {
-  for (int b = block_begin; b < block_end; ++b)
+                       int block_end, int ahead, double* fx, double* fy, double* fz) {
+  for (int b = block_begin; b < block_end; ++b) {
+    if (ahead > 0) prefetch_rows(packed, b * kGrainBlock + ahead, n);
     for (int l = 0; l < kGrainBlock && b * kGrainBlock + l < n; ++l) {
       const int i = b * kGrainBlock + l;
       const double* a = packed + std::size_t(kPackedWidth) * i;
@@ -305,6 +314,7 @@ void full_block_forces(const ContactLaw& law, const Cylinder& cyl, const double*
       const int o = i - block_begin * kGrainBlock;
       fx[o] = sx, fy[o] = sy, fz[o] = sz;
     }
+  }
 }
 
 void store_pair_forces(const ContactLaw& law, const Cylinder& cyl, const double* packed,

@@ -82,10 +82,21 @@ inline void sum_pair_forces(const double* __restrict f, const int* __restrict st
 // for the grains of blocks [block_begin, block_end), f_i = sum over its row, in row order,
 // one grain per vector lane, stored at fx[i - kGrainBlock * block_begin] (and fy, fz). Each grain's sum is its own, so the result does not depend on
 // the thread count; f_ji is computed as exactly -f_ij (every operation is odd in r_ij and
-// v_ij), so momentum is conserved to the last bit.
+// v_ij), so momentum is conserved to the last bit. With ahead > 0, each block first asks
+// for the rows `ahead` slots further on to be brought into cache (see prefetch_ahead()).
 void full_block_forces(const ContactLaw& law, const Cylinder& cyl, const double* packed,
                        const int* block_start, const int* block_index, int n, int block_begin,
-                       int block_end, double* fx, double* fy, double* fz);
+                       int block_end, int ahead, double* fx, double* fy, double* fz);
+
+// How far ahead of its own rows the full-list kernel prefetches, for a list whose sweep
+// touches grains up to `reach` slots ahead (NeighborList::reach()): just beyond that
+// leading edge, so that every row arrives before its first use. Where the grains are in
+// slabs the edge runs about two slabs ahead and moves through memory in order, but the
+// cell-to-cell jumps of the order inside a slab defeat the hardware's stream detection:
+// once the state is out of cache, those first touches were each a memory round trip.
+// Beyond kMaxAhead (3-D Morton order, where the edge jumps about) no prefetch: 0.
+inline constexpr int kMaxAhead = 16384;
+inline int prefetch_ahead(int reach) { return reach <= kMaxAhead ? reach + 64 : 0; }
 
 // The end of a fused step (stored_step.hpp) for grains [first, last): with the forces
 // fx[i - first] (fy, fz) and the rows of `cur`, v' = (v + h f) + h f and x' = x + dt v'

@@ -34,6 +34,7 @@ double force_pass(const ContactLaw& law, const Cylinder& cyl, const NeighborList
   const double* packed = pf.packed.data();
   double* __restrict f = pf.f.data();
   const int blocks = (m + kPairBlock - 1) / kPairBlock;
+  const int ahead = full ? prefetch_ahead(nl.reach()) : 0;
   double worst = 0.0;  // max is exact, so the reduction order does not matter
 #pragma omp parallel num_threads(shares.threads()) reduction(max : worst)
   {
@@ -59,7 +60,8 @@ double force_pass(const ContactLaw& law, const Cylinder& cyl, const NeighborList
       if (full) {
         // Each grain sums its own row: no pair forces to share, no barrier.
         full_block_forces(law, cyl, packed, nl.block_start().data(), nl.block_index().data(), n,
-                          first / kGrainBlock, (last + kGrainBlock - 1) / kGrainBlock, bx, by, bz);
+                          first / kGrainBlock, (last + kGrainBlock - 1) / kGrainBlock, ahead, bx,
+                          by, bz);
       } else {
         for (int i = first; i < last; ++i)
           sum_pair_forces(f, start, cstart, cpairs, i, bx[i - first], by[i - first], bz[i - first]);

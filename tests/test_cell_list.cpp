@@ -1,4 +1,4 @@
-// Cell grid and cell list: Morton numbering, binning, and the sort order that does not
+// Cell grid and cell list: Morton and slab numbering, binning, and the sort order that does not
 // depend on the order the grains arrived in.
 #include <gtest/gtest.h>
 
@@ -33,6 +33,48 @@ TEST(CellGrid, MortonRanksArePermutationAndFollowZOrder) {
   EXPECT_EQ(int(ranks.size()), grid.cell_count());
   EXPECT_EQ(*ranks.begin(), 0);
   EXPECT_EQ(*ranks.rbegin(), grid.cell_count() - 1);
+}
+
+// The rank of cell (ix, iy, iz) of a grid, from a point at the cell's centre.
+int rank_at(const Cylinder& cyl, const CellGrid& g, int ix, int iy, int iz) {
+  const double wx = cyl.length / g.nx(), wy = 2 * cyl.radius / g.ny();
+  return g.cell_of((ix + 0.5) * wx, -cyl.radius + (iy + 0.5) * wy, -cyl.radius + (iz + 0.5) * wy);
+}
+
+TEST(CellGrid, ThinCylindersAreNumberedSlabBySlabInMortonOrderOfTheCrossSection) {
+  const Cylinder cyl{7.5, 60};  // the paper's D = 5 cylinder: 13 x 13 cells per slab
+  const CellGrid g(cyl, 1.05);
+  ASSERT_TRUE(g.slabs());
+  const int per_slab = g.ny() * g.nz();
+  for (int ix = 0; ix < g.nx(); ++ix)
+    for (int iy = 0; iy < g.ny(); ++iy)
+      for (int iz = 0; iz < g.nz(); ++iz) {
+        // Slab ix holds ranks [ix * per_slab, (ix + 1) * per_slab) ...
+        const int r = rank_at(cyl, g, ix, iy, iz);
+        EXPECT_EQ(r / per_slab, ix);
+        // ... and inside it a 2 x 2 square of (y, z) cells is consecutive, y fastest.
+        if (iy % 2 == 1 && iz % 2 == 1) {
+          EXPECT_EQ(rank_at(cyl, g, ix, iy - 1, iz - 1) + 1, rank_at(cyl, g, ix, iy, iz - 1));
+          EXPECT_EQ(rank_at(cyl, g, ix, iy - 1, iz - 1) + 2, rank_at(cyl, g, ix, iy - 1, iz));
+          EXPECT_EQ(rank_at(cyl, g, ix, iy - 1, iz - 1) + 3, r);
+        }
+      }
+}
+
+TEST(CellGrid, FatCylindersKeepThreeDimensionalMortonOrder) {
+  const Cylinder cyl{40.0, 16};  // 76 x 76 cells per cross-section: more than kMaxSlabCells
+  const CellGrid g(cyl, 1.05);
+  ASSERT_GT(g.ny() * g.nz(), CellGrid::kMaxSlabCells);
+  ASSERT_FALSE(g.slabs());
+  // A 2 x 2 x 2 block of cells at even coordinates has eight consecutive ranks, x fastest.
+  for (int ix = 0; ix + 1 < g.nx(); ix += 2)
+    for (int iy = 0; iy + 1 < g.ny(); iy += 2)
+      for (int iz = 0; iz + 1 < g.nz(); iz += 2) {
+        const int r0 = rank_at(cyl, g, ix, iy, iz);
+        EXPECT_EQ(rank_at(cyl, g, ix + 1, iy, iz), r0 + 1);
+        EXPECT_EQ(rank_at(cyl, g, ix, iy + 1, iz), r0 + 2);
+        EXPECT_EQ(rank_at(cyl, g, ix + 1, iy + 1, iz + 1), r0 + 7);
+      }
 }
 
 TEST(CellGrid, NeighbourCellsAreDistinctAndWrapInX) {

@@ -96,6 +96,32 @@ TEST_P(ListVsBruteForce, HalfListTransposeMatchesTheRows) {
   EXPECT_EQ(rows, cols);
 }
 
+// reach() against its definition, and the bound the slab numbering gives it: a grain's
+// neighbours lie in its own slab and the two beside it, so no sweep touches a grain more
+// than two slabs (plus a block) ahead.
+TEST_P(ListVsBruteForce, ReachIsTheFurthestNeighbourAheadAndAtMostTwoSlabs) {
+  const Cylinder cyl{4.0, 30.0};
+  const double range = 1.05;
+  Sorted s = sorted_random(cyl, 2400, range, GetParam());
+  ASSERT_TRUE(s.grid.slabs());
+  NeighborList nl;
+  nl.build(ListKind::Full, range, cyl, s.grid, s.cells, s.g);
+  const int n = int(s.g.size());
+  int reach = 0;
+  for (int i = 0; i < n; ++i)
+    for (int j : nl.row(i)) {
+      const int ahead = j - i / kGrainBlock * kGrainBlock;
+      if (ahead < n / 2) reach = std::max(reach, ahead);
+    }
+  EXPECT_EQ(nl.reach(), reach);
+  EXPECT_GT(reach, 0);
+  int widest = 0;  // the most grains two consecutive slabs hold
+  const int per_slab = s.grid.ny() * s.grid.nz();
+  for (int ix = 0; ix + 1 < s.grid.nx(); ++ix)
+    widest = std::max(widest, s.cells.cell_start((ix + 2) * per_slab) - s.cells.cell_start(ix * per_slab));
+  EXPECT_LE(reach, widest + kGrainBlock);
+}
+
 TEST_P(ListVsBruteForce, IntruderAndWallListsMatchBruteForce) {
   const Cylinder cyl{6.0, 12.0};
   Sorted s = sorted_random(cyl, 1500, 1.1, GetParam());
