@@ -54,7 +54,13 @@ void GrainShares::rebalance(std::span<const int> prefix) {
   int b = 0;
   for (int t = 1; t < nt; ++t) {
     due += total * speed_[t - 1] / total_speed;
-    while (b < blocks && work(prefix, b + 1) <= due) ++b;
+    // The last b with work(b) <= due (work is increasing): a binary search, as this runs
+    // serially between two passes of every step.
+    int hi = blocks;
+    while (b < hi) {
+      const int mid = b + (hi - b + 1) / 2;
+      if (work(prefix, mid) <= due) b = mid; else hi = mid - 1;
+    }
     first_[t] = std::min(n_, std::max(first_[t - 1], b * kGrainBlock));
   }
 }
