@@ -7,6 +7,7 @@
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <memory>
@@ -160,7 +161,12 @@ void BM_Step(benchmark::State& st, ForceStrategy strategy) {
   ep.cylinder = p.cyl;
   ep.law = kLaw;
   ep.skin = kSkin;
-  ep.external_force = 0.5;
+  // The same force per unit of the intruder's cross-section at every size (0.5 at D = 5):
+  // the million grains' D = 1 intruder pulled with 0.5 runs through the packing, and the
+  // grains it pushes had the lists rebuilt every ~100 steps where the D = 5 one's last
+  // ~1,500 (bench/RESULTS.md).
+  const double d = p.intruder.diameter / 5.0;
+  ep.external_force = 0.5 * d * d;
   ep.strategy = strategy;
   System s(ep, p.grains, p.intruder);
   // An iteration is the stretch between two samples of a run at output.sample_every's
@@ -170,7 +176,8 @@ void BM_Step(benchmark::State& st, ForceStrategy strategy) {
   per_particle(st, kStretch * (p.grains.size() + 1));
   st.counters["steps_per_s"] =
       benchmark::Counter(double(kStretch), benchmark::Counter::kIsIterationInvariantRate);
-  st.counters["rebuild_every"] = double(s.steps()) / double(s.rebuilds());
+  // Rebuilds after the constructor's first build (with none, the steps run: a lower bound).
+  st.counters["rebuild_every"] = double(s.steps()) / double(std::max(1L, s.rebuilds() - 1));
   st.counters["bytes_per_grain"] = double(s.memory_bytes()) / double(p.grains.size());
   st.counters["grains"] = double(p.grains.size());
 }
