@@ -1,18 +1,9 @@
-// GCC 12's false uninitialized warnings from the AVX-512 intrinsics' placeholder vectors,
-// as in pair_kernel.cpp.
-#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ < 13
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#pragma GCC diagnostic ignored "-Wuninitialized"
-#endif
+#include "avx512.hpp"
 #include "neighbor_list.hpp"
 
 #include <omp.h>
 
 #include <algorithm>
-
-#if defined(__AVX512F__)
-#include <immintrin.h>
-#endif
 
 namespace gd {
 

@@ -1,18 +1,9 @@
-// GCC 12 warns that the AVX-512 intrinsics' own placeholder vectors (_mm512_undefined_pd) "are"
-// or "may be used" uninitialized, a false positive: silenced here, where they are inlined.
-#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ < 13
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#pragma GCC diagnostic ignored "-Wuninitialized"
-#endif
+#include "avx512.hpp"
 #include "pair_kernel.hpp"
 
 #include "neighbor_list.hpp"
 
 #include <algorithm>
-
-#if defined(__AVX512F__)
-#include <immintrin.h>
-#endif
 
 namespace gd {
 
