@@ -76,15 +76,17 @@ def turn_to_z(text):
     return "\n".join(out)
 
 
-def run_granudrag(gd, pack, threads, steps, work, force=FORCE, sets=()):
-    """steps/s of one run's time loop."""
-    return timed_run(gd, pack, threads, steps, work, force, sets)[0]
+def run_granudrag(gd, pack, threads, steps, work, force=FORCE, sets=(), cpu=None):
+    """steps/s of one run's time loop (on processor `cpu` alone if given)."""
+    return timed_run(gd, pack, threads, steps, work, force, sets, cpu)[0]
 
 
-def timed_run(gd, pack, threads, steps, work, force=FORCE, sets=()):
-    """(steps/s of the time loop, list rebuilds) of one `granudrag run` from `pack`."""
+def timed_run(gd, pack, threads, steps, work, force=FORCE, sets=(), cpu=None):
+    """(steps/s of the time loop, list rebuilds) of one `granudrag run` from `pack`,
+    pinned to processor `cpu` with taskset if given."""
     extra = [a for kv in sets for a in ("--set", kv)]
-    r = sh([str(gd), "run", str(CONFIG), "-o", str(work / "gd_run.h5"), "--force",
+    pin = [] if cpu is None else ["taskset", "-c", str(cpu)]
+    r = sh(pin + [str(gd), "run", str(CONFIG), "-o", str(work / "gd_run.h5"), "--force",
             "--set", f"packing.from={pack}", "--set", f"run.threads={threads}",
             "--set", f"run.steps={steps}", "--set", "run.duration=0",
             "--set", f"drive.force={force}", "--set", "output.checkpoint_every=0",
