@@ -42,8 +42,9 @@ class CellGrid {
   int nx() const { return nx_; }
   int ny() const { return ny_; }
   int nz() const { return nz_; }
-  // Rank (place in the numbering) of the cell holding a point with x in [0, Lx); y, z are clamped to the
-  // grid, so a point outside the cylinder still lands in a valid (edge) cell.
+  // Rank (place in the numbering) of the cell holding a point with x in [0, Lx); y, z
+  // are clamped to the grid, so a point outside the cylinder still lands in a valid (edge)
+  // cell.
   int cell_of(double x, double y, double z) const {
     return rank_[linear(clampi(int(x * inv_w_[0]), nx_), clampi(int((y - lo_) * inv_w_[1]), ny_),
                         clampi(int((z - lo_) * inv_w_[2]), nz_))];
@@ -54,7 +55,7 @@ class CellGrid {
   // Morton code of integer cell coordinates (21 bits each), exposed for tests.
   static constexpr int kMaxCells = 1 << 21;
   // Largest cross-section (ny * nz cells) numbered in slabs: 64 x 64 cells, at most
-  // ~5,600 grains (360 KB of packed state) per slab, so three slabs fit a 1 MB L2.
+  // ~5,600 grains (360 KB of packed state) per slab, so three slabs about fill a 1 MB L2.
   static constexpr int kMaxSlabCells = 64 * 64;
   // Whether cells are numbered slab by slab (true) or in 3-D Morton order.
   bool slabs() const { return slabs_; }
