@@ -93,11 +93,15 @@ void NeighborList::build(ListKind kind, double range, const Cylinder& cyl, const
     const double* y = g.y.data();
     const double* z = g.z.data();
     Candidates cand;
-    int cell = -1;
+    // The cell holding slot lo, then the next non-empty one whenever i reaches its end:
+    // the cells' slot ranges say where each grain was binned, nothing is recomputed.
+    const std::span<const int> starts = cells.starts();
+    int cell = int(std::upper_bound(starts.begin(), starts.end(), lo) - starts.begin()) - 1;
+    int gathered = -1;
     std::size_t used = 0;
     for (int i = lo; i < hi; ++i) {
-      const int ci = grid.cell_of(cyl.wrap(x[i]), y[i], z[i]);
-      if (ci != cell) cand.gather(grid, cells, g, cell = ci);
+      while (starts[cell + 1] <= i) ++cell;
+      if (cell != gathered) cand.gather(grid, cells, g, gathered = cell);
       if (idx.size() < used + cand.j.size() + 8)
         idx.resize(std::max(2 * idx.size(), used + cand.j.size() + 8));
       const int first = kind == ListKind::Half ? i + 1 : 0;
