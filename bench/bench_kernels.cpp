@@ -154,7 +154,9 @@ void BM_WallForces(benchmark::State& st) {
   st.counters["near_wall"] = double(l.wall.size());
 }
 
-void BM_Step(benchmark::State& st, ForceStrategy strategy) {
+// per_sweep: steps per sweep over the grains (EngineParams::steps_per_sweep, `full` only;
+// 0: chosen by measurement).
+void BM_Step(benchmark::State& st, ForceStrategy strategy, int per_sweep) {
   omp_set_num_threads(int(st.range(1)));
   const Packing& p = packing(int(st.range(0)));
   EngineParams ep;
@@ -168,6 +170,7 @@ void BM_Step(benchmark::State& st, ForceStrategy strategy) {
   const double d = p.intruder.diameter / 5.0;
   ep.external_force = 0.5 * d * d;
   ep.strategy = strategy;
+  ep.steps_per_sweep = per_sweep;
   System s(ep, p.grains, p.intruder);
   // An iteration is the stretch between two samples of a run at output.sample_every's
   // default, as `granudrag run` advances it (its inner steps are fused passes).
@@ -180,6 +183,7 @@ void BM_Step(benchmark::State& st, ForceStrategy strategy) {
   st.counters["rebuild_every"] = double(s.steps()) / double(std::max(1L, s.rebuilds() - 1));
   st.counters["bytes_per_grain"] = double(s.memory_bytes()) / double(p.grains.size());
   st.counters["grains"] = double(p.grains.size());
+  st.counters["paired"] = double(s.paired_steps()) / double(std::max(1L, s.steps()));
 }
 
 void sizes_and_threads(benchmark::internal::Benchmark* b) {
@@ -195,10 +199,18 @@ BENCHMARK(BM_MortonSort)->Apply(sizes_and_threads);
 BENCHMARK_CAPTURE(BM_ListBuild, full, ListKind::Full)->Apply(sizes_and_threads);
 BENCHMARK_CAPTURE(BM_ListBuild, half, ListKind::Half)->Apply(sizes_and_threads);
 BENCHMARK(BM_WallForces)->Apply(sizes_and_threads);
-BENCHMARK_CAPTURE(BM_Step, full, ForceStrategy::FullList)->Apply(sizes_and_threads);
-BENCHMARK_CAPTURE(BM_Step, half_buffers, ForceStrategy::HalfListBuffers)->Apply(sizes_and_threads);
-BENCHMARK_CAPTURE(BM_Step, half_stored, ForceStrategy::HalfListStored)->Apply(sizes_and_threads);
-BENCHMARK_CAPTURE(BM_Step, full, ForceStrategy::FullList)
+BENCHMARK_CAPTURE(BM_Step, full, ForceStrategy::FullList, 0)->Apply(sizes_and_threads);
+BENCHMARK_CAPTURE(BM_Step, full_one_per_sweep, ForceStrategy::FullList, 1)->Apply(sizes_and_threads);
+BENCHMARK_CAPTURE(BM_Step, full_two_per_sweep, ForceStrategy::FullList, 2)->Apply(sizes_and_threads);
+BENCHMARK_CAPTURE(BM_Step, half_buffers, ForceStrategy::HalfListBuffers, 1)->Apply(sizes_and_threads);
+BENCHMARK_CAPTURE(BM_Step, half_stored, ForceStrategy::HalfListStored, 1)->Apply(sizes_and_threads);
+BENCHMARK_CAPTURE(BM_Step, full, ForceStrategy::FullList, 0)
+    ->Args({2, 1})->Args({2, 2})->ArgNames({"large", "threads"})
+    ->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_Step, full_one_per_sweep, ForceStrategy::FullList, 1)
+    ->Args({2, 1})->Args({2, 2})->ArgNames({"large", "threads"})
+    ->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_Step, full_two_per_sweep, ForceStrategy::FullList, 2)
     ->Args({2, 1})->Args({2, 2})->ArgNames({"large", "threads"})
     ->Unit(benchmark::kMicrosecond)->UseRealTime();
 BENCHMARK_CAPTURE(BM_PairForces, full, ForceStrategy::FullList)

@@ -134,6 +134,28 @@ void wall_force_intruder(const ContactLaw& law, const Cylinder& cyl, Intruder& i
   wall_contact(law, cyl.radius, 0.5 * in.diameter, in.y, in.z, in.vy, in.vz, in.fy, in.fz);
 }
 
+void intruder_grain_force(const ContactLaw& law, const Cylinder& cyl, const Intruder& in,
+                          const double* q, double& fx, double& fy, double& fz) {
+  const double dij = 0.5 * (in.diameter + 1.0);
+  const double dx = cyl.min_image(in.x - q[0]), dy = in.y - q[1], dz = in.z - q[2];
+  const double s = contact_scale(law, dij, dx, dy, dz, in.vx - q[3], in.vy - q[4], in.vz - q[5]);
+  fx = s * dx;
+  fy = s * dy;
+  fz = s * dz;
+}
+
+void add_push_to_intruder(const IntruderPush& push, Intruder& in) {
+  double sx = 0, sy = 0, sz = 0;
+  for (std::size_t k = 0; k < push.fx.size(); ++k) {
+    sx += push.fx[k];
+    sy += push.fy[k];
+    sz += push.fz[k];
+  }
+  in.fx += sx;
+  in.fy += sy;
+  in.fz += sz;
+}
+
 namespace {
 // The loop of intruder_push() over grain states read by `grain(j)` (x y z vx vy vz).
 template <class State>
@@ -143,23 +165,11 @@ void push_from(const ContactLaw& law, const Cylinder& cyl, std::span<const int> 
   push.fx.resize(m);
   push.fy.resize(m);
   push.fz.resize(m);
-  const double dij = 0.5 * (in.diameter + 1.0);
-  double sx = 0, sy = 0, sz = 0;
   for (std::size_t k = 0; k < m; ++k) {
     const std::array<double, 6> q = grain(near[k]);
-    const double dx = cyl.min_image(in.x - q[0]), dy = in.y - q[1], dz = in.z - q[2];
-    const double s =
-        contact_scale(law, dij, dx, dy, dz, in.vx - q[3], in.vy - q[4], in.vz - q[5]);
-    sx += s * dx;
-    sy += s * dy;
-    sz += s * dz;
-    push.fx[k] = s * dx;
-    push.fy[k] = s * dy;
-    push.fz[k] = s * dz;
+    intruder_grain_force(law, cyl, in, q.data(), push.fx[k], push.fy[k], push.fz[k]);
   }
-  in.fx += sx;
-  in.fy += sy;
-  in.fz += sz;
+  add_push_to_intruder(push, in);
 }
 }  // namespace
 

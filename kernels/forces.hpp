@@ -3,6 +3,8 @@
 // and intruder kernels add to them, so the order of a force evaluation is
 // pairs -> wall -> intruder.
 #pragma once
+#include <atomic>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -15,6 +17,27 @@
 namespace gd {
 
 struct PairForces;
+
+// How far a thread's first sweep of two_step.hpp has got: the first block it has not
+// finished. One cache line each, so that a thread's updates do not stall the others.
+struct alignas(64) SweepMark {
+  std::atomic<int> next{0};
+};
+// One mark per thread, kept between steps. Scratch: a copy starts without any.
+class SweepMarks {
+ public:
+  SweepMarks() = default;
+  SweepMarks(const SweepMarks&) {}
+  SweepMarks& operator=(const SweepMarks&) { return *this; }
+  SweepMark* get(int threads) {
+    if (size_ < threads) marks_ = std::make_unique<SweepMark[]>(size_ = threads);
+    return marks_.get();
+  }
+
+ private:
+  std::unique_ptr<SweepMark[]> marks_;
+  int size_ = 0;
+};
 
 // Full list: thread owns rows i and writes only f_i, eight grains per vector
 // (pair_kernel.hpp: full_block_forces). Bitwise the same for any thread count. Uses
@@ -37,6 +60,7 @@ struct PairForces {
   Doubles f;       // (fx, fy, fz, 0) per pair, pair_kernel.hpp
   Doubles packed;  // the grain state as pair_kernel.hpp reads it
   Doubles next;    // the state forces_kick_drift() writes (stored_step.hpp)
+  SweepMarks marks;  // two_step.hpp
 };
 
 // Half list, pair-parallel: one vectorised loop over all pairs stores f_ij, then each
@@ -82,6 +106,12 @@ void intruder_push(const ContactLaw& law, const Cylinder& cyl, std::span<const i
 // The same, reading the grains from a packed state (pair_kernel.hpp).
 void intruder_push(const ContactLaw& law, const Cylinder& cyl, std::span<const int> near,
                    const Doubles& packed, Intruder& in, IntruderPush& push);
+// intruder_push() is these two: each grain's contact force on the intruder (q: the
+// grain's x y z vx vy vz), then their sum in list order added to in.f. Out of line, so
+// that every caller computes the force by the same instructions.
+void intruder_grain_force(const ContactLaw& law, const Cylinder& cyl, const Intruder& in,
+                          const double* q, double& fx, double& fy, double& fz);
+void add_push_to_intruder(const IntruderPush& push, Intruder& in);
 
 // Intruder-grain contacts over the grains in `near` (serial, in list order). Adds -f to
 // each grain and the sum of f to the intruder's force; `push` is scratch.

@@ -5,14 +5,12 @@
 #include <algorithm>
 #include <utility>
 
+#include "chunk_forces.hpp"
 #include "pair_kernel.hpp"
 
 namespace gd {
 
 namespace {
-// Grains whose forces a thread computes before finishing them: the forces stay in L1.
-constexpr int kChunk = 8 * kGrainBlock;
-
 // The force part both passes share: for the calling thread's share of the grains, chunk
 // by chunk, the forces (pairs, then wall, then the intruder's push) go to buffers and
 // finish(first, last, fx, fy, fz) takes the chunk's grains [first, last) (fx[i - first]
@@ -66,16 +64,7 @@ double force_pass(const ContactLaw& law, const Cylinder& cyl, const NeighborList
         for (int i = first; i < last; ++i)
           sum_pair_forces(f, start, cstart, cpairs, i, bx[i - first], by[i - first], bz[i - first]);
       }
-      for (; w != w_end && *w < last; ++w) {
-        const double* a = packed + std::size_t(kPackedWidth) * *w;
-        wall_contact(law, cyl.radius, 0.5, a[1], a[2], a[5], a[6], by[*w - first], bz[*w - first]);
-      }
-      for (; c != c_end && *c < last; ++c) {
-        const std::size_t k = std::size_t(c - c0);
-        bx[*c - first] -= push.fx[k];
-        by[*c - first] -= push.fy[k];
-        bz[*c - first] -= push.fz[k];
-      }
+      add_wall_and_push(law, cyl, packed, w, w_end, c0, c, c_end, push, first, last, bx, by, bz);
       worst = std::max(worst, finish(first, last, bx, by, bz));
     }
     shares.record(t, omp_get_wtime() - t0);

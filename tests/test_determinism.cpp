@@ -61,6 +61,36 @@ INSTANTIATE_TEST_SUITE_P(Strategies, Determinism,
                          ::testing::Values(ForceStrategy::FullList, ForceStrategy::HalfListBuffers,
                                            ForceStrategy::HalfListStored));
 
+// Two steps per sweep (kernels/two_step.hpp) against one, at 1, 2 and 3 threads: the
+// same bits, with the intruder pulled hard enough that lists expire often, so that some
+// paired sweeps are cut short after their first step and fall back on it.
+TEST(TwoStepsPerSweep, SameTrajectoryAsOne) {
+  for (int threads : {1, 2, 3}) {
+    omp_set_num_threads(threads);
+    EngineParams p;
+    p.cylinder = Cylinder{4.0, 16.0};
+    p.external_force = 3.0;
+    std::uint64_t hash[2];
+    long rebuilds[2];
+    for (int per_sweep : {1, 2}) {
+      p.steps_per_sweep = per_sweep;
+      System s = test::relaxed_system(p, 0.62, 3.0, 0.05, 21);
+      s.advance(3000);
+      hash[per_sweep - 1] = s.hash();
+      rebuilds[per_sweep - 1] = s.rebuilds();
+      if (per_sweep == 1) {
+        EXPECT_EQ(s.paired_steps(), 0);
+      } else {
+        EXPECT_GT(s.paired_steps(), 2000) << threads;
+        EXPECT_GT(s.pairs_cut_short(), 0) << threads;
+      }
+    }
+    EXPECT_GT(rebuilds[0], 10);
+    EXPECT_EQ(rebuilds[1], rebuilds[0]) << threads;
+    EXPECT_EQ(hash_hex(hash[1]), hash_hex(hash[0])) << threads << " threads";
+  }
+}
+
 TEST(StateHash, IndependentOfMemoryOrder) {
   const Cylinder cyl{4.0, 10.0};
   Grains g = test::random_grains(cyl, 200, 0.1, 4);

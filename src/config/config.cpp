@@ -47,6 +47,7 @@ const Field kFields[] = {
     {"engine", "skin", false, [](Config& c) -> Slot { return &c.engine.skin; }},
     {"engine", "strategy", false, [](Config& c) -> Slot { return &c.engine.strategy; }},
     {"engine", "max_overlap", false, [](Config& c) -> Slot { return &c.engine.max_overlap; }},
+    {"engine", "steps_per_sweep", false, [](Config& c) -> Slot { return &c.engine.steps_per_sweep; }},
 };
 
 [[noreturn]] void fail(const std::string& source, std::string_view key, const std::string& what) {
@@ -138,6 +139,8 @@ void check(const Config& c, const std::vector<std::string>& overridden) {
           "engine.max_overlap", "must be in (0, 5] (grain diameters)");
   require(finite(c.engine.skin) && c.engine.skin > 0 && c.engine.skin <= 1.0, "engine.skin",
           "must lie in (0, 1]");
+  require(c.engine.steps_per_sweep >= 0 && c.engine.steps_per_sweep <= 2, "engine.steps_per_sweep",
+          "must be 1, 2 or 0 (whichever is measured faster)");
   try {
     strategy_from_name(c.engine.strategy);
   } catch (const std::invalid_argument& e) {
@@ -218,6 +221,7 @@ EngineParams Config::engine_params() const {
   p.skin = engine.skin;
   p.external_force = drive.force;
   p.strategy = strategy_from_name(engine.strategy);
+  p.steps_per_sweep = int(engine.steps_per_sweep);
   return p;
 }
 

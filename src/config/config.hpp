@@ -53,6 +53,9 @@ struct Config {
     double skin = 0.05;
     std::string strategy = "full";
     double max_overlap = 1.0;  // a larger overlap stops a run (health.hpp): a grain swallowed
+    // Steps per sweep over the grains (`full` only; 0: whichever is measured faster; the
+    // same trajectory in every case).
+    long steps_per_sweep = 0;
   } engine;
 
   std::string source;  // where it was read from, for messages

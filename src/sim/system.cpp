@@ -9,6 +9,9 @@
 #include "integrate.hpp"
 #include "pair_kernel.hpp"
 #include "state_hash.hpp"
+#include "two_step.hpp"
+
+#include <omp.h>
 
 namespace gd {
 
@@ -92,26 +95,24 @@ void System::advance(long steps) {
   const bool fused = fused_step(p_.strategy);
   const long stretch = fused ? steps : 1;
   const double h = 0.5 * p_.dt;
-  const int n = int(g_.size());
-  shares_.fit(n);
+  shares_.fit(int(g_.size()));
   for (long done = 0; done < steps; done += stretch) {
     const double worst2 = kick_drift(g_, h, p_.dt, ref_x_, ref_y_, ref_z_, shares_,
                                      fused ? &workspace_.pairs.packed : nullptr);
     if (!p_.hold_intruder) kick_drift(in_, h, p_.dt);
     if (needs_rebuild(worst2)) rebuild();
     bool stale = false;  // the grain arrays' x and v lag the packed state
-    for (long s = 1; s < stretch; ++s) {
-      intruder_contacts();
-      const double w2 =
-          forces_kick_drift(p_.law, p_.cylinder, nl_, wall_near_, intruder_near_, push_, h, p_.dt,
-                            ref_x_, ref_y_, ref_z_, n, shares_, workspace_.pairs);
-      shares_.rebalance(nl_.block_start());
-      stale = true;
-      if (!p_.hold_intruder) {
-        kick(in_, h);
-        kick_drift(in_, h, p_.dt);
+    for (long s = 1; s < stretch;) {
+      double w2 = 0.0;
+      if (p_.steps_per_sweep == 0 && p_.strategy == ForceStrategy::FullList) {
+        const double t0 = omp_get_wtime();
+        const long taken = inner_steps(stretch - s, sweep_choice_.steps_per_sweep(), w2);
+        sweep_choice_.record(taken, omp_get_wtime() - t0);
+        s += taken;
+      } else {
+        s += inner_steps(stretch - s, p_.steps_per_sweep, w2);
       }
-      ++steps_;
+      stale = true;
       if (needs_rebuild(w2)) {
         unpack_state(workspace_.pairs.packed, g_);
         stale = false;
@@ -124,6 +125,46 @@ void System::advance(long steps) {
     if (!p_.hold_intruder) kick(in_, h);
     ++steps_;
   }
+}
+
+long System::inner_steps(long remaining, int per_sweep, double& worst2) {
+  const double h = 0.5 * p_.dt;
+  const int n = int(g_.size());
+  PairForces& pf = workspace_.pairs;
+  intruder_contacts(pf.packed);
+  if (remaining >= 2 && p_.strategy == ForceStrategy::FullList && per_sweep == 2) {
+    move_intruder();  // to t + 1: the first step's push is known
+    ++steps_;
+    double worst1 = 0.0;
+    forces_kick_drift_twice(p_.law, p_.cylinder, nl_, wall_near_, intruder_near_, push_, in_, h,
+                            p_.dt, ref_x_, ref_y_, ref_z_, n, shares_, pf, worst1, worst2);
+    shares_.rebalance(nl_.block_start());
+    if (needs_rebuild(worst1)) {  // the list expired after the first step: keep only that
+      std::swap(pf.packed, pf.next);
+      worst2 = worst1;
+      ++pairs_cut_short_;
+      return 1;
+    }
+    drive_and_wall();
+    add_push_to_intruder(push_, in_);
+    move_intruder();
+    ++steps_;
+    paired_steps_ += 2;
+    return 2;
+  }
+  worst2 = forces_kick_drift(p_.law, p_.cylinder, nl_, wall_near_, intruder_near_, push_, h,
+                             p_.dt, ref_x_, ref_y_, ref_z_, n, shares_, pf);
+  shares_.rebalance(nl_.block_start());
+  move_intruder();
+  ++steps_;
+  return 1;
+}
+
+void System::move_intruder() {
+  if (p_.hold_intruder) return;
+  const double h = 0.5 * p_.dt;
+  kick(in_, h);
+  kick_drift(in_, h, p_.dt);
 }
 
 bool System::needs_rebuild(double worst2) const {
@@ -139,14 +180,14 @@ void System::drive_and_wall() {
   wall_force_intruder(p_.law, p_.cylinder, in_);
 }
 
-void System::intruder_contacts() {
+void System::intruder_contacts(const Doubles& packed) {
   drive_and_wall();
-  intruder_push(p_.law, p_.cylinder, intruder_near_, workspace_.pairs.packed, in_, push_);
+  intruder_push(p_.law, p_.cylinder, intruder_near_, packed, in_, push_);
 }
 
 void System::compute_forces(bool kick_grains) {
   if (fused_step(p_.strategy)) {
-    intruder_contacts();
+    intruder_contacts(workspace_.pairs.packed);
     forces_stored(p_.law, p_.cylinder, nl_, wall_near_, intruder_near_, push_, kick_grains,
                   0.5 * p_.dt, shares_, workspace_.pairs, g_);
     shares_.rebalance(nl_.block_start());

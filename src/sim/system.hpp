@@ -15,6 +15,7 @@
 #include "neighbor_list.hpp"
 #include "particles.hpp"
 #include "stored_step.hpp"
+#include "sweep_choice.hpp"
 
 namespace gd {
 
@@ -30,6 +31,10 @@ struct EngineParams {
   double external_force = 0.0;  // along +x, on the intruder only
   bool hold_intruder = false;   // intruder fixed in place (packing preparation)
   ForceStrategy strategy = ForceStrategy::FullList;  // see ARCHITECTURE.md
+  // `full` only: inner steps of advance() two per sweep over the grains
+  // (kernels/two_step.hpp), one, or 0: whichever is measured faster (sweep_choice.hpp).
+  // The trajectory is the same in every case.
+  int steps_per_sweep = 0;
 };
 
 // Everything a System needs to continue bit for bit: the arrays in memory order, the
@@ -71,6 +76,10 @@ class System {
   long steps() const { return steps_; }
   double time() const { return double(steps_) * p_.dt; }
   long rebuilds() const { return rebuilds_; }
+  // Steps done two per sweep (kernels/two_step.hpp), and such sweeps cut short after one
+  // step because the list had expired.
+  long paired_steps() const { return paired_steps_; }
+  long pairs_cut_short() const { return pairs_cut_short_; }
   std::uint64_t hash() const;
   // Heap bytes of the state and everything derived from it (lists, scratch, workspaces).
   std::size_t memory_bytes() const;
@@ -85,9 +94,14 @@ class System {
   // last build has used up the skin.
   bool needs_rebuild(double worst2) const;
   void drive_and_wall();  // the intruder's force from F_ex and the wall
-  // That, and the grains' push on the intruder read from the packed state; the grains'
+  // That, and the grains' push on the intruder read from a packed state; the grains'
   // share of the push goes to push_.
-  void intruder_contacts();
+  void intruder_contacts(const Doubles& packed);
+  void move_intruder();  // the intruder's closing kick, then the next opening kick and drift
+  // Fused inner steps of advance(), `remaining` of them still to go: two in one sweep
+  // where two remain (cut short to one if the list expires after the first), else one.
+  // Returns the steps taken; worst2 is the largest squared displacement after them.
+  long inner_steps(long remaining, int per_sweep, double& worst2);
   void check_params() const;
   // Forces on everything; the stored strategy can end with the grains' half kick.
   void compute_forces(bool kick_grains);
@@ -101,12 +115,14 @@ class System {
   ForceWorkspace workspace_;
   IntruderPush push_;
   GrainShares shares_;  // the threads' grains in the passes of a step
+  SweepChoice sweep_choice_;
   std::vector<int> intruder_near_, wall_near_;
   Doubles ref_x_, ref_y_, ref_z_;  // positions at the last rebuild
   double ref_in_[3] = {0, 0, 0};
   Doubles scratch_;
   Ints iscratch_;
   long steps_ = 0, rebuilds_ = 0;
+  long paired_steps_ = 0, pairs_cut_short_ = 0;
 };
 
 }  // namespace gd

@@ -1,0 +1,152 @@
+#include "two_step.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <thread>
+
+#include "chunk_forces.hpp"
+#include "pair_kernel.hpp"
+
+namespace gd {
+
+namespace {
+// Which blocks' second step waits for whom: from the list's block neighbourhoods
+// (NeighborList::block_low/high/seam) and the threads' shares.
+class Plan {
+ public:
+  Plan(const NeighborList& nl, const GrainShares& shares, const SweepMark* marks)
+      : nl_(nl), marks_(marks), nt_(shares.threads()), nb_(int(nl.block_low().size())) {
+    first_.resize(nt_ + 1);
+    for (int u = 0; u <= nt_; ++u)
+      first_[u] = u == nt_ ? nb_ : std::min(nb_, shares.lo(u) / kGrainBlock);
+  }
+  int threads() const { return nt_; }
+  int lo(int u) const { return first_[u]; }  // thread u's blocks: [lo(u), hi(u))
+  int hi(int u) const { return first_[u + 1]; }
+  // Whose first sweep alone b waits for, so that thread u does it behind that sweep.
+  bool inner(int b, int u) const {
+    return nl_.block_seam()[b] == 0 && nl_.block_low()[b] >= lo(u) && nl_.block_high()[b] < hi(u);
+  }
+  // b waits for the end of the previous thread's first sweep (or, for the first thread,
+  // the last one's, across the seam): that thread does it when it gets there.
+  bool lower(int b, int u) const { return nl_.block_low()[b] < lo(u) || nl_.block_seam()[b] > 0; }
+  // Whether every first sweep has passed the neighbours of b. Acquire loads: the rows
+  // written before a mark moved are visible after it is seen.
+  bool ready(int b) const {
+    const signed char seam = nl_.block_seam()[b];
+    return swept(nl_.block_low()[b], nl_.block_high()[b]) &&
+           (seam == 0 || (seam > 0 ? swept(nl_.wrap_low(), nb_ - 1) : swept(0, nl_.wrap_high())));
+  }
+
+ private:
+  // Whether blocks [x, y] are all swept.
+  bool swept(int x, int y) const {
+    int u = int(std::upper_bound(first_.begin(), first_.end(), x) - first_.begin()) - 1;
+    for (; u < nt_ && lo(u) <= y; ++u)
+      if (lo(u) < hi(u) && marks_[u].next.load(std::memory_order_acquire) <= std::min(y, hi(u) - 1))
+        return false;
+    return true;
+  }
+  const NeighborList& nl_;
+  const SweepMark* marks_;
+  int nt_, nb_;
+  std::vector<int> first_;
+};
+
+// Until plan.ready(b); returns the seconds spent waiting.
+double wait_for(const Plan& plan, int b) {
+  if (plan.ready(b)) return 0.0;
+  const double t0 = omp_get_wtime();
+  while (!plan.ready(b)) std::this_thread::yield();
+  return omp_get_wtime() - t0;
+}
+}  // namespace
+
+void forces_kick_drift_twice(const ContactLaw& law, const Cylinder& cyl, const NeighborList& nl,
+                             std::span<const int> wall_near, std::span<const int> intruder_near,
+                             IntruderPush& push, const Intruder& next_in, double h, double dt,
+                             const Doubles& rx, const Doubles& ry, const Doubles& rz, int n,
+                             GrainShares& shares, PairForces& pf, double& worst1,
+                             double& worst2) {
+  size_packed(pf.next, n);
+  double* a = pf.packed.data();  // state t, then t + 2
+  double* b = pf.next.data();    // state t + 1
+  const int ahead = prefetch_ahead(nl.reach());
+  const int nt = shares.threads();
+  SweepMark* marks = pf.marks.get(nt);
+  const Plan plan(nl, shares, marks);
+  for (int u = 0; u < nt; ++u) marks[u].next.store(plan.lo(u), std::memory_order_relaxed);
+  double w1 = 0.0, w2 = 0.0;  // max is exact: the reduction order does not matter
+  // Step t + 1 on grains [first, last): forces on state A, kicks and drift into B.
+  const auto first_step = [&](int first, int last) {
+    alignas(64) double bx[kChunk], by[kChunk], bz[kChunk];
+    full_chunk_forces(law, cyl, nl, a, n, ahead, wall_near, intruder_near, push, first, last,
+                      bx, by, bz);
+    return kick_kick_drift_rows(a, bx, by, bz, first, last, h, dt, rx.data(), ry.data(),
+                                rz.data(), b);
+  };
+  // Step t + 2 on blocks [q, r): from B into A, with the renewed pushes.
+  const auto second_step = [&](int q, int r) {
+    alignas(64) double bx[kChunk], by[kChunk], bz[kChunk];
+    const int first = q * kGrainBlock, last = std::min(r * kGrainBlock, n);
+    renew_push(law, cyl, b, intruder_near, next_in, first, last, push);
+    full_chunk_forces(law, cyl, nl, b, n, ahead, wall_near, intruder_near, push, first, last,
+                      bx, by, bz);
+    return kick_kick_drift_rows(b, bx, by, bz, first, last, h, dt, rx.data(), ry.data(),
+                                rz.data(), a);
+  };
+  constexpr int kRun = kChunk / kGrainBlock;  // blocks per call of second_step
+#pragma omp parallel num_threads(nt) reduction(max : w1, w2)
+  {
+    const double t0 = omp_get_wtime();
+    const int t = omp_get_thread_num();
+    const int lo = shares.lo(t), hi = shares.hi(t);
+    const int b_lo = plan.lo(t), b_hi = plan.hi(t);
+    int q = b_lo;  // the next block the second sweep considers
+    for (int first = lo; first < hi; first += kChunk) {
+      const int last = std::min(first + kChunk, hi);
+      w1 = std::max(w1, first_step(first, last));
+      const int swept = (last + kGrainBlock - 1) / kGrainBlock;  // blocks [b_lo, swept) done
+      marks[t].next.store(swept, std::memory_order_release);
+      // Behind it, the blocks that wait for this sweep alone, in order.
+      const auto ready = [&](int k) { return plan.inner(k, t) && nl.block_high()[k] < swept; };
+      while (q < b_hi && (!plan.inner(q, t) || nl.block_high()[q] < swept)) {
+        if (!plan.inner(q, t)) {
+          ++q;
+          continue;
+        }
+        int r = q + 1;
+        while (r < b_hi && r - q < kRun && ready(r)) ++r;
+        w2 = std::max(w2, second_step(q, r));
+        q = r;
+      }
+    }
+    // Then this thread's blocks that wait for the next thread's start, and the next
+    // thread's that wait for this one's end (all of them when alone): the rows they read
+    // were written last, here or there.
+    double waited = 0.0;
+    const auto finish = [&](int u, bool lower) {
+      for (int k = plan.lo(u); k < plan.hi(u);) {
+        if (plan.inner(k, u) || plan.lower(k, u) != lower) {
+          ++k;
+          continue;
+        }
+        waited += wait_for(plan, k);
+        int r = k + 1;
+        while (r < plan.hi(u) && r - k < kRun && !plan.inner(r, u) &&
+               plan.lower(r, u) == lower && plan.ready(r))
+          ++r;
+        w2 = std::max(w2, second_step(k, r));
+        k = r;
+      }
+    };
+    finish(t, false);
+    finish((t + 1) % nt, true);
+    shares.record(t, omp_get_wtime() - t0 - waited);
+  }
+  worst1 = w1;
+  worst2 = w2;
+}
+
+}  // namespace gd
