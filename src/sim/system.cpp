@@ -95,6 +95,8 @@ void System::advance(long steps) {
   const bool fused = fused_step(p_.strategy);
   const long stretch = fused ? steps : 1;
   const double h = 0.5 * p_.dt;
+  // Steps per sweep chosen by their measured speed (sweep_choice.hpp) unless fixed.
+  const bool choose = p_.steps_per_sweep == 0 && p_.strategy == ForceStrategy::FullList;
   shares_.fit(int(g_.size()));
   for (long done = 0; done < steps; done += stretch) {
     const double worst2 = kick_drift(g_, h, p_.dt, ref_x_, ref_y_, ref_z_, shares_,
@@ -104,14 +106,11 @@ void System::advance(long steps) {
     bool stale = false;  // the grain arrays' x and v lag the packed state
     for (long s = 1; s < stretch;) {
       double w2 = 0.0;
-      if (p_.steps_per_sweep == 0 && p_.strategy == ForceStrategy::FullList) {
-        const double t0 = omp_get_wtime();
-        const long taken = inner_steps(stretch - s, sweep_choice_.steps_per_sweep(), w2);
-        sweep_choice_.record(taken, omp_get_wtime() - t0);
-        s += taken;
-      } else {
-        s += inner_steps(stretch - s, p_.steps_per_sweep, w2);
-      }
+      const double t0 = choose ? omp_get_wtime() : 0.0;
+      const long taken =
+          inner_steps(stretch - s, choose ? sweep_choice_.steps_per_sweep() : p_.steps_per_sweep, w2);
+      if (choose) sweep_choice_.record(taken, omp_get_wtime() - t0);
+      s += taken;
       stale = true;
       if (needs_rebuild(w2)) {
         unpack_state(workspace_.pairs.packed, g_);
