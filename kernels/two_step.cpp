@@ -16,42 +16,40 @@ namespace {
 class Plan {
  public:
   Plan(const NeighborList& nl, const GrainShares& shares, const SweepMark* marks)
-      : nl_(nl), marks_(marks), nt_(shares.threads()), nb_(int(nl.block_low().size())) {
-    first_.resize(nt_ + 1);
-    for (int u = 0; u <= nt_; ++u)
-      first_[u] = u == nt_ ? nb_ : std::min(nb_, shares.lo(u) / kGrainBlock);
-  }
-  int threads() const { return nt_; }
-  int lo(int u) const { return first_[u]; }  // thread u's blocks: [lo(u), hi(u))
-  int hi(int u) const { return first_[u + 1]; }
-  // Whose first sweep alone b waits for, so that thread u does it behind that sweep.
+      : nl_(nl), shares_(shares), marks_(marks), nt_(shares.threads()) {}
+  // Thread u's blocks: [lo(u), hi(u)).
+  int lo(int u) const { return shares_.lo(u) / kGrainBlock; }
+  int hi(int u) const { return (shares_.hi(u) + kGrainBlock - 1) / kGrainBlock; }
+  // Whether b waits for thread u's own first sweep alone (its neighbours all in u's
+  // share, none across the seam): u does it right behind that sweep.
   bool inner(int b, int u) const {
     return nl_.block_seam()[b] == 0 && nl_.block_low()[b] >= lo(u) && nl_.block_high()[b] < hi(u);
   }
-  // b waits for the end of the previous thread's first sweep (or, for the first thread,
-  // the last one's, across the seam): that thread does it when it gets there.
+  // Whether b (of thread u) waits for the end of the previous thread's first sweep (for
+  // the first thread, across the seam, the last one's): that thread does it at its end.
   bool lower(int b, int u) const { return nl_.block_low()[b] < lo(u) || nl_.block_seam()[b] > 0; }
   // Whether every first sweep has passed the neighbours of b. Acquire loads: the rows
-  // written before a mark moved are visible after it is seen.
+  // written before a mark moved are visible once it is seen.
   bool ready(int b) const {
     const signed char seam = nl_.block_seam()[b];
+    const int last = int(nl_.block_low().size()) - 1;
     return swept(nl_.block_low()[b], nl_.block_high()[b]) &&
-           (seam == 0 || (seam > 0 ? swept(nl_.wrap_low(), nb_ - 1) : swept(0, nl_.wrap_high())));
+           (seam == 0 || (seam > 0 ? swept(nl_.wrap_low(), last) : swept(0, nl_.wrap_high())));
   }
 
  private:
-  // Whether blocks [x, y] are all swept.
+  // Whether blocks [x, y] are all swept (the shares are in block order).
   bool swept(int x, int y) const {
-    int u = int(std::upper_bound(first_.begin(), first_.end(), x) - first_.begin()) - 1;
-    for (; u < nt_ && lo(u) <= y; ++u)
-      if (lo(u) < hi(u) && marks_[u].next.load(std::memory_order_acquire) <= std::min(y, hi(u) - 1))
+    for (int u = 0; u < nt_ && lo(u) <= y; ++u)
+      if (hi(u) > x && lo(u) < hi(u) &&
+          marks_[u].next.load(std::memory_order_acquire) <= std::min(y, hi(u) - 1))
         return false;
     return true;
   }
   const NeighborList& nl_;
+  const GrainShares& shares_;
   const SweepMark* marks_;
-  int nt_, nb_;
-  std::vector<int> first_;
+  int nt_;
 };
 
 // Until plan.ready(b); returns the seconds spent waiting.
