@@ -76,23 +76,21 @@ void forces_kick_drift_twice(const ContactLaw& law, const Cylinder& cyl, const N
   const Plan plan(nl, shares, marks);
   for (int u = 0; u < nt; ++u) marks[u].next.store(plan.lo(u), std::memory_order_relaxed);
   double w1 = 0.0, w2 = 0.0;  // max is exact: the reduction order does not matter
-  // Step t + 1 on grains [first, last): forces on state A, kicks and drift into B.
-  const auto first_step = [&](int first, int last) {
+  // One fused step of grains [first, last): forces on `from`, kicks and drift into `to`.
+  const auto step = [&](const double* from, double* to, int first, int last) {
     alignas(64) double bx[kChunk], by[kChunk], bz[kChunk];
-    full_chunk_forces(law, cyl, nl, a, n, ahead, wall_near, intruder_near, push, first, last,
-                      bx, by, bz);
-    return kick_kick_drift_rows(a, bx, by, bz, first, last, h, dt, rx.data(), ry.data(),
-                                rz.data(), b);
+    full_chunk_forces(law, cyl, nl, from, n, ahead, wall_near, intruder_near, push, first,
+                      last, bx, by, bz);
+    return kick_kick_drift_rows(from, bx, by, bz, first, last, h, dt, rx.data(), ry.data(),
+                                rz.data(), to);
   };
-  // Step t + 2 on blocks [q, r): from B into A, with the renewed pushes.
+  // Step t + 1: A into B.
+  const auto first_step = [&](int first, int last) { return step(a, b, first, last); };
+  // Step t + 2 on blocks [q, r): B into A, with the pushes renewed for the intruder at t + 1.
   const auto second_step = [&](int q, int r) {
-    alignas(64) double bx[kChunk], by[kChunk], bz[kChunk];
     const int first = q * kGrainBlock, last = std::min(r * kGrainBlock, n);
     renew_push(law, cyl, b, intruder_near, next_in, first, last, push);
-    full_chunk_forces(law, cyl, nl, b, n, ahead, wall_near, intruder_near, push, first, last,
-                      bx, by, bz);
-    return kick_kick_drift_rows(b, bx, by, bz, first, last, h, dt, rx.data(), ry.data(),
-                                rz.data(), a);
+    return step(b, a, first, last);
   };
   constexpr int kRun = kChunk / kGrainBlock;  // blocks per call of second_step
 #pragma omp parallel num_threads(nt) reduction(max : w1, w2)
