@@ -35,7 +35,8 @@ void pair_forces_full(const ContactLaw& law, const Cylinder& cyl, const Neighbor
                       PairForces& pf, Grains& g) {
   pack_state(g, pf.packed);
   GrainShares shares = equal_shares(int(g.size()));
-  forces_stored(law, cyl, nl, {}, {}, IntruderPush{}, false, 0.0, shares, pf, g);
+  IntruderPush none;
+  forces_stored(law, cyl, nl, {}, {}, none, false, 0.0, shares, pf, g);
 }
 
 void pair_forces_half(const ContactLaw& law, const Cylinder& cyl, const NeighborList& nl,
@@ -100,7 +101,8 @@ void pair_forces_stored(const ContactLaw& law, const Cylinder& cyl, const Neighb
                         PairForces& pf, Grains& g) {
   pack_state(g, pf.packed);
   GrainShares shares = equal_shares(int(g.size()));
-  forces_stored(law, cyl, nl, {}, {}, IntruderPush{}, false, 0.0, shares, pf, g);
+  IntruderPush none;
+  forces_stored(law, cyl, nl, {}, {}, none, false, 0.0, shares, pf, g);
 }
 
 void pair_forces(ForceStrategy s, const ContactLaw& law, const Cylinder& cyl,
@@ -144,6 +146,12 @@ void intruder_grain_force(const ContactLaw& law, const Cylinder& cyl, const Intr
   fz = s * dz;
 }
 
+void size_push(IntruderPush& push, std::size_t m) {
+  push.fx.resize(m);
+  push.fy.resize(m);
+  push.fz.resize(m);
+}
+
 void add_push_to_intruder(const IntruderPush& push, Intruder& in) {
   double sx = 0, sy = 0, sz = 0;
   for (std::size_t k = 0; k < push.fx.size(); ++k) {
@@ -162,9 +170,7 @@ template <class State>
 void push_from(const ContactLaw& law, const Cylinder& cyl, std::span<const int> near,
                State grain, Intruder& in, IntruderPush& push) {
   const std::size_t m = near.size();
-  push.fx.resize(m);
-  push.fy.resize(m);
-  push.fz.resize(m);
+  size_push(push, m);
   for (std::size_t k = 0; k < m; ++k) {
     const std::array<double, 6> q = grain(near[k]);
     intruder_grain_force(law, cyl, in, q.data(), push.fx[k], push.fy[k], push.fz[k]);

@@ -112,6 +112,8 @@ void intruder_push(const ContactLaw& law, const Cylinder& cyl, std::span<const i
 void intruder_grain_force(const ContactLaw& law, const Cylinder& cyl, const Intruder& in,
                           const double* q, double& fx, double& fy, double& fz);
 void add_push_to_intruder(const IntruderPush& push, Intruder& in);
+// Room for the pushes of m grains.
+void size_push(IntruderPush& push, std::size_t m);
 
 // Intruder-grain contacts over the grains in `near` (serial, in list order). Adds -f to
 // each grain and the sum of f to the intruder's force; `push` is scratch.

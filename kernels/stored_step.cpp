@@ -19,8 +19,8 @@ namespace {
 template <class Finish>
 double force_pass(const ContactLaw& law, const Cylinder& cyl, const NeighborList& nl,
                   std::span<const int> wall_near, std::span<const int> intruder_near,
-                  const IntruderPush& push, int n, GrainShares& shares, PairForces& pf,
-                  Finish finish) {
+                  IntruderPush& push, const Intruder* renew, int n, GrainShares& shares,
+                  PairForces& pf, Finish finish) {
   const bool full = nl.kind() == ListKind::Full;
   const int m = full ? 0 : int(nl.pairs());
   if (!full) pf.f.resize(pair_force_doubles(m));
@@ -33,6 +33,7 @@ double force_pass(const ContactLaw& law, const Cylinder& cyl, const NeighborList
   double* __restrict f = pf.f.data();
   const int blocks = (m + kPairBlock - 1) / kPairBlock;
   const int ahead = full ? prefetch_ahead(nl.reach()) : 0;
+  if (renew) size_push(push, intruder_near.size());
   double worst = 0.0;  // max is exact, so the reduction order does not matter
 #pragma omp parallel num_threads(shares.threads()) reduction(max : worst)
   {
@@ -64,6 +65,7 @@ double force_pass(const ContactLaw& law, const Cylinder& cyl, const NeighborList
         for (int i = first; i < last; ++i)
           sum_pair_forces(f, start, cstart, cpairs, i, bx[i - first], by[i - first], bz[i - first]);
       }
+      if (renew) renew_push(law, cyl, packed, intruder_near, *renew, first, last, push);
       add_wall_and_push(law, cyl, packed, w, w_end, c0, c, c_end, push, first, last, bx, by, bz);
       worst = std::max(worst, finish(first, last, bx, by, bz));
     }
@@ -75,9 +77,9 @@ double force_pass(const ContactLaw& law, const Cylinder& cyl, const NeighborList
 
 void forces_stored(const ContactLaw& law, const Cylinder& cyl, const NeighborList& nl,
                    std::span<const int> wall_near, std::span<const int> intruder_near,
-                   const IntruderPush& push, bool kick, double h, GrainShares& shares,
+                   IntruderPush& push, bool kick, double h, GrainShares& shares,
                    PairForces& pf, Grains& g) {
-  force_pass(law, cyl, nl, wall_near, intruder_near, push, int(g.size()), shares, pf,
+  force_pass(law, cyl, nl, wall_near, intruder_near, push, nullptr, int(g.size()), shares, pf,
              [&](int first, int last, const double* fx, const double* fy, const double* fz) {
                for (int i = first; i < last; ++i) {
                  g.fx[i] = fx[i - first];
@@ -95,14 +97,14 @@ void forces_stored(const ContactLaw& law, const Cylinder& cyl, const NeighborLis
 
 double forces_kick_drift(const ContactLaw& law, const Cylinder& cyl, const NeighborList& nl,
                          std::span<const int> wall_near, std::span<const int> intruder_near,
-                         const IntruderPush& push, double h, double dt, const Doubles& rx,
+                         IntruderPush& push, const Intruder* renew, double h, double dt, const Doubles& rx,
                          const Doubles& ry, const Doubles& rz, int n, GrainShares& shares,
                          PairForces& pf) {
   size_packed(pf.next, n);
   const double* cur = pf.packed.data();
   double* out = pf.next.data();
   const double worst = force_pass(
-      law, cyl, nl, wall_near, intruder_near, push, n, shares, pf,
+      law, cyl, nl, wall_near, intruder_near, push, renew, n, shares, pf,
       [&](int first, int last, const double* fx, const double* fy, const double* fz) {
         return kick_kick_drift_rows(cur, fx, fy, fz, first, last, h, dt, rx.data(), ry.data(),
                                     rz.data(), out);

@@ -2,7 +2,8 @@
 // strategies as parallel passes over the grains instead of one per kernel:
 //
 //   pass 1: kick_drift() of integrate.hpp with the packed state of pair_kernel.hpp;
-//   (serial: list rebuild if needed, the intruder's contacts)
+//   (serial: list rebuild if needed, the intruder's contacts; fused passes compute the
+//   latter themselves, see forces_kick_drift())
 //   pass 2: forces_stored(): pair forces (`full`: each grain's row in registers;
 //           `half-stored`: stored per pair, then summed per grain), the wall, the
 //           intruder's push, and the closing v += h f.
@@ -37,16 +38,19 @@ namespace gd {
 // (intruder_push() of forces.hpp). Overwrites the grain forces; with kick, then v += h f.
 void forces_stored(const ContactLaw& law, const Cylinder& cyl, const NeighborList& nl,
                    std::span<const int> wall_near, std::span<const int> intruder_near,
-                   const IntruderPush& push, bool kick, double h, GrainShares& shares,
+                   IntruderPush& push, bool kick, double h, GrainShares& shares,
                    PairForces& pf, Grains& g);
 
 // Pass 2 and the next pass 1 of n grains. pf.packed holds positions x and half-step
 // velocities v; with the forces f of that state: v' = (v + h f) + h f, x' = x + dt v',
 // written to pf.next, which is then swapped with pf.packed. Returns the largest squared
-// displacement of x' from (rx, ry, rz). The grain arrays are not touched.
+// displacement of x' from (rx, ry, rz). The grain arrays are not touched. With `renew`
+// (the intruder), the grains' pushes are computed in the pass, each where its chunk is,
+// as intruder_push() would (add_push_to_intruder() then gives the intruder's force);
+// without, `push` is read as it is.
 double forces_kick_drift(const ContactLaw& law, const Cylinder& cyl, const NeighborList& nl,
                          std::span<const int> wall_near, std::span<const int> intruder_near,
-                         const IntruderPush& push, double h, double dt, const Doubles& rx,
+                         IntruderPush& push, const Intruder* renew, double h, double dt, const Doubles& rx,
                          const Doubles& ry, const Doubles& rz, int n, GrainShares& shares,
                          PairForces& pf);
 

@@ -83,8 +83,9 @@ TEST(GrainShares, FusedPassIsTheSameForAnyDivision) {
     const int n = int(g.size());
     auto run = [&](GrainShares& shares) {
       PairForces pf;
+      IntruderPush none;
       pack_state(g, pf.packed);
-      const double w = forces_kick_drift(law, cyl, nl, wall, {}, IntruderPush{}, 5e-4, 1e-3, g.x,
+      const double w = forces_kick_drift(law, cyl, nl, wall, {}, none, nullptr, 5e-4, 1e-3, g.x,
                                          g.y, g.z, n, shares, pf);
       pf.packed.push_back(w);
       return pf.packed;

@@ -130,8 +130,8 @@ long System::inner_steps(long remaining, int per_sweep, double& worst2) {
   const double h = 0.5 * p_.dt;
   const int n = int(g_.size());
   PairForces& pf = workspace_.pairs;
-  intruder_contacts(pf.packed);
   if (remaining >= 2 && p_.strategy == ForceStrategy::FullList && per_sweep == 2) {
+    intruder_contacts(pf.packed);  // the intruder's force at t, before it moves
     move_intruder();  // to t + 1: the first step's push is known
     ++steps_;
     double worst1 = 0.0;
@@ -151,9 +151,12 @@ long System::inner_steps(long remaining, int per_sweep, double& worst2) {
     paired_steps_ += 2;
     return 2;
   }
-  worst2 = forces_kick_drift(p_.law, p_.cylinder, nl_, wall_near_, intruder_near_, push_, h,
+  // The pushes computed in the pass, by the threads, and summed after it.
+  worst2 = forces_kick_drift(p_.law, p_.cylinder, nl_, wall_near_, intruder_near_, push_, &in_, h,
                              p_.dt, ref_x_, ref_y_, ref_z_, n, shares_, pf);
   shares_.rebalance(nl_.block_start());
+  drive_and_wall();
+  add_push_to_intruder(push_, in_);
   move_intruder();
   ++steps_;
   return 1;
