@@ -36,15 +36,23 @@ inline void add_wall_and_push(const ContactLaw& law, const Cylinder& cyl, const 
   }
 }
 
+// The full list's pair forces on grains [first, last) (first a whole block) of `state`,
+// to (bx, by, bz)[i - first].
+inline void full_chunk_pairs(const ContactLaw& law, const Cylinder& cyl, const NeighborList& nl,
+                             const double* state, int n, int ahead, int first, int last,
+                             double* bx, double* by, double* bz) {
+  full_block_forces(law, cyl, state, nl.block_start().data(), nl.block_index().data(), n,
+                    first / kGrainBlock, (last + kGrainBlock - 1) / kGrainBlock, ahead, bx, by,
+                    bz);
+}
+
 // The forces on grains [first, last) (first a whole block) of `state` with the full list,
 // the wall list `wall` and the intruder list `near` (pushes `push`), to (bx, by, bz).
 inline void full_chunk_forces(const ContactLaw& law, const Cylinder& cyl, const NeighborList& nl,
                               const double* state, int n, int ahead, std::span<const int> wall,
                               std::span<const int> near, const IntruderPush& push, int first,
                               int last, double* bx, double* by, double* bz) {
-  full_block_forces(law, cyl, state, nl.block_start().data(), nl.block_index().data(), n,
-                    first / kGrainBlock, (last + kGrainBlock - 1) / kGrainBlock, ahead, bx, by,
-                    bz);
+  full_chunk_pairs(law, cyl, nl, state, n, ahead, first, last, bx, by, bz);
   const int* w = std::lower_bound(wall.data(), wall.data() + wall.size(), first);
   const int* c = std::lower_bound(near.data(), near.data() + near.size(), first);
   add_wall_and_push(law, cyl, state, w, wall.data() + wall.size(), near.data(), c,

@@ -58,9 +58,7 @@ double force_pass(const ContactLaw& law, const Cylinder& cyl, const NeighborList
       const int last = std::min(first + kChunk, hi);
       if (full) {
         // Each grain sums its own row: no pair forces to share, no barrier.
-        full_block_forces(law, cyl, packed, nl.block_start().data(), nl.block_index().data(), n,
-                          first / kGrainBlock, (last + kGrainBlock - 1) / kGrainBlock, ahead, bx,
-                          by, bz);
+        full_chunk_pairs(law, cyl, nl, packed, n, ahead, first, last, bx, by, bz);
       } else {
         for (int i = first; i < last; ++i)
           sum_pair_forces(f, start, cstart, cpairs, i, bx[i - first], by[i - first], bz[i - first]);

@@ -14,8 +14,10 @@
 // sweep has finished (NeighborList::block_low/high(b) inside its share, high(b)
 // already swept). As the list holds each pair twice, the same blocks are all those that
 // read b's row of A in the first sweep, so overwriting it is safe. Blocks with a
-// neighbour in another share or across the periodic seam wait at a barrier until all
-// first sweeps are done. The intruder's push on a grain at t + 1 depends on that grain
+// neighbour in another share or across the periodic seam are done at the end of a first
+// sweep: a thread's own blocks that reach into the next share, and the next thread's
+// that reach back into its own, once that thread's progress mark (SweepMark) says the
+// rows they read are written; no barrier. The intruder's push on a grain at t + 1 depends on that grain
 // and the intruder alone, so it is computed where the grain's block is (the intruder's
 // own force, their sum, is left to the caller). The second step is computed whether or
 // not the list outlives the first: the caller keeps it or falls back on B. Every block

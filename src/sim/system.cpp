@@ -144,10 +144,7 @@ long System::inner_steps(long remaining, int per_sweep, double& worst2) {
       ++pairs_cut_short_;
       return 1;
     }
-    drive_and_wall();
-    add_push_to_intruder(push_, in_);
-    move_intruder();
-    ++steps_;
+    close_step();
     paired_steps_ += 2;
     return 2;
   }
@@ -155,11 +152,15 @@ long System::inner_steps(long remaining, int per_sweep, double& worst2) {
   worst2 = forces_kick_drift(p_.law, p_.cylinder, nl_, wall_near_, intruder_near_, push_, &in_, h,
                              p_.dt, ref_x_, ref_y_, ref_z_, n, shares_, pf);
   shares_.rebalance(nl_.block_start());
+  close_step();
+  return 1;
+}
+
+void System::close_step() {
   drive_and_wall();
   add_push_to_intruder(push_, in_);
   move_intruder();
   ++steps_;
-  return 1;
 }
 
 void System::move_intruder() {

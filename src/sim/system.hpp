@@ -98,6 +98,8 @@ class System {
   // share of the push goes to push_.
   void intruder_contacts(const Doubles& packed);
   void move_intruder();  // the intruder's closing kick, then the next opening kick and drift
+  // After a fused pass that renewed push_: the intruder's force from it, then its move.
+  void close_step();
   // Fused inner steps of advance(), `remaining` of them still to go: two in one sweep
   // where two remain (cut short to one if the list expires after the first), else one.
   // Returns the steps taken; worst2 is the largest squared displacement after them.
