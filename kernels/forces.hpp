@@ -13,6 +13,7 @@
 #include "geometry.hpp"
 #include "neighbor_list.hpp"
 #include "particles.hpp"
+#include "team.hpp"
 
 namespace gd {
 
@@ -61,6 +62,7 @@ struct PairForces {
   Doubles packed;  // the grain state as pair_kernel.hpp reads it
   Doubles next;    // the state forces_kick_drift() writes (stored_step.hpp)
   SweepMarks marks;  // two_step.hpp
+  Team team;         // the threads the passes run on (team.hpp)
 };
 
 // Half list, pair-parallel: one vectorised loop over all pairs stores f_ij, then each

@@ -34,11 +34,10 @@ double force_pass(const ContactLaw& law, const Cylinder& cyl, const NeighborList
   const int blocks = (m + kPairBlock - 1) / kPairBlock;
   const int ahead = full ? prefetch_ahead(nl.reach()) : 0;
   if (renew) size_push(push, intruder_near.size());
-  double worst = 0.0;  // max is exact, so the reduction order does not matter
-#pragma omp parallel num_threads(shares.threads()) reduction(max : worst)
-  {
+  const int nt = shares.threads();
+  ThreadMax worst(nt);
+  pf.team.run(nt, [&](int t) {
     const double t0 = omp_get_wtime();
-    const int t = omp_get_thread_num(), nt = omp_get_num_threads();
     const int lo = shares.lo(t), hi = shares.hi(t);
     if (!full) {
       // The blocks holding this thread's rows (a block across two threads' rows goes to
@@ -65,11 +64,11 @@ double force_pass(const ContactLaw& law, const Cylinder& cyl, const NeighborList
       }
       if (renew) renew_push(law, cyl, packed, intruder_near, *renew, first, last, push);
       add_wall_and_push(law, cyl, packed, w, w_end, c0, c, c_end, push, first, last, bx, by, bz);
-      worst = std::max(worst, finish(first, last, bx, by, bz));
+      worst[t] = std::max(worst[t], finish(first, last, bx, by, bz));
     }
     shares.record(t, omp_get_wtime() - t0);
-  }
-  return worst;
+  });
+  return worst.value();
 }
 }  // namespace
 

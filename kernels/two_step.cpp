@@ -75,7 +75,6 @@ void forces_kick_drift_twice(const ContactLaw& law, const Cylinder& cyl, const N
   SweepMark* marks = pf.marks.get(nt);
   const Plan plan(nl, shares, marks);
   for (int u = 0; u < nt; ++u) marks[u].next.store(plan.lo(u), std::memory_order_relaxed);
-  double w1 = 0.0, w2 = 0.0;  // max is exact: the reduction order does not matter
   // One fused step of grains [first, last): forces on `from`, kicks and drift into `to`.
   const auto step = [&](const double* from, double* to, int first, int last) {
     alignas(64) double bx[kChunk], by[kChunk], bz[kChunk];
@@ -93,16 +92,15 @@ void forces_kick_drift_twice(const ContactLaw& law, const Cylinder& cyl, const N
     return step(b, a, first, last);
   };
   constexpr int kRun = kChunk / kGrainBlock;  // blocks per call of second_step
-#pragma omp parallel num_threads(nt) reduction(max : w1, w2)
-  {
+  ThreadMax w1(nt), w2(nt);
+  pf.team.run(nt, [&](int t) {
     const double t0 = omp_get_wtime();
-    const int t = omp_get_thread_num();
     const int lo = shares.lo(t), hi = shares.hi(t);
     const int b_lo = plan.lo(t), b_hi = plan.hi(t);
     int q = b_lo;  // the next block the second sweep considers
     for (int first = lo; first < hi; first += kChunk) {
       const int last = std::min(first + kChunk, hi);
-      w1 = std::max(w1, first_step(first, last));
+      w1[t] = std::max(w1[t], first_step(first, last));
       const int swept = (last + kGrainBlock - 1) / kGrainBlock;  // blocks [b_lo, swept) done
       marks[t].next.store(swept, std::memory_order_release);
       // Behind it, the blocks that wait for this sweep alone, in order.
@@ -114,7 +112,7 @@ void forces_kick_drift_twice(const ContactLaw& law, const Cylinder& cyl, const N
         }
         int r = q + 1;
         while (r < b_hi && r - q < kRun && ready(r)) ++r;
-        w2 = std::max(w2, second_step(q, r));
+        w2[t] = std::max(w2[t], second_step(q, r));
         q = r;
       }
     }
@@ -133,16 +131,16 @@ void forces_kick_drift_twice(const ContactLaw& law, const Cylinder& cyl, const N
         while (r < plan.hi(u) && r - k < kRun && !plan.inner(r, u) &&
                plan.lower(r, u) == lower && plan.ready(r))
           ++r;
-        w2 = std::max(w2, second_step(k, r));
+        w2[t] = std::max(w2[t], second_step(k, r));
         k = r;
       }
     };
     finish(t, false);
     finish((t + 1) % nt, true);
     shares.record(t, omp_get_wtime() - t0 - waited);
-  }
-  worst1 = w1;
-  worst2 = w2;
+  });
+  worst1 = w1.value();
+  worst2 = w2.value();
 }
 
 }  // namespace gd

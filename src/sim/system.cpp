@@ -105,14 +105,22 @@ void System::advance(long steps) {
     if (needs_rebuild(worst2)) rebuild();
     bool stale = false;  // the grain arrays' x and v lag the packed state
     for (long s = 1; s < stretch;) {
-      double w2 = 0.0;
-      const double t0 = choose ? omp_get_wtime() : 0.0;
-      const long taken =
-          inner_steps(stretch - s, choose ? sweep_choice_.steps_per_sweep() : p_.steps_per_sweep, w2);
-      if (choose) sweep_choice_.record(taken, omp_get_wtime() - t0);
-      s += taken;
+      // The steps up to the next rebuild on held threads (team.hpp): no fork and join
+      // per pass. A rebuild runs parallel regions of its own, so it ends the hold.
+      bool expired = false;
+      workspace_.pairs.team.hold(shares_.threads(), [&] {
+        while (s < stretch && !expired) {
+          double w2 = 0.0;
+          const double t0 = choose ? omp_get_wtime() : 0.0;
+          const long taken = inner_steps(
+              stretch - s, choose ? sweep_choice_.steps_per_sweep() : p_.steps_per_sweep, w2);
+          if (choose) sweep_choice_.record(taken, omp_get_wtime() - t0);
+          s += taken;
+          expired = needs_rebuild(w2);
+        }
+      });
       stale = true;
-      if (needs_rebuild(w2)) {
+      if (expired) {
         unpack_state(workspace_.pairs.packed, g_);
         stale = false;
         rebuild();

@@ -1,0 +1,142 @@
+// kernels/team.hpp: the threads of a stretch of time steps, kept running between its
+// passes.
+//
+// Why: each `#pragma omp parallel` forks and joins its team, about 3 us with two threads
+// on the 2-core test machine, where a cache line takes ~0.23 us from one core to the
+// other (bench/RESULTS.md, fifth round); a step at 12,478 grains takes ~100 us there.
+// Inside hold(), the other threads wait in a spin loop and each pass costs one
+// publication and one count of the threads done (~0.3 us).
+//
+// The passes do the same work on the same threads either way (thread t runs body(t)), so
+// the bits do not depend on whether a pass ran held or not.
+#pragma once
+#include <omp.h>
+
+#include <algorithm>
+#include <atomic>
+#include <exception>
+#include <thread>
+#include <vector>
+
+namespace gd {
+
+// The largest of values found by the threads of a pass, one cache line per thread (max
+// is exact, so the order they are combined in does not matter).
+class ThreadMax {
+ public:
+  explicit ThreadMax(int nt) : v_(nt) {}
+  double& operator[](int t) { return v_[t].v; }
+  double value() const {
+    double m = 0.0;
+    for (const Slot& s : v_) m = std::max(m, s.v);
+    return m;
+  }
+
+ private:
+  struct alignas(64) Slot {
+    double v = 0.0;
+  };
+  std::vector<Slot> v_;
+};
+
+class Team {
+ public:
+  Team() = default;
+  // Scratch: a copy starts idle.
+  Team(const Team&) {}
+  Team& operator=(const Team&) { return *this; }
+
+  // body(t) for t in [0, nt) on nt threads; returns when all have returned. Inside
+  // hold(nt) on its threads; otherwise in a parallel region of its own. A body may use
+  // `#pragma omp barrier` (all nt threads run it).
+  template <class Body>
+  void run(int nt, Body&& body) {
+    if (nt == 1) {
+      body(0);
+      return;
+    }
+    if (held_ != nt) {
+#pragma omp parallel num_threads(nt)
+      body(omp_get_thread_num());
+      return;
+    }
+    task_ = [](void* b, int t) { (*static_cast<Body*>(b))(t); };
+    body_ = &body;
+    done_.v.store(0, std::memory_order_relaxed);
+    gen_.v.fetch_add(1, std::memory_order_release);  // publishes task_, body_ and all before
+    body(0);
+    for (int spins = 0; done_.v.load(std::memory_order_acquire) != unsigned(nt - 1);) wait(spins);
+  }
+
+  // driver() on the calling thread as thread 0 of nt, the others held for its run()s;
+  // returns (or rethrows) when driver() does. Not to be nested; the driver must not
+  // start parallel regions of its own other than through run().
+  template <class Driver>
+  void hold(int nt, Driver&& driver) {
+    if (nt < 2) {
+      driver();
+      return;
+    }
+    std::exception_ptr error;
+    bool ran = false;
+    const unsigned start = gen_.v.load(std::memory_order_relaxed);
+#pragma omp parallel num_threads(nt)
+    {
+      const int t = omp_get_thread_num();
+      if (omp_get_num_threads() == nt) {
+        if (t == 0) {
+          held_ = nt;
+          try {
+            driver();
+          } catch (...) {
+            error = std::current_exception();
+          }
+          ran = true;
+          held_ = 0;
+          task_ = nullptr;
+          gen_.v.fetch_add(1, std::memory_order_release);
+        } else {
+          serve(t, start);
+        }
+      }
+    }
+    if (!ran) driver();  // fewer threads than asked for: passes run in regions of their own
+    if (error) std::rethrow_exception(error);
+  }
+
+ private:
+  // One turn of a wait: spin (a pass is at most ~100 us away), and after ~10^4 turns
+  // give the core up each time, should there be more threads than cores.
+  static void wait(int& spins) {
+    if (spins < (1 << 14)) {
+      ++spins;
+#if defined(__x86_64__) || defined(__i386__)
+      __builtin_ia32_pause();
+#endif
+    } else {
+      std::this_thread::yield();
+    }
+  }
+
+  // A held thread: each generation after `seen` is a pass to run, or the end (no task).
+  void serve(int t, unsigned seen) {
+    for (;;) {
+      unsigned g;
+      for (int spins = 0; (g = gen_.v.load(std::memory_order_acquire)) == seen;) wait(spins);
+      seen = g;
+      if (!task_) return;
+      task_(body_, t);
+      done_.v.fetch_add(1, std::memory_order_release);
+    }
+  }
+
+  struct alignas(64) Line {
+    std::atomic<unsigned> v{0};
+  };
+  Line gen_, done_;  // one cache line each: the master writes one, the others the other
+  void (*task_)(void*, int) = nullptr;
+  void* body_ = nullptr;
+  int held_ = 0;
+};
+
+}  // namespace gd
