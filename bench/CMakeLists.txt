@@ -1,3 +1,5 @@
 find_package(benchmark REQUIRED)
 add_executable(bench_kernels bench_kernels.cpp)
 target_link_libraries(bench_kernels PRIVATE granudrag_core benchmark::benchmark granudrag_warnings)
+add_executable(bench_threads bench_threads.cpp)
+target_link_libraries(bench_threads PRIVATE granudrag_core benchmark::benchmark granudrag_warnings)
