@@ -154,9 +154,10 @@ void BM_WallForces(benchmark::State& st) {
   st.counters["near_wall"] = double(l.wall.size());
 }
 
-// per_sweep: steps per sweep over the grains (EngineParams::steps_per_sweep, `full` only;
-// 0: chosen by measurement).
-void BM_Step(benchmark::State& st, ForceStrategy strategy, int per_sweep) {
+// per_sweep, stores: EngineParams::steps_per_sweep and stores (`full` only; 0 and Auto:
+// chosen by measurement).
+using Stores = EngineParams::Stores;
+void BM_Step(benchmark::State& st, ForceStrategy strategy, int per_sweep, Stores stores) {
   omp_set_num_threads(int(st.range(1)));
   const Packing& p = packing(int(st.range(0)));
   EngineParams ep;
@@ -171,6 +172,7 @@ void BM_Step(benchmark::State& st, ForceStrategy strategy, int per_sweep) {
   ep.external_force = 0.5 * d * d;
   ep.strategy = strategy;
   ep.steps_per_sweep = per_sweep;
+  ep.stores = stores;
   System s(ep, p.grains, p.intruder);
   // An iteration is the stretch between two samples of a run at output.sample_every's
   // default, as `granudrag run` advances it (its inner steps are fused passes).
@@ -199,20 +201,23 @@ BENCHMARK(BM_MortonSort)->Apply(sizes_and_threads);
 BENCHMARK_CAPTURE(BM_ListBuild, full, ListKind::Full)->Apply(sizes_and_threads);
 BENCHMARK_CAPTURE(BM_ListBuild, half, ListKind::Half)->Apply(sizes_and_threads);
 BENCHMARK(BM_WallForces)->Apply(sizes_and_threads);
-BENCHMARK_CAPTURE(BM_Step, full, ForceStrategy::FullList, 0)->Apply(sizes_and_threads);
-BENCHMARK_CAPTURE(BM_Step, full_one_per_sweep, ForceStrategy::FullList, 1)->Apply(sizes_and_threads);
-BENCHMARK_CAPTURE(BM_Step, full_two_per_sweep, ForceStrategy::FullList, 2)->Apply(sizes_and_threads);
-BENCHMARK_CAPTURE(BM_Step, half_buffers, ForceStrategy::HalfListBuffers, 1)->Apply(sizes_and_threads);
-BENCHMARK_CAPTURE(BM_Step, half_stored, ForceStrategy::HalfListStored, 1)->Apply(sizes_and_threads);
-BENCHMARK_CAPTURE(BM_Step, full, ForceStrategy::FullList, 0)
-    ->Args({2, 1})->Args({2, 2})->ArgNames({"large", "threads"})
-    ->Unit(benchmark::kMicrosecond)->UseRealTime();
-BENCHMARK_CAPTURE(BM_Step, full_one_per_sweep, ForceStrategy::FullList, 1)
-    ->Args({2, 1})->Args({2, 2})->ArgNames({"large", "threads"})
-    ->Unit(benchmark::kMicrosecond)->UseRealTime();
-BENCHMARK_CAPTURE(BM_Step, full_two_per_sweep, ForceStrategy::FullList, 2)
-    ->Args({2, 1})->Args({2, 2})->ArgNames({"large", "threads"})
-    ->Unit(benchmark::kMicrosecond)->UseRealTime();
+// Steps: the default (chosen by measurement) and each variant fixed.
+#define GD_STEP_VARIANTS(APPLY)                                                              \
+  BENCHMARK_CAPTURE(BM_Step, full, ForceStrategy::FullList, 0, Stores::Auto) APPLY;           \
+  BENCHMARK_CAPTURE(BM_Step, full_one_per_sweep, ForceStrategy::FullList, 1, Stores::Cached)  \
+  APPLY;                                                                                     \
+  BENCHMARK_CAPTURE(BM_Step, full_two_per_sweep, ForceStrategy::FullList, 2, Stores::Cached)  \
+  APPLY;                                                                                     \
+  BENCHMARK_CAPTURE(BM_Step, full_one_per_sweep_streamed, ForceStrategy::FullList, 1,         \
+                    Stores::Streamed) APPLY;                                                 \
+  BENCHMARK_CAPTURE(BM_Step, full_two_per_sweep_streamed, ForceStrategy::FullList, 2,         \
+                    Stores::Streamed) APPLY
+GD_STEP_VARIANTS(->Apply(sizes_and_threads));
+BENCHMARK_CAPTURE(BM_Step, half_buffers, ForceStrategy::HalfListBuffers, 1, Stores::Auto)->Apply(sizes_and_threads);
+BENCHMARK_CAPTURE(BM_Step, half_stored, ForceStrategy::HalfListStored, 1, Stores::Auto)->Apply(sizes_and_threads);
+// A million grains.
+GD_STEP_VARIANTS(->Args({2, 1})->Args({2, 2})->ArgNames({"large", "threads"})
+                 ->Unit(benchmark::kMicrosecond)->UseRealTime());
 BENCHMARK_CAPTURE(BM_PairForces, full, ForceStrategy::FullList)
     ->Args({2, 1})->Args({2, 2})->ArgNames({"large", "threads"})
     ->Unit(benchmark::kMicrosecond)->UseRealTime();

@@ -187,7 +187,8 @@ inline void transpose8(__m512d r[8]) {
 
 double kick_kick_drift_rows(const double* cur, const double* fx, const double* fy,
                             const double* fz, int first, int last, double h, double dt,
-                            const double* x0, const double* y0, const double* z0, double* next) {
+                            const double* x0, const double* y0, const double* z0, double* next,
+                            bool stream) {
   const __m512d vh = _mm512_set1_pd(h), vdt = _mm512_set1_pd(dt);
   __m512d worst = _mm512_setzero_pd();
   int i = first;
@@ -211,8 +212,14 @@ double kick_kick_drift_rows(const double* cur, const double* fx, const double* f
     worst = _mm512_max_pd(worst, d2);
     transpose8(r);  // back to rows; columns 3 and 7 stay the rows' zeros
     double* o = next + std::size_t(kPackedWidth) * i;
-    for (int l = 0; l < 8; ++l) _mm512_store_pd(o + kPackedWidth * l, r[l]);
+    if (stream) {
+      for (int l = 0; l < 8; ++l) _mm512_stream_pd(o + kPackedWidth * l, r[l]);
+    } else {
+      for (int l = 0; l < 8; ++l) _mm512_store_pd(o + kPackedWidth * l, r[l]);
+    }
   }
+  // Non-temporal stores are weakly ordered: done before whatever publishes the pass.
+  if (stream) _mm_sfence();
   double w = _mm512_reduce_max_pd(worst);
   for (; i < last; ++i)
     w = std::max(w, kick_kick_drift_row(cur + std::size_t(kPackedWidth) * i, fx[i - first],
@@ -277,7 +284,8 @@ const char* pair_kernel_isa() { return "portable"; }
 
 double kick_kick_drift_rows(const double* cur, const double* fx, const double* fy,
                             const double* fz, int first, int last, double h, double dt,
-                            const double* x0, const double* y0, const double* z0, double* next) {
+                            const double* x0, const double* y0, const double* z0, double* next,
+                            bool /*stream*/) {
   double w = 0.0;
   for (int i = first; i < last; ++i)
     w = std::max(w, kick_kick_drift_row(cur + std::size_t(kPackedWidth) * i, fx[i - first],

@@ -101,10 +101,14 @@ inline int prefetch_ahead(int reach) { return reach <= kMaxAhead ? reach + 64 : 
 // The end of a fused step (stored_step.hpp) for grains [first, last): with the forces
 // fx[i - first] (fy, fz) and the rows of `cur`, v' = (v + h f) + h f and x' = x + dt v'
 // go to the rows of `next`. Returns the largest squared() displacement of x' from
-// (x0, y0, z0)[i]. Eight grains per vector where the rows allow.
+// (x0, y0, z0)[i]. Eight grains per vector where the rows allow. With `stream`, whole
+// rows go to memory past the caches (non-temporal stores, AVX-512 builds; the others
+// ignore it): where the state outgrows the caches that saves reading each line before it
+// is overwritten. The values are the same either way.
 double kick_kick_drift_rows(const double* cur, const double* fx, const double* fy,
                             const double* fz, int first, int last, double h, double dt,
-                            const double* x0, const double* y0, const double* z0, double* next);
+                            const double* x0, const double* y0, const double* z0, double* next,
+                            bool stream);
 
 // Which inner loop this build runs ("avx512" or "portable"), for benchmark reports.
 const char* pair_kernel_isa();

@@ -96,7 +96,7 @@ double forces_kick_drift(const ContactLaw& law, const Cylinder& cyl, const Neigh
                          std::span<const int> wall_near, std::span<const int> intruder_near,
                          IntruderPush& push, const Intruder* renew, double h, double dt, const Doubles& rx,
                          const Doubles& ry, const Doubles& rz, int n, GrainShares& shares,
-                         PairForces& pf) {
+                         PairForces& pf, bool stream) {
   size_packed(pf.next, n);
   const double* cur = pf.packed.data();
   double* out = pf.next.data();
@@ -104,7 +104,7 @@ double forces_kick_drift(const ContactLaw& law, const Cylinder& cyl, const Neigh
       law, cyl, nl, wall_near, intruder_near, push, renew, n, shares, pf,
       [&](int first, int last, const double* fx, const double* fy, const double* fz) {
         return kick_kick_drift_rows(cur, fx, fy, fz, first, last, h, dt, rx.data(), ry.data(),
-                                    rz.data(), out);
+                                    rz.data(), out, stream);
       });
   std::swap(pf.packed, pf.next);
   return worst;

@@ -47,11 +47,12 @@ void forces_stored(const ContactLaw& law, const Cylinder& cyl, const NeighborLis
 // displacement of x' from (rx, ry, rz). The grain arrays are not touched. With `renew`
 // (the intruder), the grains' pushes are computed in the pass, each where its chunk is,
 // as intruder_push() would (add_push_to_intruder() then gives the intruder's force);
-// without, `push` is read as it is.
+// without, `push` is read as it is. With `stream`, the next state goes to memory past
+// the caches (kick_kick_drift_rows()): the same values.
 double forces_kick_drift(const ContactLaw& law, const Cylinder& cyl, const NeighborList& nl,
                          std::span<const int> wall_near, std::span<const int> intruder_near,
                          IntruderPush& push, const Intruder* renew, double h, double dt, const Doubles& rx,
                          const Doubles& ry, const Doubles& rz, int n, GrainShares& shares,
-                         PairForces& pf);
+                         PairForces& pf, bool stream = false);
 
 }  // namespace gd

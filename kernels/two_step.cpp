@@ -66,7 +66,7 @@ void forces_kick_drift_twice(const ContactLaw& law, const Cylinder& cyl, const N
                              IntruderPush& push, const Intruder& next_in, double h, double dt,
                              const Doubles& rx, const Doubles& ry, const Doubles& rz, int n,
                              GrainShares& shares, PairForces& pf, double& worst1,
-                             double& worst2) {
+                             double& worst2, bool stream) {
   size_packed(pf.next, n);
   double* a = pf.packed.data();  // state t, then t + 2
   double* b = pf.next.data();    // state t + 1
@@ -76,20 +76,20 @@ void forces_kick_drift_twice(const ContactLaw& law, const Cylinder& cyl, const N
   const Plan plan(nl, shares, marks);
   for (int u = 0; u < nt; ++u) marks[u].next.store(plan.lo(u), std::memory_order_relaxed);
   // One fused step of grains [first, last): forces on `from`, kicks and drift into `to`.
-  const auto step = [&](const double* from, double* to, int first, int last) {
+  const auto step = [&](const double* from, double* to, int first, int last, bool past_caches) {
     alignas(64) double bx[kChunk], by[kChunk], bz[kChunk];
     full_chunk_forces(law, cyl, nl, from, n, ahead, wall_near, intruder_near, push, first,
                       last, bx, by, bz);
     return kick_kick_drift_rows(from, bx, by, bz, first, last, h, dt, rx.data(), ry.data(),
-                                rz.data(), to);
+                                rz.data(), to, past_caches);
   };
-  // Step t + 1: A into B.
-  const auto first_step = [&](int first, int last) { return step(a, b, first, last); };
+  // Step t + 1: A into B, kept in cache for the second sweep.
+  const auto first_step = [&](int first, int last) { return step(a, b, first, last, false); };
   // Step t + 2 on blocks [q, r): B into A, with the pushes renewed for the intruder at t + 1.
   const auto second_step = [&](int q, int r) {
     const int first = q * kGrainBlock, last = std::min(r * kGrainBlock, n);
     renew_push(law, cyl, b, intruder_near, next_in, first, last, push);
-    return step(b, a, first, last);
+    return step(b, a, first, last, stream);
   };
   constexpr int kRun = kChunk / kGrainBlock;  // blocks per call of second_step
   ThreadMax w1(nt), w2(nt);

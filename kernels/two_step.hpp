@@ -40,12 +40,13 @@ namespace gd {
 // at t + 1) on the grains of state t + 1, which replaces `push` (add_push_to_intruder()
 // then gives the intruder's force at t + 1). Afterwards pf.next holds state t + 1 and
 // pf.packed state t + 2; worst1 and worst2 are their largest squared displacements from
-// (rx, ry, rz).
+// (rx, ry, rz). With `stream`, state t + 2 goes to memory past the caches
+// (kick_kick_drift_rows()); state t + 1, which the second sweep reads, never does.
 void forces_kick_drift_twice(const ContactLaw& law, const Cylinder& cyl, const NeighborList& nl,
                              std::span<const int> wall_near, std::span<const int> intruder_near,
                              IntruderPush& push, const Intruder& next_in, double h, double dt,
                              const Doubles& rx, const Doubles& ry, const Doubles& rz, int n,
                              GrainShares& shares, PairForces& pf, double& worst1,
-                             double& worst2);
+                             double& worst2, bool stream = false);
 
 }  // namespace gd

@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <string>
+#include <vector>
+
 #include "state_hash.hpp"
 #include "support.hpp"
 
@@ -88,6 +91,27 @@ TEST(TwoStepsPerSweep, SameTrajectoryAsOne) {
     EXPECT_GT(rebuilds[0], 10);
     EXPECT_EQ(rebuilds[1], rebuilds[0]) << threads;
     EXPECT_EQ(hash_hex(hash[1]), hash_hex(hash[0])) << threads << " threads";
+  }
+}
+
+// Streamed stores of the next state (kick_kick_drift_rows()) against cached ones, one
+// and two steps per sweep, 1 and 2 threads: the same bits.
+TEST(StreamedStores, SameTrajectoryAsCached) {
+  for (int threads : {1, 2}) {
+    omp_set_num_threads(threads);
+    EngineParams p;
+    p.cylinder = Cylinder{4.0, 16.0};
+    p.external_force = 3.0;
+    std::vector<std::string> hashes;
+    for (const auto stores : {EngineParams::Stores::Cached, EngineParams::Stores::Streamed})
+      for (int per_sweep : {1, 2}) {
+        p.stores = stores;
+        p.steps_per_sweep = per_sweep;
+        System s = test::relaxed_system(p, 0.62, 3.0, 0.05, 21);
+        s.advance(1500);
+        hashes.push_back(hash_hex(s.hash()));
+      }
+    for (const std::string& h : hashes) EXPECT_EQ(h, hashes[0]) << threads << " threads";
   }
 }
 

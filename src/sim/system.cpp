@@ -95,8 +95,10 @@ void System::advance(long steps) {
   const bool fused = fused_step(p_.strategy);
   const long stretch = fused ? steps : 1;
   const double h = 0.5 * p_.dt;
-  // Steps per sweep chosen by their measured speed (sweep_choice.hpp) unless fixed.
-  const bool choose = p_.steps_per_sweep == 0 && p_.strategy == ForceStrategy::FullList;
+  // Steps per sweep and stores chosen by their measured speed (sweep_choice.hpp) unless fixed.
+  const bool full = p_.strategy == ForceStrategy::FullList;
+  if (full) sweep_choice_.offer(sweep_variants());
+  const bool choose = full && sweep_choice_.choices() > 1;
   shares_.fit(int(g_.size()));
   for (long done = 0; done < steps; done += stretch) {
     const double worst2 = kick_drift(g_, h, p_.dt, ref_x_, ref_y_, ref_z_, shares_,
@@ -112,10 +114,11 @@ void System::advance(long steps) {
         while (s < stretch && !expired) {
           double w2 = 0.0;
           const double t0 = choose ? omp_get_wtime() : 0.0;
-          const long taken = inner_steps(
-              stretch - s, choose ? sweep_choice_.steps_per_sweep() : p_.steps_per_sweep, w2);
+          const SweepVariant how = full ? sweep_choice_.current() : SweepVariant{};
+          const long taken = inner_steps(stretch - s, how, w2);
           if (choose) sweep_choice_.record(taken, omp_get_wtime() - t0);
           s += taken;
+          if (how.stream) streamed_steps_ += taken;
           expired = needs_rebuild(w2);
         }
       });
@@ -134,17 +137,32 @@ void System::advance(long steps) {
   }
 }
 
-long System::inner_steps(long remaining, int per_sweep, double& worst2) {
+std::vector<SweepVariant> System::sweep_variants() const {
+  std::vector<int> per_sweep{2, 1};
+  if (p_.steps_per_sweep != 0) per_sweep = {p_.steps_per_sweep};
+  std::vector<bool> stream{false};
+  if (p_.stores == EngineParams::Stores::Streamed) stream = {true};
+  // Sized once, so that a list growing past the floor mid-run does not restart the timings.
+  if (outgrows_caches_ < 0) outgrows_caches_ = memory_bytes() > kStreamFloor;
+  if (p_.stores == EngineParams::Stores::Auto && outgrows_caches_) stream = {false, true};
+  std::vector<SweepVariant> v;
+  for (const bool s : stream)
+    for (const int k : per_sweep) v.push_back({k, s});
+  return v;
+}
+
+long System::inner_steps(long remaining, const SweepVariant& how, double& worst2) {
   const double h = 0.5 * p_.dt;
   const int n = int(g_.size());
   PairForces& pf = workspace_.pairs;
-  if (remaining >= 2 && p_.strategy == ForceStrategy::FullList && per_sweep == 2) {
+  if (remaining >= 2 && p_.strategy == ForceStrategy::FullList && how.per_sweep == 2) {
     intruder_contacts(pf.packed);  // the intruder's force at t, before it moves
     move_intruder();  // to t + 1: the first step's push is known
     ++steps_;
     double worst1 = 0.0;
     forces_kick_drift_twice(p_.law, p_.cylinder, nl_, wall_near_, intruder_near_, push_, in_, h,
-                            p_.dt, ref_x_, ref_y_, ref_z_, n, shares_, pf, worst1, worst2);
+                            p_.dt, ref_x_, ref_y_, ref_z_, n, shares_, pf, worst1, worst2,
+                            how.stream);
     shares_.rebalance(nl_.block_start());
     if (needs_rebuild(worst1)) {  // the list expired after the first step: keep only that
       std::swap(pf.packed, pf.next);
@@ -158,7 +176,7 @@ long System::inner_steps(long remaining, int per_sweep, double& worst2) {
   }
   // The pushes computed in the pass, by the threads, and summed after it.
   worst2 = forces_kick_drift(p_.law, p_.cylinder, nl_, wall_near_, intruder_near_, push_, &in_, h,
-                             p_.dt, ref_x_, ref_y_, ref_z_, n, shares_, pf);
+                             p_.dt, ref_x_, ref_y_, ref_z_, n, shares_, pf, how.stream);
   shares_.rebalance(nl_.block_start());
   close_step();
   return 1;

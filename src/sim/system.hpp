@@ -4,6 +4,7 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <cstddef>
 #include <span>
 #include <string_view>
 #include <vector>
@@ -35,7 +36,19 @@ struct EngineParams {
   // (kernels/two_step.hpp), one, or 0: whichever is measured faster (sweep_choice.hpp).
   // The trajectory is the same in every case.
   int steps_per_sweep = 0;
+  // `full` only: where the inner steps write the next state. Auto: through the caches,
+  // and where the system's arrays outgrow kStreamFloor also past them, whichever is
+  // measured faster (sweep_choice.hpp); Cached or Streamed fix it. The trajectory is the
+  // same in every case.
+  enum class Stores { Auto, Cached, Streamed } stores = Stores::Auto;
 };
+
+// Below this size of the arrays a step reads (System::memory_bytes()) streamed stores are
+// not tried: the state then stays in the caches of any recent machine, and streaming it
+// to memory costs 11-13% (12,478 grains, 3.6 MB); at 99,820 grains (29 MB) they were
+// already 5-9% faster on the test machine, whose last-level cache is 32 MB per cluster of
+// cores (bench/RESULTS.md, fifth round). In between, the choice is measured.
+inline constexpr std::size_t kStreamFloor = std::size_t(8) << 20;
 
 // Everything a System needs to continue bit for bit: the arrays in memory order, the
 // positions at the last list build (the lists are rebuilt from them, which reproduces
@@ -80,6 +93,8 @@ class System {
   // step because the list had expired.
   long paired_steps() const { return paired_steps_; }
   long pairs_cut_short() const { return pairs_cut_short_; }
+  // Steps whose state went to memory past the caches (EngineParams::stores).
+  long streamed_steps() const { return streamed_steps_; }
   std::uint64_t hash() const;
   // Heap bytes of the state and everything derived from it (lists, scratch, workspaces).
   std::size_t memory_bytes() const;
@@ -103,7 +118,9 @@ class System {
   // Fused inner steps of advance(), `remaining` of them still to go: two in one sweep
   // where two remain (cut short to one if the list expires after the first), else one.
   // Returns the steps taken; worst2 is the largest squared displacement after them.
-  long inner_steps(long remaining, int per_sweep, double& worst2);
+  long inner_steps(long remaining, const SweepVariant& how, double& worst2);
+  // The ways of running the inner steps that EngineParams leaves open.
+  std::vector<SweepVariant> sweep_variants() const;
   void check_params() const;
   // Forces on everything; the stored strategy can end with the grains' half kick.
   void compute_forces(bool kick_grains);
@@ -124,7 +141,8 @@ class System {
   Doubles scratch_;
   Ints iscratch_;
   long steps_ = 0, rebuilds_ = 0;
-  long paired_steps_ = 0, pairs_cut_short_ = 0;
+  long paired_steps_ = 0, pairs_cut_short_ = 0, streamed_steps_ = 0;
+  mutable int outgrows_caches_ = -1;  // memory_bytes() > kStreamFloor; -1: not yet known
 };
 
 }  // namespace gd
