@@ -1,11 +1,11 @@
 // kernels/team.hpp: the threads of a stretch of time steps, kept running between its
 // passes.
 //
-// Why: each `#pragma omp parallel` forks and joins its team, about 3 us with two threads
-// on the 2-core test machine, where a cache line takes ~0.23 us from one core to the
-// other (bench/RESULTS.md, fifth round); a step at 12,478 grains takes ~100 us there.
-// Inside hold(), the other threads wait in a spin loop and each pass costs one
-// publication and one count of the threads done (~0.3 us).
+// Why: each `#pragma omp parallel` forks and joins its team, 2.3 - 2.5 us with two
+// threads on the 2-core test machine, where a cache line takes 0.1 - 0.5 us from one core
+// to the other and back (bench/bench_threads, bench/RESULTS.md fifth round); a step at
+// 12,478 grains takes ~100 us there. Inside hold(), the other threads wait in a spin loop
+// and each pass costs one publication and one count of the threads done (~0.15 us).
 //
 // The passes do the same work on the same threads either way (thread t runs body(t)), so
 // the bits do not depend on whether a pass ran held or not.
@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <atomic>
 #include <exception>
+#include <stdexcept>
 #include <thread>
 #include <vector>
 
@@ -22,21 +23,26 @@ namespace gd {
 
 // The largest of values found by the threads of a pass, one cache line per thread (max
 // is exact, so the order they are combined in does not matter).
+// Up to kInline threads it lives on the stack: passes run every step.
 class ThreadMax {
  public:
-  explicit ThreadMax(int nt) : v_(nt) {}
-  double& operator[](int t) { return v_[t].v; }
-  double value() const {
+  explicit ThreadMax(int nt) : n_(nt), heap_(nt > kInline ? nt : 0) {}
+  double& operator[](int t) { return slots()[t].v; }
+  double value() {
     double m = 0.0;
-    for (const Slot& s : v_) m = std::max(m, s.v);
+    for (int t = 0; t < n_; ++t) m = std::max(m, slots()[t].v);
     return m;
   }
 
  private:
+  static constexpr int kInline = 16;
   struct alignas(64) Slot {
     double v = 0.0;
   };
-  std::vector<Slot> v_;
+  Slot* slots() { return heap_.empty() ? inline_ : heap_.data(); }
+  int n_;
+  Slot inline_[kInline];
+  std::vector<Slot> heap_;
 };
 
 class Team {
@@ -55,6 +61,8 @@ class Team {
       body(0);
       return;
     }
+    // Inside a hold, a region of its own would be nested and run on one thread alone.
+    if (held_ != 0 && held_ != nt) throw std::logic_error("Team::run: another thread count inside hold()");
     if (held_ != nt) {
 #pragma omp parallel num_threads(nt)
       body(omp_get_thread_num());

@@ -1,6 +1,7 @@
 // The held threads of kernels/team.hpp: every pass runs body(t) once for each t, on
 // thread t, and what a pass wrote is visible when run() returns, held or not; a barrier
-// inside a body holds all threads; an exception leaves the driver and the team idle.
+// inside a body holds all threads; an exception leaves the driver and the team idle; a
+// pass of another thread count inside a hold is refused rather than run on one thread.
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -56,11 +57,18 @@ TEST(Team, ADriversExceptionLeavesTheTeamIdle) {
   EXPECT_EQ(bad, 0);
 }
 
-TEST(Team, MaximaOfThePass) {
-  ThreadMax m(kThreads);
+TEST(Team, APassOfAnotherThreadCountInsideAHoldIsRefused) {
   Team team;
-  team.run(kThreads, [&](int t) { m[t] = 1.0 + t; });
-  EXPECT_EQ(m.value(), double(kThreads));
+  EXPECT_THROW(team.hold(kThreads, [&] { team.run(kThreads - 1, [](int) {}); }), std::logic_error);
+}
+
+TEST(Team, MaximaOfThePass) {
+  for (int nt : {kThreads, 20}) {  // on the stack and on the heap
+    ThreadMax m(nt);
+    Team team;
+    team.run(nt, [&](int t) { m[t] = 1.0 + t; });
+    EXPECT_EQ(m.value(), double(nt));
+  }
 }
 
 }  // namespace
