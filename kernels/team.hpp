@@ -11,6 +11,9 @@
 // the bits do not depend on whether a pass ran held or not.
 #pragma once
 #include <omp.h>
+#if defined(__linux__)
+#include <sched.h>
+#endif
 
 #include <algorithm>
 #include <atomic>
@@ -76,12 +79,32 @@ class Team {
     for (int spins = 0; done_.v.load(std::memory_order_acquire) != unsigned(nt - 1);) wait(spins);
   }
 
-  // driver() on the calling thread as thread 0 of nt, the others held for its run()s;
+  // The processors this process may run on.
+  static int usable_cpus() {
+    static const int n = [] {
+#if defined(__linux__)
+      cpu_set_t set;
+      if (sched_getaffinity(0, sizeof set, &set) == 0) return CPU_COUNT(&set);
+#endif
+      return int(std::max(1u, std::thread::hardware_concurrency()));
+    }();
+    return n;
+  }
+
+  // Whether hold(nt) holds threads: two or more, and no more than the processors this
+  // process may run on. With more threads than processors a spinning thread would take
+  // the processor of the one it waits for; OpenMP's own regions then sleep instead.
+  static bool holds(int nt) { return nt >= 2 && nt <= usable_cpus(); }
+  // Inside hold(), on the threads it holds.
+  bool held() const { return held_ != 0; }
+
+  // driver() on the calling thread as thread 0 of nt, the others held for its run()s
+  // (where holds(nt); otherwise driver() alone, its passes in regions of their own);
   // returns (or rethrows) when driver() does. Not to be nested; the driver must not
   // start parallel regions of its own other than through run().
   template <class Driver>
   void hold(int nt, Driver&& driver) {
-    if (nt < 2) {
+    if (!holds(nt)) {
       driver();
       return;
     }
@@ -114,7 +137,7 @@ class Team {
 
  private:
   // One turn of a wait: spin (a pass is at most ~100 us away), and after ~10^4 turns
-  // give the core up each time, should there be more threads than cores.
+  // give the processor up each time, should another process be running on it.
   static void wait(int& spins) {
     if (spins < (1 << 14)) {
       ++spins;

@@ -1,10 +1,12 @@
 // The held threads of kernels/team.hpp: every pass runs body(t) once for each t, on
 // thread t, and what a pass wrote is visible when run() returns, held or not; a barrier
 // inside a body holds all threads; an exception leaves the driver and the team idle; a
-// pass of another thread count inside a hold is refused rather than run on one thread.
+// pass of another thread count inside a hold is refused rather than run on one thread;
+// more threads than processors are not held.
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <stdexcept>
 #include <vector>
 
@@ -13,53 +15,79 @@
 namespace gd {
 namespace {
 
-constexpr int kThreads = 3;  // more than the CI's 2 cores: the waits must give way
+// Threads a hold holds here: every processor, at least 2 (the CI has 2).
+const int kThreads = std::max(2, Team::usable_cpus());
 
-// `passes` passes through team.run(); returns the number of checks that failed.
-int passes_see_each_other(Team& team, int passes) {
-  std::vector<long> ran(kThreads, 0), wrote(kThreads, -1), seen(kThreads, -1);
-  std::vector<int> on(kThreads, -1);
+// `passes` passes of nt threads through team.run(); returns the number of checks that
+// failed.
+int passes_see_each_other(Team& team, int nt, int passes) {
+  std::vector<long> ran(nt, 0), wrote(nt, -1), seen(nt, -1);
+  std::vector<int> on(nt, -1);
   int bad = 0;
   for (int p = 0; p < passes; ++p) {
-    team.run(kThreads, [&](int t) {
+    team.run(nt, [&](int t) {
       ++ran[t];
       on[t] = omp_get_thread_num();
       wrote[t] = p;
 #pragma omp barrier
-      seen[t] = wrote[(t + 1) % kThreads];  // written by another thread before the barrier
+      seen[t] = wrote[(t + 1) % nt];  // written by another thread before the barrier
     });
-    for (int t = 0; t < kThreads; ++t) bad += (seen[t] != p) + (on[t] != t);
+    for (int t = 0; t < nt; ++t) bad += (seen[t] != p) + (on[t] != t);
   }
-  for (int t = 0; t < kThreads; ++t) bad += ran[t] != passes;
+  for (int t = 0; t < nt; ++t) bad += ran[t] != passes;
   return bad;
 }
 
 TEST(Team, HeldPassesRunEachThreadOnceAndSeeEachOther) {
+  if (!Team::holds(kThreads)) GTEST_SKIP() << "one processor: nothing to hold";
   Team team;
   int bad = -1;
-  team.hold(kThreads, [&] { bad = passes_see_each_other(team, 2000); });
+  bool held = false;
+  team.hold(kThreads, [&] {
+    held = team.held();
+    bad = passes_see_each_other(team, kThreads, 2000);
+  });
+  EXPECT_TRUE(held);
+  EXPECT_FALSE(team.held());
   EXPECT_EQ(bad, 0);
 }
 
 TEST(Team, PassesOutsideAHoldRunTheSame) {
   Team team;
-  EXPECT_EQ(passes_see_each_other(team, 50), 0);
+  EXPECT_EQ(passes_see_each_other(team, kThreads, 50), 0);
+}
+
+// More threads than processors: hold() holds none (a spinning thread would take the
+// processor of the one it waits for), and the passes run all threads all the same.
+TEST(Team, MoreThreadsThanProcessorsAreNotHeld) {
+  const int nt = Team::usable_cpus() + 1;
+  Team team;
+  int bad = -1;
+  bool held = true;
+  team.hold(nt, [&] {
+    held = team.held();
+    bad = passes_see_each_other(team, nt, 50);
+  });
+  EXPECT_FALSE(held);
+  EXPECT_EQ(bad, 0);
 }
 
 TEST(Team, ADriversExceptionLeavesTheTeamIdle) {
   Team team;
   EXPECT_THROW(team.hold(kThreads, [&] {
-    passes_see_each_other(team, 10);
+    passes_see_each_other(team, kThreads, 10);
     throw std::runtime_error("driver failed");
   }), std::runtime_error);
+  EXPECT_FALSE(team.held());
   int bad = -1;
-  team.hold(kThreads, [&] { bad = passes_see_each_other(team, 10); });  // held again
+  team.hold(kThreads, [&] { bad = passes_see_each_other(team, kThreads, 10); });  // again
   EXPECT_EQ(bad, 0);
 }
 
 TEST(Team, APassOfAnotherThreadCountInsideAHoldIsRefused) {
+  if (!Team::holds(kThreads)) GTEST_SKIP() << "one processor: nothing to hold";
   Team team;
-  EXPECT_THROW(team.hold(kThreads, [&] { team.run(kThreads - 1, [](int) {}); }), std::logic_error);
+  EXPECT_THROW(team.hold(kThreads, [&] { team.run(kThreads + 1, [](int) {}); }), std::logic_error);
 }
 
 TEST(Team, MaximaOfThePass) {
