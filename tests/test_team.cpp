@@ -38,18 +38,23 @@ int passes_see_each_other(Team& team, int nt, int passes) {
   return bad;
 }
 
+// passes_see_each_other() inside team.hold(nt); `held`: whether the driver ran held.
+int held_passes(Team& team, int nt, int passes, bool& held) {
+  int bad = -1;
+  team.hold(nt, [&] {
+    held = team.held();
+    bad = passes_see_each_other(team, nt, passes);
+  });
+  return bad;
+}
+
 TEST(Team, HeldPassesRunEachThreadOnceAndSeeEachOther) {
   if (!Team::holds(kThreads)) GTEST_SKIP() << "one processor: nothing to hold";
   Team team;
-  int bad = -1;
   bool held = false;
-  team.hold(kThreads, [&] {
-    held = team.held();
-    bad = passes_see_each_other(team, kThreads, 2000);
-  });
+  EXPECT_EQ(held_passes(team, kThreads, 2000, held), 0);
   EXPECT_TRUE(held);
   EXPECT_FALSE(team.held());
-  EXPECT_EQ(bad, 0);
 }
 
 TEST(Team, PassesOutsideAHoldRunTheSame) {
@@ -60,16 +65,10 @@ TEST(Team, PassesOutsideAHoldRunTheSame) {
 // More threads than processors: hold() holds none (a spinning thread would take the
 // processor of the one it waits for), and the passes run all threads all the same.
 TEST(Team, MoreThreadsThanProcessorsAreNotHeld) {
-  const int nt = Team::usable_cpus() + 1;
   Team team;
-  int bad = -1;
   bool held = true;
-  team.hold(nt, [&] {
-    held = team.held();
-    bad = passes_see_each_other(team, nt, 50);
-  });
+  EXPECT_EQ(held_passes(team, Team::usable_cpus() + 1, 50, held), 0);
   EXPECT_FALSE(held);
-  EXPECT_EQ(bad, 0);
 }
 
 TEST(Team, ADriversExceptionLeavesTheTeamIdle) {
@@ -79,9 +78,9 @@ TEST(Team, ADriversExceptionLeavesTheTeamIdle) {
     throw std::runtime_error("driver failed");
   }), std::runtime_error);
   EXPECT_FALSE(team.held());
-  int bad = -1;
-  team.hold(kThreads, [&] { bad = passes_see_each_other(team, kThreads, 10); });  // again
-  EXPECT_EQ(bad, 0);
+  bool held = false;
+  EXPECT_EQ(held_passes(team, kThreads, 10, held), 0);  // again
+  EXPECT_EQ(held, Team::holds(kThreads));
 }
 
 TEST(Team, APassOfAnotherThreadCountInsideAHoldIsRefused) {
