@@ -64,13 +64,13 @@ class Team {
       body(0);
       return;
     }
-    // Inside a hold, a region of its own would be nested and run on one thread alone.
-    if (held_ != 0 && held_ != nt) throw std::logic_error("Team::run: another thread count inside hold()");
-    if (held_ != nt) {
+    if (held_ == 0) {
 #pragma omp parallel num_threads(nt)
       body(omp_get_thread_num());
       return;
     }
+    // Inside a hold, a region of its own would be nested and run on one thread alone.
+    if (held_ != nt) throw std::logic_error("Team::run: another thread count inside hold()");
     task_ = [](void* b, int t) { (*static_cast<Body*>(b))(t); };
     body_ = &body;
     done_.v.store(0, std::memory_order_relaxed);

@@ -137,7 +137,7 @@ void System::advance(long steps) {
   }
 }
 
-std::vector<SweepVariant> System::sweep_variants() const {
+std::vector<SweepVariant> System::sweep_variants() {
   std::vector<int> per_sweep{2, 1};
   if (p_.steps_per_sweep != 0) per_sweep = {p_.steps_per_sweep};
   std::vector<bool> stream{false};

@@ -120,7 +120,7 @@ class System {
   // Returns the steps taken; worst2 is the largest squared displacement after them.
   long inner_steps(long remaining, const SweepVariant& how, double& worst2);
   // The ways of running the inner steps that EngineParams leaves open.
-  std::vector<SweepVariant> sweep_variants() const;
+  std::vector<SweepVariant> sweep_variants();
   void check_params() const;
   // Forces on everything; the stored strategy can end with the grains' half kick.
   void compute_forces(bool kick_grains);
@@ -142,7 +142,7 @@ class System {
   Ints iscratch_;
   long steps_ = 0, rebuilds_ = 0;
   long paired_steps_ = 0, pairs_cut_short_ = 0, streamed_steps_ = 0;
-  mutable int outgrows_caches_ = -1;  // memory_bytes() > kStreamFloor; -1: not yet known
+  int outgrows_caches_ = -1;  // memory_bytes() > kStreamFloor; -1: not yet known
 };
 
 }  // namespace gd
