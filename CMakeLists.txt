@@ -69,7 +69,7 @@ target_link_libraries(granudrag_io PUBLIC granudrag_core HDF5::HDF5 PRIVATE fmt:
 add_library(granudrag_analysis STATIC
   src/analysis/blocking.cpp src/analysis/steady_state.cpp src/analysis/summary.cpp
   src/analysis/displacement.cpp src/analysis/spectrum.cpp src/analysis/segments.cpp
-  src/analysis/drag_table.cpp src/analysis/drag_fit.cpp)
+  src/analysis/drag_table.cpp src/analysis/drag_fit.cpp src/analysis/frame.cpp)
 target_include_directories(granudrag_analysis PUBLIC src/analysis)
 target_link_libraries(granudrag_analysis PUBLIC granudrag_io PRIVATE PkgConfig::FFTW3 fmt::fmt granudrag_warnings)
 # The drag table reads the runs' configs; its fits use Eigen.

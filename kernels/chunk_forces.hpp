@@ -17,7 +17,8 @@ namespace gd {
 inline constexpr int kChunk = 8 * kGrainBlock;
 
 // The wall's and the intruder's forces on grains [first, last) of `state` added to
-// (bx, by, bz)[i - first]. w and c point into the wall and intruder lists at their first
+// (bx, by, bz)[i - first], and the drive's uniform push.body_fx (0: no loop, so the
+// frictionless default keeps its bits). w and c point into the wall and intruder lists at their first
 // entries >= first and are left at the first >= last; c0 is the intruder list's start
 // (push is indexed by list position).
 inline void add_wall_and_push(const ContactLaw& law, const Cylinder& cyl, const double* state,
@@ -34,6 +35,8 @@ inline void add_wall_and_push(const ContactLaw& law, const Cylinder& cyl, const 
     by[*c - first] -= push.fy[k];
     bz[*c - first] -= push.fz[k];
   }
+  if (push.body_fx != 0.0)
+    for (int i = first; i < last; ++i) bx[i - first] += push.body_fx;
 }
 
 // The full list's pair forces on grains [first, last) (first a whole block) of `state`,

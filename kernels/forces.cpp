@@ -203,6 +203,8 @@ void intruder_forces(const ContactLaw& law, const Cylinder& cyl, std::span<const
     g.fy[j] -= push.fy[k];
     g.fz[j] -= push.fz[k];
   }
+  if (push.body_fx != 0.0)
+    for (std::size_t i = 0; i < g.size(); ++i) g.fx[i] += push.body_fx;
 }
 
 }  // namespace gd

@@ -102,6 +102,9 @@ void wall_force_intruder(const ContactLaw& law, const Cylinder& cyl, Intruder& i
 // -f_j on each of them goes to (gx, gy, gz)[k] for near[k]; their sum is added to in.f.
 struct IntruderPush {
   Doubles fx, fy, fz;
+  // A uniform axial force on every grain, added with the pushes: the reaction of the
+  // momentum-conserving drive (EngineParams::counterforce), 0 otherwise.
+  double body_fx = 0.0;
 };
 void intruder_push(const ContactLaw& law, const Cylinder& cyl, std::span<const int> near,
                    const Grains& g, Intruder& in, IntruderPush& push);
@@ -118,7 +121,8 @@ void add_push_to_intruder(const IntruderPush& push, Intruder& in);
 void size_push(IntruderPush& push, std::size_t m);
 
 // Intruder-grain contacts over the grains in `near` (serial, in list order). Adds -f to
-// each grain and the sum of f to the intruder's force; `push` is scratch.
+// each grain and the sum of f to the intruder's force, and push.body_fx to every grain;
+// `push` is scratch.
 void intruder_forces(const ContactLaw& law, const Cylinder& cyl, std::span<const int> near,
                      Grains& g, Intruder& in, IntruderPush& push);
 

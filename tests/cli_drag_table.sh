@@ -15,7 +15,7 @@ run a2.h5 0.2 2
 run b1.h5 0.4 1
 
 "$bin" drag-table a1.h5 b1.h5 a2.h5 -o table.csv --h5 table.h5 > out 2> err || fail "drag-table: exit $?: $(cat err)"
-header="phi,D,F_ex,n_seeds,V,V_err,F_c,F_c_err,drag_normalised,collision_model_F,linear_law_F,restitution,zeta,k"
+header="phi,D,F_ex,n_seeds,V,V_err,F_c,F_c_err,drag_normalised,collision_model_F,linear_law_F,restitution,zeta,k,V_lab,V_lab_err,restitution_intruder,collision_model_F_intruder_e,linear_law_F_intruder_e"
 [ "$(head -n 1 table.csv)" = "$header" ] || fail "header: $(head -n 1 table.csv)"
 [ "$(wc -l < table.csv)" -eq 3 ] || fail "expected 2 rows: $(cat table.csv)"
 sed -n 2p table.csv | grep -q '^0\.6,2,0\.2,2,' || fail "row 1: $(sed -n 2p table.csv)"

@@ -13,6 +13,7 @@
 #include "config.hpp"
 #include "drag_fit.hpp"
 #include "drag_table.hpp"
+#include "frame.hpp"
 #include "h5.hpp"
 #include "models.hpp"
 #include "rng.hpp"
@@ -140,7 +141,8 @@ TEST(DragTable, RowsMeansAndStandardErrorsOverSeeds) {
   EXPECT_FALSE(r1.from_blocking);
   // One seed: the run's own block-averaging errors, flagged.
   EXPECT_TRUE(r3.from_blocking);
-  const RunSummary s = summarize(read_run(paths.back()), 10, 1.0, 0.1);
+  const RunRecord rec = read_run(paths.back());
+  const RunSummary s = summarize(rec, intruder_frames(rec, 27.0, false), 10, 1.0, 0.1);
   EXPECT_EQ(r3.V, s.V.mean);
   EXPECT_EQ(r3.V_err, s.V.error);
   EXPECT_EQ(r3.Fc_err, s.Fc.error);
@@ -149,11 +151,18 @@ TEST(DragTable, RowsMeansAndStandardErrorsOverSeeds) {
   // F / (m_r (D + 1)^2 phi): D = 2 gives m_r (D + 1)^2 = 8, D = 3 gives 27/28 16.
   EXPECT_NEAR(r1.drag_normalised, 0.1 / (8 * 0.6), 1e-15);
   EXPECT_NEAR(r3.drag_normalised, 0.1 / (27.0 / 28 * 16 * 0.6), 1e-15);
-  const DragModels m = drag_models(ContactLaw{1.0, 0.1}, 2, 0.6, r1.V);
-  EXPECT_EQ(r1.collision_model, m.collision);
-  EXPECT_EQ(r1.linear_law, m.linear);
-  EXPECT_EQ(r1.restitution, m.restitution);
-  EXPECT_NEAR(r1.collision_model / (8 * 0.6), (1 + m.restitution) * r1.V * r1.V, 1e-15);
+  // The models at the row's V, in closed form: the paper's e is a grain pair's (mu = 1/2,
+  // w0^2 = 2, g = zeta), the variant's the intruder pair's (mu = m_r = 8/9).
+  const double e = std::exp(-M_PI * 0.1 / std::sqrt(2.0 - 0.01));
+  const double mr = 8.0 / 9.0, gi = 0.1 / (2 * mr), ei = std::exp(-M_PI * gi / std::sqrt(1 / mr - gi * gi));
+  EXPECT_NEAR(e, 0.80, 0.005);
+  EXPECT_NEAR(r1.models.restitution, e, 1e-14);
+  EXPECT_NEAR(r1.models.restitution_intruder, ei, 1e-14);
+  EXPECT_NEAR(r1.models.collision, (1 + e) * mr * 9 * 0.6 * r1.V * r1.V, 1e-15);
+  EXPECT_NEAR(r1.models.linear, 0.1 / (1 - e) * mr * 9 * 0.6 * r1.V, 1e-15);
+  EXPECT_NEAR(r1.models.collision_intruder, (1 + ei) * mr * 9 * 0.6 * r1.V * r1.V, 1e-15);
+  EXPECT_NEAR(r1.models.linear_intruder, 0.1 / (1 - ei) * mr * 9 * 0.6 * r1.V, 1e-15);
+  EXPECT_EQ(r1.V_lab, r1.V);  // the planted runs' grains stay at rest
   EXPECT_EQ(r1.k, 1.0);
   EXPECT_EQ(r1.zeta, 0.1);
   for (std::size_t i : r2.inputs) EXPECT_EQ(t.inputs[i].row, 1u);
@@ -166,7 +175,8 @@ TEST(DragTable, RowsMeansAndStandardErrorsOverSeeds) {
   ASSERT_EQ(l.size(), 4u);
   EXPECT_EQ(l[0],
             "phi,D,F_ex,n_seeds,V,V_err,F_c,F_c_err,drag_normalised,collision_model_F,linear_law_F,"
-            "restitution,zeta,k");
+            "restitution,zeta,k,V_lab,V_lab_err,restitution_intruder,collision_model_F_intruder_e,"
+            "linear_law_F_intruder_e");
   EXPECT_EQ(l[1].rfind("0.6,2,0.1,3,0.011,", 0), 0u) << l[1];
   EXPECT_EQ(l[3].rfind("0.6,3,0.1,1,", 0), 0u) << l[3];
   EXPECT_THROW(write_drag_table_csv(t, csv, Overwrite::Refuse), h5::IoError);

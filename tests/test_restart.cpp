@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include "observables.hpp"
 #include "support.hpp"
 
 namespace gd {
@@ -32,6 +33,9 @@ TEST_P(Restart, ContinuesBitForBit) {
   EXPECT_GT(whole.rebuilds(), 3);  // the lists were rebuilt on both sides of the restart
   EXPECT_EQ(resumed.rebuilds(), whole.rebuilds());
   EXPECT_EQ(resumed.hash(), whole.hash());
+  // The grains' wraps travel with the state, so their centre of mass continues exactly.
+  EXPECT_EQ(resumed.grain_images(), whole.grain_images());
+  EXPECT_EQ(grains_centre_of_mass(resumed).position, grains_centre_of_mass(whole).position);
 }
 
 INSTANTIATE_TEST_SUITE_P(AllStrategies, Restart,

@@ -1,5 +1,7 @@
 #include "drag_table.hpp"
 
+#include "frame.hpp"
+
 #include <fmt/core.h>
 
 #include <algorithm>
@@ -18,7 +20,7 @@ namespace gd {
 
 namespace fs = std::filesystem;
 
-const char* const kDragTableColumns[14] = {"phi",
+const char* const kDragTableColumns[kDragTableColumnCount] = {"phi",
                                            "D",
                                            "F_ex",
                                            "n_seeds",
@@ -31,7 +33,12 @@ const char* const kDragTableColumns[14] = {"phi",
                                            "linear_law_F",
                                            "restitution",
                                            "zeta",
-                                           "k"};
+                                           "k",
+                                           "V_lab",
+                                           "V_lab_err",
+                                           "restitution_intruder",
+                                           "collision_model_F_intruder_e",
+                                           "linear_law_F_intruder_e"};
 
 double normalised_drag(double F, double D, double phi) {
   const double m0 = D * D * D;
@@ -115,7 +122,8 @@ DragTable build_drag_table(const std::vector<std::string>& paths, const DragTabl
           fmt::format("{}: incomplete run ({} of {} steps); pass --allow-incomplete "
                       "to include it",
                       path, r.status.steps_done, r.status.steps_total));
-    const RunSummary s = summarize(r, c.output.sample_every, c.contact.k, c.contact.zeta);
+    const Frames frames = intruder_frames(r, r.intruder_mass, c.drive.counterforce);
+    const RunSummary s = summarize(r, frames, c.output.sample_every, c.contact.k, c.contact.zeta);
     if (s.steady_samples < 2)
       throw DragTableError(
           fmt::format("{}: too few samples ({}) for a steady-state V", path, s.samples));
@@ -129,6 +137,7 @@ DragTable build_drag_table(const std::vector<std::string>& paths, const DragTabl
     in.packing_from = c.packing.from;
     in.complete = r.status.complete;
     in.V = s.V.mean, in.V_err = s.V.error, in.V_err_converged = s.V.converged;
+    in.V_lab = s.V_lab.mean, in.V_lab_err = s.V_lab.error;
     in.Fc = s.Fc.mean, in.Fc_err = s.Fc.error;
     if (!r.status.complete)
       t.notes.push_back(fmt::format("{}: incomplete run ({} of {} steps) included", path,
@@ -210,29 +219,30 @@ DragTable build_drag_table(const std::vector<std::string>& paths, const DragTabl
     row.phi = phi, row.D = D, row.F_ex = F, row.k = k, row.zeta = zeta;
     row.n_seeds = long(idx.size());
     row.inputs = idx;
-    std::vector<double> V, Fc;
+    std::vector<double> V, Fc, V_lab;
     for (std::size_t i : idx) {
       V.push_back(t.inputs[i].V);
+      V_lab.push_back(t.inputs[i].V_lab);
       Fc.push_back(t.inputs[i].Fc);
       row.converged = row.converged && t.inputs[i].V_err_converged;
       t.inputs[i].row = t.rows.size();
     }
     row.V = mean(V);
+    row.V_lab = mean(V_lab);
     row.Fc = mean(Fc);
     if (idx.size() == 1) {
       row.from_blocking = true;
       row.V_err = t.inputs[idx[0]].V_err;
+      row.V_lab_err = t.inputs[idx[0]].V_lab_err;
       row.Fc_err = t.inputs[idx[0]].Fc_err;
       unconverged += !row.converged;
     } else {
       row.V_err = standard_error(V);
+      row.V_lab_err = standard_error(V_lab);
       row.Fc_err = standard_error(Fc);
     }
     row.drag_normalised = normalised_drag(F, D, phi);
-    const DragModels m = drag_models(ContactLaw{k, zeta}, D, phi, row.V);
-    row.collision_model = m.collision;
-    row.linear_law = m.linear;
-    row.restitution = m.restitution;
+    row.models = drag_models(ContactLaw{k, zeta}, D, phi, row.V);
     t.rows.push_back(std::move(row));
   }
   if (unconverged)
@@ -257,11 +267,16 @@ std::vector<double> row_values(const DragRow& r) {
           r.Fc,
           r.Fc_err,
           r.drag_normalised,
-          r.collision_model,
-          r.linear_law,
-          r.restitution,
+          r.models.collision,
+          r.models.linear,
+          r.models.restitution,
           r.zeta,
-          r.k};
+          r.k,
+          r.V_lab,
+          r.V_lab_err,
+          r.models.restitution_intruder,
+          r.models.collision_intruder,
+          r.models.linear_intruder};
 }
 
 }  // namespace
@@ -271,11 +286,11 @@ void write_drag_table_csv(const DragTable& t, const std::string& path, Overwrite
   {
     std::ofstream f(out.temp_path());
     if (!f) throw h5::IoError(path + ": cannot write (" + out.temp_path() + ")");
-    for (int c = 0; c < 14; ++c) f << (c ? "," : "") << kDragTableColumns[c];
+    for (int c = 0; c < kDragTableColumnCount; ++c) f << (c ? "," : "") << kDragTableColumns[c];
     f << '\n';
     for (const DragRow& r : t.rows) {
       const std::vector<double> v = row_values(r);
-      for (int c = 0; c < 14; ++c)
+      for (int c = 0; c < kDragTableColumnCount; ++c)
         f << (c ? "," : "") << (c == 3 ? std::to_string(r.n_seeds) : g10(v[c]));
       f << '\n';
     }
@@ -304,9 +319,9 @@ void write_drag_table_h5(const DragTable& t, const std::string& path, Overwrite 
     h5::set_attr(table, "drag_normalised",
                  std::string("F_ex / (m_r (D + 1)^2 phi), m_r = D^3 / (D^3 + 1)"));
     std::string cols;
-    for (int c = 0; c < 14; ++c) cols += std::string(c ? "," : "") + kDragTableColumns[c];
+    for (int c = 0; c < kDragTableColumnCount; ++c) cols += std::string(c ? "," : "") + kDragTableColumns[c];
     h5::set_attr(table, "columns", cols);
-    for (int c = 0; c < 14; ++c) {
+    for (int c = 0; c < kDragTableColumnCount; ++c) {
       if (c == 3) {
         std::vector<std::int64_t> n;
         for (const DragRow& r : t.rows) n.push_back(r.n_seeds);
@@ -351,7 +366,7 @@ void write_drag_table_h5(const DragTable& t, const std::string& path, Overwrite 
 std::string drag_table_text(const DragTable& t) {
   std::vector<std::string> head = {
       "phi",       "D",      "F_ex", "n", "V", "V_err", "<F_c>", "F_c_err", "F/(m_r(D+1)^2 phi)",
-      "collision", "linear", "e"};
+      "collision", "linear", "e", "V_lab"};
   if (t.several_laws) head.insert(head.end(), {"zeta", "k"});
   std::vector<std::vector<std::string>> cells{head};
   bool marked = false;
@@ -367,9 +382,10 @@ std::string drag_table_text(const DragTable& t) {
                                   fmt::format("{:.5g}", r.Fc),
                                   fmt::format("{:.2g}{}", r.Fc_err, mark),
                                   fmt::format("{:.5g}", r.drag_normalised),
-                                  fmt::format("{:.4g}", r.collision_model),
-                                  fmt::format("{:.4g}", r.linear_law),
-                                  fmt::format("{:.3f}", r.restitution)};
+                                  fmt::format("{:.4g}", r.models.collision),
+                                  fmt::format("{:.4g}", r.models.linear),
+                                  fmt::format("{:.3f}", r.models.restitution),
+                                  fmt::format("{:.5g}", r.V_lab)};
     if (t.several_laws) c.insert(c.end(), {fmt::format("{}", r.zeta), fmt::format("{}", r.k)});
     cells.push_back(std::move(c));
   }
@@ -386,7 +402,8 @@ std::string drag_table_text(const DragTable& t) {
     o += fmt::format("contact law k = {}, zeta = {}; ", t.rows[0].k, t.rows[0].zeta);
   o += "V_err, F_c_err: standard error over seeds";
   if (marked) o += "; * one seed: the run's block-averaging error (*! not converged)";
-  o += "\ncollision, linear: the models' F at the row's V; e: intruder-grain restitution\n";
+  o += "\nV: relative to the grains' centre of mass (the packing's frame); V_lab: the lab frame\n"
+       "collision, linear: the models' F at the row's V; e: grain-pair restitution (the paper's)\n";
   for (const std::string& n : t.notes) o += "note: " + n + "\n";
   return o;
 }

@@ -16,7 +16,10 @@
 // - The drag is F = F_ex (steady state). Normalised drag F / (m_r (D + d)^2 phi) with
 //   d = m = 1 (grain diameter and mass), m0 = D^3, m_r = m0 m / (m0 + m): the collision
 //   model is then (1 + e) V^2 and the linear law zeta / (1 - e) V.
-// - Model predictions (models.hpp) at the row's V with e the intruder-grain restitution.
+// - V is the intruder's speed relative to the grains' centre of mass (frame.hpp); V_lab,
+//   V_lab_err the same for the lab frame.
+// - Model predictions (models.hpp) at the row's V with e the grain-pair restitution (the
+//   paper's), and with the intruder-grain e in the *_intruder_e columns.
 // - One model: runs go into one table only when their resolved configs
 //   (/parameters/config) agree on every key that changes the physics: all keys except
 //   system.phi and system.intruder_diameter (they label the rows), drive.force,
@@ -35,6 +38,7 @@
 
 #include "atomic_file.hpp"
 #include "config.hpp"
+#include "models.hpp"
 #include "provenance.hpp"
 
 namespace gd {
@@ -58,6 +62,7 @@ struct DragInput {
   std::string packing_from;
   bool complete = false;
   double V = 0, V_err = 0, Fc = 0, Fc_err = 0;
+  double V_lab = 0, V_lab_err = 0;
   bool V_err_converged = false;
   std::size_t row = 0;  // the table row it went into
 };
@@ -68,8 +73,9 @@ struct DragRow {
   double V = 0, V_err = 0, Fc = 0, Fc_err = 0;
   bool from_blocking = false;  // one seed: the errors are the run's block-averaging errors
   bool converged = true;       // every run's block error reached its plateau
+  double V_lab = 0, V_lab_err = 0;
   double drag_normalised = 0;
-  double collision_model = 0, linear_law = 0, restitution = 0;  // at V
+  DragModels models;  // at V
   double zeta = 0, k = 0;
   std::vector<std::size_t> inputs;  // indices into DragTable::inputs
 };
@@ -92,7 +98,8 @@ std::vector<std::string> model_differences(const Config& a, const Config& b);
 DragTable build_drag_table(const std::vector<std::string>& paths, const DragTableOptions& opt = {});
 
 // The CSV columns, in order.
-extern const char* const kDragTableColumns[14];
+inline constexpr int kDragTableColumnCount = 19;
+extern const char* const kDragTableColumns[kDragTableColumnCount];
 
 // CSV: a header line with kDragTableColumns, one line per row (%.10g). Atomic.
 void write_drag_table_csv(const DragTable& t, const std::string& path, Overwrite policy);

@@ -10,7 +10,16 @@
 
 namespace gd {
 
-RunSummary summarize(const RunRecord& r, long sample_every, double k, double zeta) {
+namespace {
+// Interval velocities of a track.
+std::vector<double> interval_velocities(const std::vector<double>& x, const std::vector<double>& t) {
+  std::vector<double> u(x.size() - 1);
+  for (std::size_t i = 0; i + 1 < x.size(); ++i) u[i] = (x[i + 1] - x[i]) / (t[i + 1] - t[i]);
+  return u;
+}
+}  // namespace
+
+RunSummary summarize(const RunRecord& r, const Frames& f, long sample_every, double k, double zeta) {
   RunSummary s;
   s.status = r.status;
   s.k = k;
@@ -21,18 +30,17 @@ RunSummary summarize(const RunRecord& r, long sample_every, double k, double zet
     s.record_ok = s.record_ok && r.step[i] == long(i) * sample_every;
   const std::size_t n = r.step.size();
   if (n < 3) return s;
-  std::vector<double> u(n - 1);
-  for (std::size_t i = 0; i + 1 < n; ++i) u[i] = (r.x[i + 1] - r.x[i]) / (r.time[i + 1] - r.time[i]);
+  s.com_source = f.com_source;
+  const std::vector<double> u = interval_velocities(f.packing.x, r.time);
+  const std::vector<double> u_lab = interval_velocities(f.lab.x, r.time);
   const std::size_t start = steady_state_start(u);
   s.steady_from_step = r.step[start];
   s.steady_from_time = r.time[start];
   s.steady_samples = long(u.size() - start);
   s.V = block_average(std::span<const double>(u).subspan(start));
+  s.V_lab = block_average(std::span<const double>(u_lab).subspan(start));
   s.Fc = block_average(std::span<const double>(r.fc).subspan(start + 1));
-  const DragModels m = drag_models(ContactLaw{k, zeta}, r.status.diameter, r.status.phi, s.V.mean);
-  s.collision_model = m.collision;
-  s.linear_law = m.linear;
-  s.restitution = m.restitution;
+  s.models = drag_models(ContactLaw{k, zeta}, r.status.diameter, r.status.phi, s.V.mean);
   return s;
 }
 
@@ -53,6 +61,12 @@ std::string to_json(const RunSummary& s) {
   add("V", num(s.V.mean));
   add("V_err", num(s.V.error));
   add("V_err_converged", s.V.converged ? "true" : "false");
+  add("V_lab", num(s.V_lab.mean));
+  add("V_lab_err", num(s.V_lab.error));
+  add("frame", "\"packing\"");
+  add("frame_definition", "\"V and V_err: the intruder relative to the grains' centre of mass; V_lab "
+                          "and V_lab_err: the lab frame, same window\"");
+  add("com_source", "\"" + s.com_source + "\"");
   add("F_c", num(s.Fc.mean));
   add("F_c_err", num(s.Fc.error));
   add("steps", std::to_string(t.steps_done));
@@ -68,9 +82,15 @@ std::string to_json(const RunSummary& s) {
   add("steady_from_time", num(s.steady_from_time));
   add("steady_samples", std::to_string(s.steady_samples));
   add("zeta", num(s.zeta));
-  add("restitution", num(s.restitution));
-  add("collision_model_F", num(s.collision_model));
-  add("linear_law_F", num(s.linear_law));
+  add("restitution", num(s.models.restitution));
+  add("collision_model_F", num(s.models.collision));
+  add("linear_law_F", num(s.models.linear));
+  add("restitution_intruder", num(s.models.restitution_intruder));
+  add("collision_model_F_intruder_e", num(s.models.collision_intruder));
+  add("linear_law_F_intruder_e", num(s.models.linear_intruder));
+  add("models", "\"at V: collision model (1 + e) m_r (D + 1)^2 phi V^2 and linear law zeta / (1 - e) m_r "
+                "(D + 1)^2 phi V with e of a grain pair (the paper's); *_intruder_e with e of the "
+                "intruder-grain pair\"");
   add("method", "\"steady state by MSER-5 on the interval velocities; errors by block averaging "
                 "(Flyvbjerg-Petersen plateau)\"", true);
   return j + "}\n";
@@ -83,11 +103,16 @@ std::string to_text(const RunSummary& s) {
                    t.n, t.force, t.steps_done, t.steps_total, t.complete ? "" : " (incomplete)");
   o += fmt::format("steady state from t = {:.1f} (step {}), {} samples (MSER-5)\n", s.steady_from_time,
                    s.steady_from_step, s.steady_samples);
-  o += fmt::format("V     = {:.6g} +- {:.2g}{}\n", s.V.mean, s.V.error,
-                   s.V.converged ? "" : "  (error not converged: run longer)");
+  o += fmt::format("V     = {:.6g} +- {:.2g}{}  (packing's frame: relative to the grains' centre of "
+                   "mass, {})\n", s.V.mean, s.V.error,
+                   s.V.converged ? "" : "  (error not converged: run longer)", s.com_source);
+  o += fmt::format("V_lab = {:.6g} +- {:.2g}  (lab frame)\n", s.V_lab.mean, s.V_lab.error);
   o += fmt::format("<F_c> = {:.6g} +- {:.2g}\n", s.Fc.mean, s.Fc.error);
-  o += fmt::format("drag F_ex = {}; collision model {:.4g}, linear law {:.4g} at this V (e = {:.3f})\n",
-                   t.force, s.collision_model, s.linear_law, s.restitution);
+  const DragModels& m = s.models;
+  o += fmt::format("drag F_ex = {}; at this V collision model {:.4g}, linear law {:.4g} (grain-pair e = "
+                   "{:.3f}); {:.4g}, {:.4g} with the intruder-grain e = {:.3f}\n",
+                   t.force, m.collision, m.linear, m.restitution, m.collision_intruder,
+                   m.linear_intruder, m.restitution_intruder);
   o += fmt::format("time loop {:.1f} s, {:.0f} steps/s on {} threads; state hash {}\n", t.wall_seconds,
                    t.wall_seconds > 0 ? double(t.steps_done) / t.wall_seconds : 0.0, t.threads,
                    t.state_hash);

@@ -4,7 +4,10 @@
 #pragma once
 #include <string>
 
+#include "models.hpp"
+
 #include "blocking.hpp"
+#include "frame.hpp"
 #include "run_file.hpp"
 
 namespace gd {
@@ -16,15 +19,19 @@ struct RunSummary {
   long steady_from_step = 0;   // first step of the steady state
   double steady_from_time = 0;
   long steady_samples = 0;
-  MeanError V, Fc;
-  double collision_model = 0, linear_law = 0, restitution = 0;  // at the measured V
+  MeanError V, Fc;  // V in the packing's frame (frame.hpp)
+  MeanError V_lab;  // the same window in the lab frame
+  std::string com_source;  // how the packing's frame was found (Frames::com_source)
+  DragModels models;  // at the measured V
   bool record_ok = false;      // sample steps 0, s, 2s, ... each exactly once
 };
 
 // V is the mean of the interval velocities (x_{k+1} - x_k) / (t_{k+1} - t_k) of the
 // samples after the steady state starts (MSER-5 on that series), which is the
 // displacement over the window divided by its duration; its error by block averaging.
-RunSummary summarize(const RunRecord& r, long sample_every, double k, double zeta);
+// x is the intruder's position relative to the grains' centre of mass (f.packing);
+// V_lab is the same average over the same window of the lab track.
+RunSummary summarize(const RunRecord& r, const Frames& f, long sample_every, double k, double zeta);
 std::string to_json(const RunSummary& s);
 std::string to_text(const RunSummary& s);
 

@@ -12,6 +12,7 @@
 #include "atomic_file.hpp"
 #include "config.hpp"
 #include "displacement.hpp"
+#include "frame.hpp"
 #include "h5.hpp"
 #include "provenance.hpp"
 #include "run_file.hpp"
@@ -52,6 +53,11 @@ CLI::App* add_analyze_subcommand(CLI::App& app, AnalyzeArgs& a) {
   c->add_option("--min-duration", a.rule.min_duration, "drop intervals shorter than this, time units")
       ->capture_default_str();
   c->add_option("--min-gap", a.rule.min_gap, "merge intervals closer than this, time units")->capture_default_str();
+  c->add_option("--frame", a.frame,
+                "frame of P(dx), the spectrum and the segments: packing (relative to the grains' centre "
+                "of mass) or lab")
+      ->check(CLI::IsMember({"packing", "lab"}))
+      ->capture_default_str();
   c->add_flag("--xdmf", a.xdmf, "write RUN.xdmf beside the run file (snapshots for ParaView/VisIt)");
   c->add_option("-o,--output", a.output,
                 "analysis file to write (HDF5): the summary, the series and everything computed; "
@@ -109,6 +115,10 @@ void write_summary(hid_t f, const RunSummary& s, const std::string& run_file) {
   h5::set_attr(g, "V", s.V.mean);
   h5::set_attr(g, "V_err", s.V.error);
   h5::set_attr(g, "V_err_converged", i64(s.V.converged));
+  h5::set_attr(g, "V_lab", s.V_lab.mean);
+  h5::set_attr(g, "V_lab_err", s.V_lab.error);
+  h5::set_attr(g, "frame", std::string("packing (V relative to the grains' centre of mass)"));
+  h5::set_attr(g, "com_source", s.com_source);
   h5::set_attr(g, "F_c", s.Fc.mean);
   h5::set_attr(g, "F_c_err", s.Fc.error);
   h5::set_attr(g, "steps", i64(t.steps_done));
@@ -125,9 +135,12 @@ void write_summary(hid_t f, const RunSummary& s, const std::string& run_file) {
   h5::set_attr(g, "steady_samples", i64(s.steady_samples));
   h5::set_attr(g, "zeta", s.zeta);
   h5::set_attr(g, "k", s.k);
-  h5::set_attr(g, "restitution", s.restitution);
-  h5::set_attr(g, "collision_model_F", s.collision_model);
-  h5::set_attr(g, "linear_law_F", s.linear_law);
+  h5::set_attr(g, "restitution", s.models.restitution);
+  h5::set_attr(g, "collision_model_F", s.models.collision);
+  h5::set_attr(g, "linear_law_F", s.models.linear);
+  h5::set_attr(g, "restitution_intruder", s.models.restitution_intruder);
+  h5::set_attr(g, "collision_model_F_intruder_e", s.models.collision_intruder);
+  h5::set_attr(g, "linear_law_F_intruder_e", s.models.linear_intruder);
   h5::set_attr(g, "method", std::string("steady state by MSER-5 on the interval velocities; errors by block "
                                         "averaging (Flyvbjerg-Petersen plateau)"));
 }
@@ -241,13 +254,15 @@ int run_analysis(const AnalyzeArgs& a) {
 
   const RunRecord r = read_run(a.run_file);
   const Config c = parse_config(r.config_toml, a.run_file + ":/parameters/config");
-  const RunSummary s = summarize(r, c.output.sample_every, c.contact.k, c.contact.zeta);
+  const Frames frames = intruder_frames(r, r.intruder_mass, c.drive.counterforce);
+  const RunSummary s = summarize(r, frames, c.output.sample_every, c.contact.k, c.contact.zeta);
+  const IntruderTrack& track = a.frame == "lab" ? frames.lab : frames.packing;
   // The steady state: the samples from the summary's first steady step on.
   const std::size_t i0 =
       std::size_t(std::lower_bound(r.step.begin(), r.step.end(), s.steady_from_step) - r.step.begin());
   const std::span<const double> t = std::span<const double>(r.time).subspan(std::min(i0, r.time.size()));
-  const std::span<const double> x = std::span<const double>(r.x).subspan(std::min(i0, r.x.size()));
-  const std::span<const double> vx = std::span<const double>(r.vx).subspan(std::min(i0, r.vx.size()));
+  const std::span<const double> x = std::span<const double>(track.x).subspan(std::min(i0, track.x.size()));
+  const std::span<const double> vx = std::span<const double>(track.vx).subspan(std::min(i0, track.vx.size()));
   if ((do_pdf || do_spectrum || do_segments) && t.size() < 32)
     throw std::invalid_argument(fmt::format("{}: only {} steady-state samples: run longer", a.run_file, t.size()));
   const double dt = t.size() > 1 ? (t.back() - t.front()) / double(t.size() - 1) : 0.0;
@@ -284,8 +299,8 @@ int run_analysis(const AnalyzeArgs& a) {
   rule.scale = a.scale == "median" ? SegmentRule::Scale::MedianSpeed : SegmentRule::Scale::MeanVelocity;
   if (do_segments) seg = segment(t, x, vx, s.V.mean, rule);
 
-  long frames = -1;
-  if (a.xdmf) frames = write_xdmf(a.run_file, a.force ? Overwrite::Allow : Overwrite::Refuse);
+  long xdmf_frames = -1;
+  if (a.xdmf) xdmf_frames = write_xdmf(a.run_file, a.force ? Overwrite::Allow : Overwrite::Refuse);
 
   if (out) {
     {
@@ -298,6 +313,7 @@ int run_analysis(const AnalyzeArgs& a) {
       h5::write(g, "x", x.data(), {hsize_t(x.size())});
       h5::write(g, "vx", vx.data(), {hsize_t(vx.size())});
       h5::set_attr(g, "what", std::string("the intruder's steady-state samples: time, unwrapped x, v_x"));
+      h5::set_attr(g, "frame", a.frame);
       if (pdf) write_pdf(f, *pdf);
       if (spec) write_spectrum(f, *spec);
       if (seg) write_segments(f, *seg, rule);
@@ -313,6 +329,7 @@ int run_analysis(const AnalyzeArgs& a) {
     std::vector<std::pair<std::string, std::string>> more;
     if (pdf) {
       JsonObject o;
+      o.add_text("frame", a.frame);
       o.add("lag", pdf->lag);
       o.add("lag_samples", pdf->lag_samples);
       o.add("count", pdf->count);
@@ -337,6 +354,7 @@ int run_analysis(const AnalyzeArgs& a) {
       const Psd& p = spec->psd;
       JsonObject o;
       o.add_text("signal", "v_x");
+      o.add_text("frame", a.frame);
       o.add_text("window", window_name(p.window));
       o.add("segment_length", double(p.segment) * spec->dt);
       o.add("segment_samples", p.segment);
@@ -354,6 +372,7 @@ int run_analysis(const AnalyzeArgs& a) {
     }
     if (seg) {
       JsonObject o;
+      o.add_text("frame", a.frame);
       o.add("count", seg->intervals.size());
       o.add("mean_duration", seg->mean_duration);
       o.add("mean_displacement", seg->mean_displacement);
@@ -390,7 +409,8 @@ int run_analysis(const AnalyzeArgs& a) {
                  seg->intervals.size(), seg->mean_duration, seg->mean_displacement, seg->active_fraction,
                  rule.describe());
   }
-  if (frames >= 0) std::fprintf(stderr, "wrote %s (%ld snapshots)\n", xdmf_path(a.run_file).c_str(), frames);
+  if (xdmf_frames >= 0)
+    std::fprintf(stderr, "wrote %s (%ld snapshots)\n", xdmf_path(a.run_file).c_str(), xdmf_frames);
   if (out) std::fprintf(stderr, "wrote %s\n", a.output.c_str());
   return 0;
 }
@@ -401,7 +421,7 @@ int analyze_command(const AnalyzeArgs& a) {
   try {
     return run_analysis(a);
   } catch (const std::invalid_argument& e) {
-    // A lag, segment or rule that does not fit the run: bad input.
+    // A lag, segment or rule that does not fit the run, or a frame that cannot be found: bad input.
     std::fprintf(stderr, "granudrag: error: %s\n", e.what());
     return 2;
   }

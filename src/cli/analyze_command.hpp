@@ -40,6 +40,7 @@ struct AnalyzeArgs {
   std::string scale = "V";
   bool xdmf = false;
   std::string output;
+  std::string frame = "packing";  // of P(dx), the spectrum and the segments
   bool force = false;
 };
 

@@ -55,6 +55,9 @@ Sample sample_of(const System& s) {
   m.vel[0] = in.vx, m.vel[1] = in.vy, m.vel[2] = in.vz;
   m.fc = ic.fc;
   m.contacts = ic.count;
+  const CentreOfMass com = grains_centre_of_mass(s);
+  std::copy(com.position.begin(), com.position.end(), m.com_pos);
+  std::copy(com.velocity.begin(), com.velocity.end(), m.com_vel);
   return m;
 }
 

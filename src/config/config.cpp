@@ -14,7 +14,7 @@ namespace gd {
 
 namespace {
 
-using Slot = std::variant<double*, long*, std::string*>;
+using Slot = std::variant<double*, long*, bool*, std::string*>;
 
 struct Field {
   std::string_view section, name;
@@ -33,6 +33,7 @@ const Field kFields[] = {
     {"contact", "k", false, [](Config& c) -> Slot { return &c.contact.k; }},
     {"contact", "zeta", false, [](Config& c) -> Slot { return &c.contact.zeta; }},
     {"drive", "force", true, [](Config& c) -> Slot { return &c.drive.force; }},
+    {"drive", "counterforce", false, [](Config& c) -> Slot { return &c.drive.counterforce; }},
     {"run", "dt", false, [](Config& c) -> Slot { return &c.run.dt; }},
     {"run", "steps", false, [](Config& c) -> Slot { return &c.run.steps; }},
     {"run", "duration", false, [](Config& c) -> Slot { return &c.run.duration; }},
@@ -84,6 +85,9 @@ void assign(const Field& f, Config& c, const toml::node& v, const std::string& w
         } else if constexpr (std::is_same_v<T, long>) {
           expect(v.is_integer(), "an integer");
           *slot = long(v.value<std::int64_t>().value());
+        } else if constexpr (std::is_same_v<T, bool>) {
+          expect(v.is_boolean(), "true or false");
+          *slot = v.value<bool>().value();
         } else {
           expect(v.is_string(), "a string");
           *slot = v.value<std::string>().value();
@@ -220,6 +224,7 @@ EngineParams Config::engine_params() const {
   p.dt = run.dt;
   p.skin = engine.skin;
   p.external_force = drive.force;
+  p.counterforce = drive.counterforce;
   p.strategy = strategy_from_name(engine.strategy);
   p.steps_per_sweep = int(engine.steps_per_sweep);
   return p;

@@ -31,6 +31,9 @@ struct Config {
   } contact;
   struct Drive {
     double force = 0;  // required
+    // -force / N on every grain as well: the total momentum stays zero, so the packing's
+    // centre of mass stays at rest and the lab frame is the packing's frame.
+    bool counterforce = false;
   } drive;
   struct Run {
     double dt = 1e-3;

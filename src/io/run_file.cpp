@@ -13,6 +13,10 @@ namespace {
 const char* const kSeries[] = {"observables/intruder/position", "observables/intruder/velocity",
                                "observables/intruder/contact_force",
                                "observables/intruder/contact_count"};
+// The grains' centre of mass (observables.hpp), the packing's frame. Files written before
+// it was recorded lack it; a resumed run then goes on without it (read_run's has_com).
+const char* const kCentreSeries[] = {"observables/grains/center_of_mass/position",
+                                     "observables/grains/center_of_mass/velocity"};
 const char* const kFrames[] = {"particles/grains/position", "particles/grains/velocity",
                                "particles/intruder/position", "particles/intruder/velocity",
                                "contacts"};
@@ -32,6 +36,13 @@ void create_layout(hid_t f, long n) {
   h5::create_growing<double>(f, "observables/intruder/velocity/value", {3}, sc);
   h5::create_growing<double>(f, "observables/intruder/contact_force/value", {}, sc);
   h5::create_growing<std::int32_t>(f, "observables/intruder/contact_count/value", {}, sc);
+  for (const char* g : kCentreSeries) {
+    create_element_clock(f, g, sc);
+    h5::create_growing<double>(f, std::string(g) + "/value", {3}, sc);
+  }
+  h5::Handle com = h5::open_group(f, "observables/grains/center_of_mass");
+  h5::set_attr(com, "description", std::string("mean position (x unwrapped) and mean velocity of "
+                                               "the grains, the intruder excluded"));
   for (const char* g : kFrames) create_element_clock(f, g, fc);
   // A chunk per frame of N grains: a frame is read without decompressing the others.
   h5::create_growing<double>(f, "particles/grains/position/value", {N, 3}, fc);
@@ -51,15 +62,23 @@ void append_clock(hid_t f, const std::string& g, const std::vector<std::int64_t>
   h5::append(f, g + "/time", time.data(), time.size());
 }
 
-void append_samples(hid_t f, const std::vector<Sample>& s) {
+void append_samples(hid_t f, const std::vector<Sample>& s, bool com) {
   if (s.empty()) return;
   const std::size_t n = s.size();
   std::vector<std::int64_t> step(n);
-  std::vector<double> time(n), pos(3 * n), vel(3 * n), fc(n);
+  std::vector<double> time(n), pos(3 * n), vel(3 * n), fc(n), cpos(3 * n), cvel(3 * n);
   std::vector<std::int32_t> cc(n);
   for (std::size_t i = 0; i < n; ++i) {
     step[i] = s[i].step, time[i] = s[i].time, fc[i] = s[i].fc, cc[i] = s[i].contacts;
-    for (int k = 0; k < 3; ++k) pos[3 * i + k] = s[i].pos[k], vel[3 * i + k] = s[i].vel[k];
+    for (int k = 0; k < 3; ++k) {
+      pos[3 * i + k] = s[i].pos[k], vel[3 * i + k] = s[i].vel[k];
+      cpos[3 * i + k] = s[i].com_pos[k], cvel[3 * i + k] = s[i].com_vel[k];
+    }
+  }
+  if (com) {
+    for (const char* g : kCentreSeries) append_clock(f, g, step, time);
+    h5::append(f, std::string(kCentreSeries[0]) + "/value", cpos.data(), n);
+    h5::append(f, std::string(kCentreSeries[1]) + "/value", cvel.data(), n);
   }
   for (const char* g : kSeries) append_clock(f, g, step, time);
   h5::append(f, "observables/intruder/position/value", pos.data(), n);
@@ -91,7 +110,7 @@ void append_snapshots(hid_t f, const std::vector<Snapshot>& frames) {
 }
 
 // /restart: arrays in memory order, written whole each time (N is fixed).
-void write_restart(hid_t f, const RestartState& r, bool fresh) {
+void write_restart(hid_t f, const RestartState& r, bool fresh, bool com) {
   const Grains& g = r.grains;
   const std::pair<const char*, const Doubles*> arrays[] = {
       {"x", &g.x},         {"y", &g.y},         {"z", &g.z},         {"vx", &g.vx},
@@ -112,6 +131,7 @@ void write_restart(hid_t f, const RestartState& r, bool fresh) {
     h5::write(grp, "id", id.data(), {hsize_t(id.size())}, false);
     h5::write(grp, "intruder", intruder, {14}, false);
     h5::write(grp, "counters", counters, {3}, false);
+    h5::write(grp, "grain_images", &r.grain_images, {1}, false);
     return;
   }
   h5::Handle grp = h5::open_group(f, "restart");
@@ -119,6 +139,7 @@ void write_restart(hid_t f, const RestartState& r, bool fresh) {
   h5::overwrite(grp, "id", id.data());
   h5::overwrite(grp, "intruder", intruder);
   h5::overwrite(grp, "counters", counters);
+  if (com) h5::overwrite(grp, "grain_images", &r.grain_images);
 }
 
 void write_status(hid_t f, const RunStatus& s) {
@@ -160,6 +181,8 @@ RunWriter::RunWriter(std::string path, Overwrite policy, bool resume)
   if (resume) {
     if (!fs::exists(path_)) throw h5::IoError(path_ + ": no run file to resume");
     policy_ = Overwrite::Allow;
+    h5::Handle f = h5::open_file(path_);
+    com_ = h5::exists(f, kCentreSeries[0]);
   } else {
     AtomicFile probe(path_, policy_);  // refuse now, not after an hour of running
   }
@@ -180,9 +203,9 @@ void RunWriter::commit(const RunStatus& status, const RestartState& state,
     }
     h5::Handle h5md = h5::open_group(f, "h5md");
     h5::set_attr(h5md, "creator", std::string("granudrag ") + prov.version);
-    append_samples(f, samples_);
+    append_samples(f, samples_, com_);
     append_snapshots(f, snapshots_);
-    write_restart(f, state, !exists_);
+    write_restart(f, state, !exists_, com_);
     write_status(f, status);
     write_provenance(f, prov);
     h5::flush(f);
@@ -214,6 +237,22 @@ RunRecord read_run(const std::string& path) {
   r.x.resize(n);
   r.vx.resize(n);
   for (std::size_t i = 0; i < n; ++i) r.x[i] = pos[3 * i], r.vx[i] = vel[3 * i];
+  if (h5::exists(f, "restart/intruder")) {
+    const std::vector<double> in = h5::read<double>(f, "restart/intruder");
+    if (in.size() != 14) throw h5::IoError(path + ": /restart/intruder has the wrong length");
+    r.intruder_mass = in[10];
+  }
+  r.has_com = h5::exists(f, kCentreSeries[0]);
+  if (r.has_com) {
+    const std::vector<double> cp = h5::read<double>(f, std::string(kCentreSeries[0]) + "/value");
+    const std::vector<double> cv = h5::read<double>(f, std::string(kCentreSeries[1]) + "/value");
+    if (cp.size() != 3 * n || cv.size() != 3 * n)
+      throw h5::IoError(path + ": the grains' centre of mass and the intruder's series have "
+                               "different lengths");
+    r.com_x.resize(n);
+    r.com_vx.resize(n);
+    for (std::size_t i = 0; i < n; ++i) r.com_x[i] = cp[3 * i], r.com_vx[i] = cv[3 * i];
+  }
   return r;
 }
 
@@ -245,6 +284,11 @@ RestartState read_restart(const std::string& path) {
   t.fx = in[6], t.fy = in[7], t.fz = in[8], t.diameter = in[9], t.mass = in[10];
   r.ref_intruder = {in[11], in[12], in[13]};
   r.steps = long(c[0]), r.rebuilds = long(c[1]), t.image = c[2];
+  if (h5::exists(grp, "grain_images")) {
+    const std::vector<std::int64_t> w = h5::read<std::int64_t>(grp, "grain_images");
+    if (w.size() != 1) throw h5::IoError(path + ": /restart/grain_images has the wrong length");
+    r.grain_images = w[0];
+  }
   return r;
 }
 

@@ -7,6 +7,9 @@
 //                                         complete, wall_seconds, steps_per_second, state_hash
 //   /observables/intruder/{position,velocity,contact_force,contact_count}/{step,time,value}
 //                                         every output.sample_every steps (position unwrapped)
+//   /observables/grains/center_of_mass/{position,velocity}/{step,time,value}
+//                                         the grains' mean position (x unwrapped) and velocity,
+//                                         at the same steps (absent in files written before it)
 //   /particles/grains/{position,velocity}/{step,time,value}   snapshots, (frames, N, 3), id order
 //   /particles/intruder/{position,velocity}/{step,time,value} (frames, 3) at the snapshots
 //   /contacts/{step,time,count}           per snapshot; its contacts are rows
@@ -37,6 +40,8 @@ struct Sample {
   double vel[3] = {0, 0, 0};
   double fc = 0;
   std::int32_t contacts = 0;
+  double com_pos[3] = {0, 0, 0};  // the grains' centre of mass, x unwrapped
+  double com_vel[3] = {0, 0, 0};
 };
 
 struct Snapshot {
@@ -73,6 +78,7 @@ class RunWriter {
   std::string path_;
   Overwrite policy_;
   bool exists_;  // the file holds earlier records
+  bool com_ = true;  // the file records the grains' centre of mass
   std::vector<Sample> samples_;
   std::vector<Snapshot> snapshots_;
 };
@@ -85,6 +91,11 @@ struct RunRecord {
   std::vector<long> step;
   std::vector<double> time, x, vx, fc;  // x unwrapped
   std::vector<std::int32_t> contacts;
+  // The grains' centre of mass along x (unwrapped) and its velocity, at the same steps;
+  // empty where the file predates it (has_com false).
+  bool has_com = false;
+  double intruder_mass = 0;  // from /restart
+  std::vector<double> com_x, com_vx;
 };
 RunRecord read_run(const std::string& path);
 RestartState read_restart(const std::string& path);

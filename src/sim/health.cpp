@@ -50,11 +50,20 @@ std::string health_fault(const System& s, double overlap_limit) {
 }
 
 EnergyBalance::EnergyBalance(const System& s)
-    : e0_(energies(s).total()), x0_(s.intruder_unwrapped_x()) {}
+    : e0_(energies(s).total()), x0_(s.intruder_unwrapped_x()),
+      com0_(grains_centre_of_mass(s).position[0]) {}
+
+double EnergyBalance::drive_work(const System& s) const {
+  const EngineParams& p = s.params();
+  double dx = s.intruder_unwrapped_x() - x0_;
+  // The counterforce -F_ex / N on each of the N grains does -F_ex times their centre's travel.
+  if (p.counterforce) dx -= grains_centre_of_mass(s).position[0] - com0_;
+  return p.external_force * dx;
+}
 
 std::string EnergyBalance::check(const System& s) const {
   const double e = energies(s).total();
-  const double work = s.params().external_force * (s.intruder_unwrapped_x() - x0_);
+  const double work = drive_work(s);
   // The floor keeps rounding of sums over N grains at rest from counting as growth.
   const double allowed = kSlack * (std::abs(e0_) + std::abs(work)) + 1e-12 * double(s.grains().size());
   if (!(e - e0_ - work <= allowed))

@@ -14,7 +14,8 @@ std::string health_fault(const System& s, double overlap_limit);
 
 // The energy balance of a run from a reference state on. The dashpots only dissipate and
 // the wall is at rest, so the energy E = kinetic + elastic can grow by no more than the
-// work of the drive, W = F_ex (x(t) - x(t0)) along the axis. Velocity Verlet adds a bounded
+// work of the drive, W = F_ex (x(t) - x(t0)) along the axis (less F_ex times the grains'
+// centre-of-mass travel with drive.counterforce). Velocity Verlet adds a bounded
 // error of order (omega dt)^2 / 8 of the elastic energy, under 0.3% for the dt the config
 // allows (a contact lasts at least 20 steps); a dt too large for the forces makes E grow
 // without bound. So a growth beyond W by more than kSlack of (|E(t0)| + |W|) is a fault.
@@ -24,9 +25,11 @@ class EnergyBalance {
   explicit EnergyBalance(const System& s);
   // "" when the balance holds, else a diagnostic with the step and the energies.
   std::string check(const System& s) const;
+  // The drive's work since the reference state.
+  double drive_work(const System& s) const;
 
  private:
-  double e0_, x0_;
+  double e0_, x0_, com0_;
 };
 
 }  // namespace gd

@@ -25,9 +25,11 @@ double restitution(const ContactLaw& law, double mu) {
 DragModels drag_models(const ContactLaw& law, double intruder_diameter, double phi, double V) {
   const double m0 = intruder_diameter * intruder_diameter * intruder_diameter;
   const double mr = m0 / (m0 + 1.0);
-  const double e = restitution(law, mr);
   const double area = (intruder_diameter + 1.0) * (intruder_diameter + 1.0);
-  return {e, (1.0 + e) * mr * area * phi * V * V, law.zeta / (1.0 - e) * mr * area * phi * V};
+  auto collision = [&](double e) { return (1.0 + e) * mr * area * phi * V * V; };
+  auto linear = [&](double e) { return law.zeta / (1.0 - e) * mr * area * phi * V; };
+  const double e = restitution(law, 0.5), ei = restitution(law, mr);
+  return {e, collision(e), linear(e), ei, collision(ei), linear(ei)};
 }
 
 }  // namespace gd

@@ -67,6 +67,21 @@ std::array<double, 3> momentum(const System& s) {
   return p;
 }
 
+CentreOfMass grains_centre_of_mass(const System& s) {
+  const Grains& g = s.grains();
+  const int n = int(g.size());
+  CentreOfMass c;
+  if (n == 0) return c;
+  const auto sum = ordered_sum<6>(n, [&](int i) {
+    return std::array<double, 6>{g.x[i], g.y[i], g.z[i], g.vx[i], g.vy[i], g.vz[i]};
+  });
+  const double inv = 1.0 / double(n);
+  const double wraps = double(s.grain_images()) * s.params().cylinder.length;
+  c.position = {(sum[0] + wraps) * inv, sum[1] * inv, sum[2] * inv};
+  c.velocity = {sum[3] * inv, sum[4] * inv, sum[5] * inv};
+  return c;
+}
+
 int grain_contacts(const System& s) { return int(std::lround(pair_terms(s)[1])); }
 
 IntruderContacts intruder_contacts(const System& s) {

@@ -22,6 +22,12 @@ struct IntruderContacts {
 
 Energies energies(const System& s);
 std::array<double, 3> momentum(const System& s);
+// The grains' centre of mass, x unwrapped (System::grain_images()), and their mean
+// velocity: the packing's frame, in which the drag's V is measured (SPEC.md).
+struct CentreOfMass {
+  std::array<double, 3> position{}, velocity{};
+};
+CentreOfMass grains_centre_of_mass(const System& s);
 int grain_contacts(const System& s);  // grain-grain pairs in contact
 IntruderContacts intruder_contacts(const System& s);
 int wall_contacts(const System& s);      // grains touching the cylinder wall

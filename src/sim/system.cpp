@@ -76,11 +76,12 @@ System::System(const EngineParams& params, const RestartState& r)
   in_ = r.intruder;
   steps_ = r.steps;
   rebuilds_ = r.rebuilds;
+  grain_images_ = r.grain_images;
 }
 
 RestartState System::restart_state() const {
-  return RestartState{g_,      ref_x_, ref_y_, ref_z_, in_, {ref_in_[0], ref_in_[1], ref_in_[2]},
-                      steps_, rebuilds_};
+  return RestartState{g_,     ref_x_,    ref_y_, ref_z_, in_, {ref_in_[0], ref_in_[1], ref_in_[2]},
+                      steps_, rebuilds_, grain_images_};
 }
 
 void System::check_params() const {
@@ -204,6 +205,8 @@ bool System::needs_rebuild(double worst2) const {
 }
 
 void System::drive_and_wall() {
+  // The counterforce on the grains rides with the intruder's pushes (add_wall_and_push).
+  push_.body_fx = p_.counterforce && g_.size() > 0 ? -p_.external_force / double(g_.size()) : 0.0;
   in_.fx = p_.external_force;
   in_.fy = in_.fz = 0.0;
   wall_force_intruder(p_.law, p_.cylinder, in_);
@@ -231,8 +234,14 @@ void System::compute_forces(bool kick_grains) {
 void System::rebuild() {
   const Cylinder& cyl = p_.cylinder;
   const int n = int(g_.size());
-#pragma omp parallel for schedule(static)
-  for (int i = 0; i < n; ++i) g_.x[i] = cyl.wrap(g_.x[i]);
+  long long wraps = 0;  // an integer sum: exact at any thread count
+#pragma omp parallel for schedule(static) reduction(+ : wraps)
+  for (int i = 0; i < n; ++i) {
+    const double w = cyl.wrap(g_.x[i]);
+    wraps += std::llround((g_.x[i] - w) / cyl.length);
+    g_.x[i] = w;
+  }
+  grain_images_ += wraps;
   const double w = cyl.wrap(in_.x);
   in_.image += std::llround((in_.x - w) / cyl.length);
   in_.x = w;

@@ -29,7 +29,10 @@ struct EngineParams {
   ContactLaw law;
   double dt = 1e-3;
   double skin = 0.05;
-  double external_force = 0.0;  // along +x, on the intruder only
+  double external_force = 0.0;  // along +x, on the intruder
+  // The momentum-conserving drive: -external_force / N along x on every grain as well,
+  // so the total force is zero and the packing's centre of mass stays at rest.
+  bool counterforce = false;
   bool hold_intruder = false;   // intruder fixed in place (packing preparation)
   ForceStrategy strategy = ForceStrategy::FullList;  // see ARCHITECTURE.md
   // `full` only: inner steps of advance() two per sweep over the grains
@@ -60,6 +63,7 @@ struct RestartState {
   Intruder intruder;
   std::array<double, 3> ref_intruder{};
   long steps = 0, rebuilds = 0;
+  std::int64_t grain_images = 0;   // System::grain_images()
 };
 
 class System {
@@ -87,6 +91,10 @@ class System {
   // Intruder x without the periodic wrap.
   double intruder_unwrapped_x() const { return in_.x + double(in_.image) * p_.cylinder.length; }
   long steps() const { return steps_; }
+  // The periodic wraps of all grains together: sum over grains of (x unwrapped - x) / Lx,
+  // counted at each rebuild where x is wrapped. With it, the grains' centre of mass
+  // (observables.hpp) is known unwrapped from the state alone.
+  std::int64_t grain_images() const { return grain_images_; }
   double time() const { return double(steps_) * p_.dt; }
   long rebuilds() const { return rebuilds_; }
   // Steps done two per sweep (kernels/two_step.hpp), and such sweeps cut short after one
@@ -141,6 +149,7 @@ class System {
   Doubles scratch_;
   Ints iscratch_;
   long steps_ = 0, rebuilds_ = 0;
+  std::int64_t grain_images_ = 0;
   long paired_steps_ = 0, pairs_cut_short_ = 0, streamed_steps_ = 0;
   int outgrows_caches_ = -1;  // memory_bytes() > kStreamFloor; -1: not yet known
 };
