@@ -21,10 +21,10 @@ header="phi,D,F_ex,n_seeds,V,V_err,F_c,F_c_err,drag_normalised,collision_model_F
 sed -n 2p table.csv | grep -q '^0\.6,2,0\.2,2,' || fail "row 1: $(sed -n 2p table.csv)"
 sed -n 3p table.csv | grep -q '^0\.6,2,0\.4,1,' || fail "row 2: $(sed -n 3p table.csv)"
 # Every field of a row is a number; V > 0 and the zeta, k columns are the config's.
-awk -F, 'NR > 1 { if (NF != 14 || $5 <= 0 || $6 <= 0 || $13 != 0.1 || $14 != 1) exit 1 }' table.csv \
+awk -F, 'NR > 1 { if (NF != 19 || $5 <= 0 || $6 <= 0 || $13 != 0.1 || $14 != 1) exit 1 }' table.csv \
   || fail "row values: $(cat table.csv)"
 grep -q "curve phi0.6_D2" out || fail "no fits printed: $(cat out)"
-grep -q "F = A V + B V^2" out || fail "no crossover fit printed"
+grep -q "F = V^2 / (1/B + V/A)" out || fail "no crossover fit printed"
 [ "$(head -c 4 table.h5 | od -An -c | tr -d ' ')" = "211HDF" ] || fail "table.h5 is not HDF5"
 
 expect2() {  # expect2 WORD-IN-MESSAGE command...

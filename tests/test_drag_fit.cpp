@@ -65,11 +65,14 @@ TEST(LocalExponent, ErrorFollowsFromTheTwoPointsUsed) {
   EXPECT_TRUE(std::isnan(local_exponent({0.1}, {0.01}, {1}).value[0]));
 }
 
+// The paper's shape: F = V^2 / (1 / B + V / A), B V^2 at low V and A V at high V.
+double crossover_law(double A, double B, double V) { return V * V / (1.0 / B + V / A); }
+
 TEST(CrossoverFit, RecoversPlantedAandBWithTheRightErrors) {
   const double A = 0.5, B = 2.0;  // V_c = 0.25
   const std::vector<double> Vtrue = logspace(-2, 0.3, 12);
   std::vector<double> F, sigma;
-  for (double v : Vtrue) F.push_back(A * v + B * v * v), sigma.push_back(0.03 * v);
+  for (double v : Vtrue) F.push_back(crossover_law(A, B, v)), sigma.push_back(0.03 * v);
   Rng rng(11);
   std::vector<double> a, b, vc, a_err, b_err, vc_err, pull_a;
   const int R = 500;
@@ -106,30 +109,69 @@ TEST(CrossoverFit, RecoversPlantedAandBWithTheRightErrors) {
   EXPECT_NEAR(sv.sd / mean_of(vc_err), 1.0, 0.2);
 }
 
+// The paper's case phi 0.60, D 5 on the force grid of runs/sweeps/fig2.yaml: the
+// collision model's B = (1 + e) m_r (D + 1)^2 phi (e = 0.80) below the crossover, the
+// linear law's A = zeta / (1 - e) m_r (D + 1)^2 phi above it, V_c = A / B = 0.28, V with
+// 3% errors. The fit must find V_c within its error and to better than 30%, and the
+// local exponent must fall through 1.5 where the fit puts V_c.
+TEST(CrossoverFit, FindsThePapersShapeOnTheFigure2ForceGrid) {
+  const double e = 0.80, mr = 125.0 / 126.0, norm = mr * 36.0 * 0.6;
+  const double B = (1 + e) * norm, A = 0.1 / (1 - e) * norm;
+  const std::vector<double> Fnorm{0.001, 0.002, 0.005, 0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1.0};
+  std::vector<double> F, V, sigma;
+  Rng rng(5);
+  for (double fn : Fnorm) {
+    const double f = fn * norm;
+    // Invert the law: V^2 - (f / A) V - f / B = 0.
+    const double v = 0.5 * (f / A + std::sqrt(f * f / (A * A) + 4 * f / B));
+    ASSERT_NEAR(crossover_law(A, B, v), f, 1e-12 * f);
+    F.push_back(f);
+    sigma.push_back(0.03 * v);
+    V.push_back(v + sigma.back() * rng.gaussian());
+  }
+  const CrossoverFit c = fit_crossover(V, sigma, F);
+  ASSERT_TRUE(c.meaningful) << c.status;
+  std::printf("V_c = %.4f +- %.4f (planted %.4f), chi2/ndof %.2f/%d\n", c.V_c, c.V_c_err, A / B,
+              c.chi2, c.ndof);
+  EXPECT_LT(std::abs(c.V_c - A / B), 3 * c.V_c_err);
+  EXPECT_LT(c.V_c_err, 0.3 * c.V_c);
+  const LocalExponent x = local_exponent(V, sigma, F);
+  for (std::size_t i = 0; i < V.size(); ++i) {
+    if (V[i] < 0.3 * c.V_c) {
+      EXPECT_GT(x.value[i], 1.6) << V[i];
+    }
+    if (V[i] > 3 * c.V_c) {
+      EXPECT_LT(x.value[i], 1.4) << V[i];
+    }
+  }
+  EXPECT_LT(c.chi2, c.ndof + 4 * std::sqrt(2.0 * c.ndof));
+}
+
 TEST(CrossoverFit, SaysWhenTheFitIsMeaningless) {
   const std::vector<double> V = logspace(-2, 0, 6);
-  std::vector<double> err, lin, concave, quad;
+  std::vector<double> err, noquad, nolin;
   for (double v : V) {
     err.push_back(0.01 * v);
-    concave.push_back(v - 0.3 * v * v);  // B < 0: no V^2 regime
-    quad.push_back(-0.02 * v + v * v);   // A < 0: no linear regime
+    nolin.push_back(v * v / (1.0 - 0.3 * v));    // beta < 0: no linear regime
+    noquad.push_back(v * v / (-0.002 + v));      // alpha < 0: no V^2 regime
   }
-  const CrossoverFit c = fit_crossover(V, err, concave);
+  const CrossoverFit c = fit_crossover(V, err, nolin);
   EXPECT_TRUE(c.fitted);
   EXPECT_FALSE(c.meaningful);
   EXPECT_TRUE(std::isnan(c.V_c));
-  EXPECT_NE(c.status.find("B"), std::string::npos) << c.status;
-  EXPECT_NEAR(c.B, -0.3, 1e-9);
-  const CrossoverFit q = fit_crossover(V, err, quad);
+  EXPECT_NE(c.status.find("A = 1 / beta"), std::string::npos) << c.status;
+  EXPECT_NEAR(c.beta, -0.3, 1e-9);
+  const CrossoverFit q = fit_crossover(V, err, noquad);
   EXPECT_FALSE(q.meaningful);
-  EXPECT_NE(q.status.find("A ="), std::string::npos) << q.status;
+  EXPECT_NE(q.status.find("B = 1 / alpha"), std::string::npos) << q.status;
+  EXPECT_NEAR(q.alpha, -0.002, 1e-12);
   // V_c = 10 beyond the data (V <= 1): extrapolated.
   std::vector<double> far;
-  for (double v : V) far.push_back(v + 0.1 * v * v);
-  const CrossoverFit e = fit_crossover(V, err, far);
-  EXPECT_TRUE(e.meaningful);
-  EXPECT_NEAR(e.V_c, 10.0, 1e-6);
-  EXPECT_NE(e.status.find("extrapolated"), std::string::npos) << e.status;
+  for (double v : V) far.push_back(crossover_law(1.0, 0.1, v));
+  const CrossoverFit x = fit_crossover(V, err, far);
+  EXPECT_TRUE(x.meaningful);
+  EXPECT_NEAR(x.V_c, 10.0, 1e-6);
+  EXPECT_NE(x.status.find("extrapolated"), std::string::npos) << x.status;
   // Too few points, or an error that cannot weight a point.
   EXPECT_FALSE(fit_crossover({0.1, 0.2}, {0.01, 0.01}, {1, 2}).fitted);
   std::vector<double> zero = err;

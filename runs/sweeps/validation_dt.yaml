@@ -17,6 +17,8 @@ overrides:
 force_overrides:
   - {max_F_ex: 0.05, set: {run.duration: 2000.0}}
 allow_mixed: true
+analysis: {pdf: false, spectrum: false}  # V only; the sampling interval varies with dt
 figures: []
 small:
   F_norm: [0.05]
+  overrides: {run.duration: 20.0, output.sample_every: 10}

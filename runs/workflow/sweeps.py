@@ -26,7 +26,8 @@ A sweep file (YAML; every key but the lists of forces optional):
     analysis: {lag: 0.1, segment_length: 100}   # granudrag analyze --lag, --segment-length;
                                         # segments: true/false (--segments; default: where
                                         # a time_series figure needs them), segment_scale:
-                                        # V or median (--scale)
+                                        # V or median (--scale); pdf, spectrum: false to
+                                        # leave --pdf or --spectrum out (default true)
     allow_mixed: false                  # drag-table --allow-mixed (default: true when
                                         # `vary` changes the model)
     figures:                            # what runs/plots/ draws from this sweep
@@ -231,14 +232,19 @@ def expand(sw: dict, repo: str, resolve: Resolver, threads_override: int | None 
     threads = int(threads_override or sw.get("threads", 4))
     base_pattern = sw.get("base", "runs/table/phi{phi}_D{D}.toml")
     analysis = sw.get("analysis") or {}
-    unknown = set(analysis) - {"lag", "segment_length", "segments", "segment_scale"}
+    known_analysis = {"lag", "segment_length", "segments", "segment_scale", "pdf", "spectrum"}
+    unknown = set(analysis) - known_analysis
     if unknown:
         raise SweepError(f"{path}: analysis: unknown key(s) {', '.join(sorted(unknown))} "
-                         "(lag, segment_length, segments, segment_scale)")
+                         f"({', '.join(sorted(known_analysis))})")
     lag = float(analysis.get("lag", 0.1))
     seglen = analysis.get("segment_length")
-    analyze_args = ["--pdf", "--lag", _toml_value(lag), "--spectrum"]
-    if seglen is not None:
+    analyze_args = []
+    if analysis.get("pdf", True):
+        analyze_args += ["--pdf", "--lag", _toml_value(lag)]
+    if analysis.get("spectrum", True):
+        analyze_args += ["--spectrum"]
+    if seglen is not None and analysis.get("spectrum", True):
         analyze_args += ["--segment-length", _toml_value(float(seglen))]
     # The stick-slip segmentation only where a figure shows it (by default): its default
     # threshold unit is V, which a stuck intruder (V <= 0) does not have.

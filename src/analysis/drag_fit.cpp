@@ -222,39 +222,48 @@ CrossoverFit fit_crossover(const std::vector<double>& V, const std::vector<doubl
                            V_err[std::size_t(i)], V[std::size_t(i)]);
     return c;
   }
-  std::vector<double> slope0(V.size());
-  for (std::size_t i = 0; i < V.size(); ++i) slope0[i] = V[i] != 0 ? F[i] / V[i] : 1.0;
+  // The paper's shape, quadratic at low V and linear at high V: 1 / F = alpha / V^2 +
+  // beta / V, linear in (alpha, beta) for G = 1 / F, which is set exactly as F is.
+  std::vector<double> G(V.size()), slope0(V.size());
+  for (std::size_t i = 0; i < V.size(); ++i) {
+    G[i] = 1.0 / F[i];
+    slope0[i] = V[i] != 0 ? -2.0 * G[i] / V[i] : 1.0;  // dG/dV of the quadratic regime
+  }
   const Lsq ev = effective_variance_fit(
-      V, V_err, F, [](double v) { return Eigen::Vector2d(v, v * v); },
-      [](double v) { return Eigen::Vector2d(1.0, 2.0 * v); }, slope0);
-  // The speed at force F of F = A V + B V^2: v = 2 F / (A + s), s = sqrt(A^2 + 4 B F)
-  // (the root that is F / A at B = 0); dv/dA = -v / s, dv/dB = -v^2 / s.
+      V, V_err, G, [](double v) { return Eigen::Vector2d(1.0 / (v * v), 1.0 / v); },
+      [](double v) { return Eigen::Vector2d(-2.0 / (v * v * v), -1.0 / (v * v)); }, slope0);
+  // The speed at force F: v^2 - F beta v - F alpha = 0, v = (F beta + s) / 2 with
+  // s = sqrt(F^2 beta^2 + 4 F alpha); dv/dalpha = F / s, dv/dbeta = F v / s.
   const Lsq f = refine_in_V(
       V, V_err, F,
       [](double force, const Eigen::Vector2d& p, Eigen::Vector2d& g) {
-        const double disc = p(0) * p(0) + 4 * p(1) * force;
-        if (!(disc >= 0)) return double(NAN);
+        const double disc = force * force * p(1) * p(1) + 4 * force * p(0);
+        if (!(disc > 0)) return double(NAN);
         const double s = std::sqrt(disc);
-        if (!(p(0) + s > 0)) return double(NAN);
-        const double v = 2 * force / (p(0) + s);
-        g = Eigen::Vector2d(-v / s, -v * v / s);
+        const double v = 0.5 * (force * p(1) + s);
+        if (!(v > 0)) return double(NAN);
+        g = Eigen::Vector2d(force / s, force * v / s);
         return v;
       },
       ev);
-  c.fitted = std::isfinite(f.p(0)) && std::isfinite(f.p(1));
-  c.A = f.p(0), c.B = f.p(1);
-  c.A_err = std::sqrt(f.cov(0, 0)), c.B_err = std::sqrt(f.cov(1, 1)), c.cov_AB = f.cov(0, 1);
+  c.alpha = f.p(0), c.beta = f.p(1);
+  c.fitted = std::isfinite(c.alpha) && std::isfinite(c.beta) && c.alpha != 0 && c.beta != 0;
   c.chi2 = f.chi2;
   c.ndof = c.n - 2;
   if (!c.fitted) {
     c.status = "not fitted: the least-squares problem is singular";
     return c;
   }
+  // The asymptotes F = B V^2 (B = 1 / alpha) and F = A V (A = 1 / beta), propagated.
+  const double sa = std::sqrt(f.cov(0, 0)), sb = std::sqrt(f.cov(1, 1)), cab = f.cov(0, 1);
+  c.B = 1.0 / c.alpha, c.A = 1.0 / c.beta;
+  c.B_err = sa * c.B * c.B, c.A_err = sb * c.A * c.A;
+  c.cov_AB = cab * c.A * c.A * c.B * c.B;
   const auto [vmin, vmax] = std::minmax_element(V.begin(), V.end());
   if (c.B <= 0) {
-    c.status = fmt::format("meaningless: B = {} <= 0, no V^2 regime in the data", num(c.B));
+    c.status = fmt::format("meaningless: B = 1 / alpha = {} <= 0, no V^2 regime at low V", num(c.B));
   } else if (c.A <= 0) {
-    c.status = fmt::format("meaningless: A = {} <= 0, no linear regime in the data", num(c.A));
+    c.status = fmt::format("meaningless: A = 1 / beta = {} <= 0, no linear regime at high V", num(c.A));
   } else {
     c.meaningful = true;
     c.V_c = c.A / c.B;
@@ -336,6 +345,9 @@ std::vector<CurveFit> fit_curves(const DragTable& t, const FitOptions& opt) {
     f.exponent = local_exponent(c.V, c.V_err, c.F);
     f.crossover = fit_crossover(c.V, c.V_err, c.F);
     f.log = fit_log_law(c.V, c.V_err, c.F, opt.log_V_min, opt.log_V_max, opt.log_c);
+    std::vector<double> Fn;
+    for (double F : c.F) Fn.push_back(normalised_drag(F, c.D, c.phi));
+    f.log_normalised = fit_log_law(c.V, c.V_err, Fn, opt.log_V_min, opt.log_V_max, opt.log_c);
     f.curve = std::move(c);
     out.push_back(std::move(f));
   }
@@ -350,7 +362,7 @@ void write_fits(hid_t file, const std::vector<CurveFit>& fits) {
           "weighted least squares, errors on V only, effective variance "
           "sigma_F = |dF/dV| V_err iterated; covariance from V_err, not scaled by chi2/ndof. "
           "local_exponent: centred differences of ln F vs ln V (one-sided at the ends); "
-          "crossover: F = A V + B V^2, V_c = A / B; log law: F = A + b ln V over "
+          "crossover: F = V^2 / (alpha + beta V) (B V^2 at low V, A V at high V), V_c = A / B; log law: F = A + b ln V over "
           "[log_V_min, log_V_max]"));
   h5::set_attr(top, "log_note", std::string(kLogNote));
   for (const CurveFit& f : fits) {
@@ -376,21 +388,26 @@ void write_fits(hid_t file, const std::vector<CurveFit>& fits) {
     h5::set_attr(g, "crossover_chi2", c.chi2);
     h5::set_attr(g, "crossover_ndof", std::int64_t(c.ndof));
     h5::set_attr(g, "crossover_status", c.status);
-    const LogFit& L = f.log;
-    h5::set_attr(g, "log_A", L.A);
-    h5::set_attr(g, "log_A_err", L.A_err);
-    h5::set_attr(g, "log_b", L.b);
-    h5::set_attr(g, "log_b_err", L.b_err);
-    h5::set_attr(g, "log_cov_Ab", L.cov_Ab);
-    h5::set_attr(g, "log_a_at_c", L.a);
-    h5::set_attr(g, "log_a_at_c_err", L.a_err);
-    h5::set_attr(g, "log_c", L.c);
-    h5::set_attr(g, "log_V_min", L.V_min);
-    h5::set_attr(g, "log_V_max", L.V_max);
-    h5::set_attr(g, "log_n", std::int64_t(L.n));
-    h5::set_attr(g, "log_chi2", L.chi2);
-    h5::set_attr(g, "log_ndof", std::int64_t(L.ndof));
-    h5::set_attr(g, "log_status", L.status);
+    h5::set_attr(g, "crossover_form", std::string("F = V^2 / (alpha + beta V): B V^2 at low V, A V at "
+                                                  "high V, B = 1 / alpha, A = 1 / beta, V_c = A / B"));
+    for (const auto& [prefix, L] : {std::pair<std::string, const LogFit&>{"log_", f.log},
+                                    std::pair<std::string, const LogFit&>{"log_norm_", f.log_normalised}}) {
+      h5::set_attr(g, prefix + "A", L.A);
+      h5::set_attr(g, prefix + "A_err", L.A_err);
+      h5::set_attr(g, prefix + "b", L.b);
+      h5::set_attr(g, prefix + "b_err", L.b_err);
+      h5::set_attr(g, prefix + "cov_Ab", L.cov_Ab);
+      h5::set_attr(g, prefix + "a_at_c", L.a);
+      h5::set_attr(g, prefix + "a_at_c_err", L.a_err);
+      h5::set_attr(g, prefix + "c", L.c);
+      h5::set_attr(g, prefix + "V_min", L.V_min);
+      h5::set_attr(g, prefix + "V_max", L.V_max);
+      h5::set_attr(g, prefix + "n", std::int64_t(L.n));
+      h5::set_attr(g, prefix + "chi2", L.chi2);
+      h5::set_attr(g, prefix + "ndof", std::int64_t(L.ndof));
+      h5::set_attr(g, prefix + "status", L.status);
+    }
+    h5::set_attr(g, "log_norm_reading", std::string("the same law with F the normalised drag F_ex / (m_r (D + 1)^2 phi)"));
     h5::set_attr(g, "log_note", std::string(kLogNote));
   }
 }
@@ -410,7 +427,7 @@ std::string fits_text(const std::vector<CurveFit>& fits) {
                        f.exponent.value[i], f.exponent.error[i]);
     o += "\n";
     const CrossoverFit& x = f.crossover;
-    o += "  F = A V + B V^2: ";
+    o += "  F = V^2 / (1/B + V/A): ";
     if (x.fitted)
       o += fmt::format(
           "A = {} +- {:.2g}, B = {} +- {:.2g}, {}; crossover V_c = A/B = {} +- {:.2g} [{}]\n",
@@ -418,18 +435,20 @@ std::string fits_text(const std::vector<CurveFit>& fits) {
           x.status);
     else
       o += "[" + x.status + "]\n";
-    const LogFit& L = f.log;
-    o += fmt::format("  F = A + b ln V over {:.4g} <= V <= {:.4g} ({} point{}): ", L.V_min, L.V_max,
-                     L.n, L.n == 1 ? "" : "s");
-    if (L.fitted)
-      o += fmt::format(
-          "A = {} +- {:.2g}, b = {} +- {:.2g}, cov(A, b) = {:.3g}, {} [{}]\n"
-          "    a = A - b ln c = {} +- {:.2g} at the fixed c = {} (a and c are not separately "
-          "identifiable: only a + b ln c is)\n",
-          num(L.A), L.A_err, num(L.b), L.b_err, L.cov_Ab, chi(L.chi2, L.ndof), L.status, num(L.a),
-          L.a_err, L.c);
-    else
-      o += "[" + L.status + "]\n";
+    for (const auto& [what, L] : {std::pair<const char*, const LogFit&>{"F_ex", f.log},
+                                  std::pair<const char*, const LogFit&>{"F_ex / (m_r (D+1)^2 phi)", f.log_normalised}}) {
+      o += fmt::format("  {} = A + b ln V over {:.4g} <= V <= {:.4g} ({} point{}): ", what, L.V_min,
+                       L.V_max, L.n, L.n == 1 ? "" : "s");
+      if (L.fitted)
+        o += fmt::format(
+            "A = {} +- {:.2g}, b = {} +- {:.2g}, cov(A, b) = {:.3g}, {} [{}]\n"
+            "    a = A - b ln c = {} +- {:.2g} at the fixed c = {} (a and c are not separately "
+            "identifiable: only a + b ln c is)\n",
+            num(L.A), L.A_err, num(L.b), L.b_err, L.cov_Ab, chi(L.chi2, L.ndof), L.status, num(L.a),
+            L.a_err, L.c);
+      else
+        o += "[" + L.status + "]\n";
+    }
   }
   return o;
 }

@@ -22,10 +22,14 @@
 //   (ln F_{i+1} - ln F_{i-1}) / (ln V_{i+1} - ln V_{i-1}) inside, one-sided at the two
 //   ends; exact for a power law. Its error from the V_err of the two points used,
 //   sigma(ln V) = V_err / V. NaN where V or F <= 0 or two V coincide.
-// - Crossover: F = A V + B V^2 over every point; V_c = A / B (where the two terms are
-//   equal), with sigma^2(V_c) = V_c^2 (s_A^2 / A^2 + s_B^2 / B^2 - 2 cov_AB / (A B)).
-//   Meaningless when B <= 0 (no V^2 regime) or A <= 0 (no linear regime); extrapolated
-//   when V_c lies outside the measured range. Needs 3 points.
+// - Crossover, the paper's shape (quadratic at low V, linear at high V, phi <= 0.60):
+//   F = V^2 / (alpha + beta V) over every point, i.e. 1 / F = alpha / V^2 + beta / V, the
+//   two regimes added like resistances in series. Its asymptotes are F = B V^2 at low V
+//   (B = 1 / alpha) and F = A V at high V (A = 1 / beta); they meet at V_c = A / B =
+//   alpha / beta, where the local exponent is 1.5 and F is half of either. sigma^2(V_c) =
+//   V_c^2 (s_A^2 / A^2 + s_B^2 / B^2 - 2 cov_AB / (A B)). Meaningless when B <= 0 (no V^2
+//   regime) or A <= 0 (no linear regime); extrapolated when V_c lies outside the measured
+//   range. Needs 3 points.
 // - Logarithmic law F = a + b ln(c V) over a window of V (default the paper's
 //   10^-2.5 <= V <= 10^-1.5). a and c are not separately identifiable: the law is
 //   (a + b ln c) + b ln V. So F = A + b ln V is fitted, A and b reported with their
@@ -65,7 +69,8 @@ struct CrossoverFit {
   bool meaningful = false;  // A > 0 and B > 0: V_c exists
   std::string status;       // "ok", or why not / what to beware of
   int n = 0;
-  double A = NAN, A_err = NAN, B = NAN, B_err = NAN, cov_AB = NAN;
+  double alpha = NAN, beta = NAN;  // 1 / F = alpha / V^2 + beta / V
+  double A = NAN, A_err = NAN, B = NAN, B_err = NAN, cov_AB = NAN;  // F -> A V, F -> B V^2
   double V_c = NAN, V_c_err = NAN;
   double chi2 = NAN;
   int ndof = 0;
@@ -95,14 +100,15 @@ struct CurveFit {
   DragCurve curve;
   LocalExponent exponent;  // aligned with curve.rows
   CrossoverFit crossover;
-  LogFit log;
+  LogFit log;             // F = F_ex, the raw force (the paper's text)
+  LogFit log_normalised;  // F = F_ex / (m_r (D + 1)^2 phi), the axis of its Fig. 3
 };
 std::vector<CurveFit> fit_curves(const DragTable& t, const FitOptions& opt = {});
 
 // /fits/<curve name>/{rows, V, F, local_exponent, local_exponent_err} and the fits as
 // attributes: crossover_{V, V_err, A, A_err, B, B_err, cov_AB, chi2, ndof, status},
 // log_{A, A_err, b, b_err, cov_Ab, a_at_c, a_at_c_err, c, V_min, V_max, n, chi2, ndof,
-// status, note}.
+// status, note}, and the same as log_norm_* for the normalised drag.
 void write_fits(hid_t file, const std::vector<CurveFit>& fits);
 std::string fits_text(const std::vector<CurveFit>& fits);
 

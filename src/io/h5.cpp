@@ -110,6 +110,12 @@ void Handle::reset() {
   id_ = H5I_INVALID_HID;
 }
 
+bool Handle::close_now() {
+  const bool ok = !(id_ >= 0 && close_) || close_(id_) >= 0;
+  id_ = H5I_INVALID_HID;
+  return ok;
+}
+
 std::string file_name(hid_t loc) {
   const ssize_t n = H5Fget_name(loc, nullptr, 0);
   if (n <= 0) return {};
@@ -135,6 +141,10 @@ Handle open_file(const std::string& path, bool writable) {
 
 void flush(hid_t file) {
   if (H5Fflush(file, H5F_SCOPE_GLOBAL) < 0) fail(file, "cannot write the file (disk full?)");
+}
+
+void close_file(Handle& file, const std::string& path) {
+  if (!file.close_now()) throw IoError(path + ": cannot finish writing the file (disk full?)");
 }
 
 Handle create_group(hid_t loc, const std::string& path) {
@@ -174,6 +184,7 @@ void write(hid_t loc, const std::string& name, const T* data, const std::vector<
   if (d < 0) fail(loc, "cannot create dataset '" + name + "'");
   if (product(dims) > 0 && H5Dwrite(d, mem_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
     fail(loc, "cannot write dataset '" + name + "' (disk full?)");
+  if (!d.close_now()) fail(loc, "cannot write dataset '" + name + "' (disk full?)");
 }
 
 void write_string(hid_t loc, const std::string& name, const std::string& text) {
@@ -241,6 +252,10 @@ void append(hid_t loc, const std::string& name, const T* data, hsize_t n) {
   Handle mspace(H5Screate_simple(int(count.size()), count.data(), nullptr), H5Sclose);
   if (H5Dwrite(d, mem_type<T>(), mspace, fspace, H5P_DEFAULT, data) < 0)
     fail(loc, "cannot write dataset '" + name + "' (disk full?)");
+  // Closing writes the chunk cache: on a full disk that is where the write fails.
+  fspace.reset();
+  mspace.reset();
+  if (!d.close_now()) fail(loc, "cannot write dataset '" + name + "' (disk full?)");
 }
 
 template <class T>
@@ -248,6 +263,7 @@ void overwrite(hid_t loc, const std::string& name, const T* data) {
   Handle d = open_dataset(loc, name);
   if (H5Dwrite(d, mem_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
     fail(loc, "cannot write dataset '" + name + "' (disk full?)");
+  if (!d.close_now()) fail(loc, "cannot write dataset '" + name + "' (disk full?)");
 }
 
 void truncate(hid_t loc, const std::string& name, hsize_t n) {

@@ -27,6 +27,9 @@ class Handle {
   Handle& operator=(const Handle&) = delete;
   ~Handle() { reset(); }
   void reset();
+  // Close now and report whether closing succeeded (a file's close writes its last
+  // metadata: on a full disk it fails, and a caller must not commit the file).
+  bool close_now();
   hid_t get() const { return id_; }
   operator hid_t() const { return id_; }
 
@@ -39,6 +42,8 @@ Handle create_file(const std::string& path);  // fails if it exists
 Handle open_file(const std::string& path, bool writable = false);
 // Write everything of the file to storage (H5Fflush + fsync happen in the caller's rename).
 void flush(hid_t file);
+// Close a file whose objects are all closed, as its last write: IoError if it fails.
+void close_file(Handle& file, const std::string& path);
 
 // A group at `path` below loc, creating missing intermediate groups.
 Handle create_group(hid_t loc, const std::string& path);

@@ -194,21 +194,24 @@ void RunWriter::commit(const RunStatus& status, const RestartState& state,
   {
     h5::Handle f;
     if (exists_) {
-      fs::copy_file(path_, out.temp_path(), fs::copy_options::overwrite_existing);
+      copy_whole_file(path_, out.temp_path());
       f = h5::open_file(out.temp_path(), true);
     } else {
       f = h5::create_file(out.temp_path());
       create_layout(f, long(state.grains.size()));
       h5::write_string(f, "parameters/config", config_toml);
     }
-    h5::Handle h5md = h5::open_group(f, "h5md");
-    h5::set_attr(h5md, "creator", std::string("granudrag ") + prov.version);
+    {
+      h5::Handle h5md = h5::open_group(f, "h5md");
+      h5::set_attr(h5md, "creator", std::string("granudrag ") + prov.version);
+    }
     append_samples(f, samples_, com_);
     append_snapshots(f, snapshots_);
     write_restart(f, state, !exists_, com_);
     write_status(f, status);
     write_provenance(f, prov);
     h5::flush(f);
+    h5::close_file(f, out.temp_path());
   }
   out.commit();
   exists_ = true;
