@@ -70,6 +70,49 @@ TEST(SteadyState, DropsAnExponentialTransientAndFindsTheMean) {
   EXPECT_GE(within, 7);
 }
 
+// Stick-slip (Fig. 4 of the paper): the intruder rests (white noise of 0.002 on the
+// interval velocity) and hops at random times (rate 1 per 400 samples) at 0.5 for 20
+// samples: V = 0.025, carried by a few dozen hops per run. MSER can cut a run at a quiet or
+// a busy stretch; the cut must not bias V beyond its error, and the block error must
+// cover the spread over independent runs.
+TEST(SteadyState, StickSlipSeriesGiveAnUnbiasedV) {
+  const std::size_t n = 20000;
+  const double rate = 1.0 / 400, hop = 0.5, stuck = 0.002;
+  const int length = 20;
+  const double V = rate * hop * length / (1 + rate * length);  // hops do not overlap
+  std::vector<double> est, err;
+  for (std::uint64_t seed = 1; seed <= 200; ++seed) {
+    Rng rng(seed);
+    std::vector<double> u(n);
+    int left = 0;  // samples of the current hop still to go
+    for (std::size_t k = 0; k < n; ++k) {
+      if (left == 0 && rng.uniform(0, 1) < rate) left = length;
+      u[k] = (left > 0 ? hop : 0.0) + stuck * rng.gaussian();
+      if (left > 0) --left;
+    }
+    const std::size_t start = steady_state_start(u);
+    const MeanError m = block_average(std::span<const double>(u).subspan(start));
+    est.push_back(m.mean);
+    err.push_back(m.error);
+  }
+  double mean = 0, spread = 0, typical = 0;
+  int covered = 0;
+  for (std::size_t r = 0; r < est.size(); ++r) {
+    mean += est[r] / double(est.size());
+    typical += err[r] / double(est.size());
+    covered += std::abs(est[r] - V) < 2 * err[r];
+  }
+  for (double e : est) spread += (e - mean) * (e - mean) / double(est.size() - 1);
+  spread = std::sqrt(spread);
+  std::printf("V planted %.5f, mean estimate %.5f, spread %.5f, mean error %.5f, %d of %zu within 2 errors\n",
+              V, mean, spread, typical, covered, est.size());
+  // The mean of 200 estimates is known to spread / sqrt(200) ~ 0.07 spread: a bias of a
+  // quarter of one run's error would show at 3.5 standard errors.
+  EXPECT_LT(std::abs(mean - V), 0.25 * typical);
+  EXPECT_NEAR(spread / typical, 1.0, 0.25);
+  EXPECT_GE(covered, 180);  // 95% expected
+}
+
 TEST(SteadyState, AStationarySeriesKeepsAlmostEverything) {
   const std::vector<double> x = ar1(10000, 0.5, 1.0, 3);
   EXPECT_LT(steady_state_start(x), 2500u);

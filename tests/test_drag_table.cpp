@@ -176,7 +176,7 @@ TEST(DragTable, RowsMeansAndStandardErrorsOverSeeds) {
   EXPECT_EQ(l[0],
             "phi,D,F_ex,n_seeds,V,V_err,F_c,F_c_err,drag_normalised,collision_model_F,linear_law_F,"
             "restitution,zeta,k,V_lab,V_lab_err,restitution_intruder,collision_model_F_intruder_e,"
-            "linear_law_F_intruder_e");
+            "linear_law_F_intruder_e,variant");
   EXPECT_EQ(l[1].rfind("0.6,2,0.1,3,0.011,", 0), 0u) << l[1];
   EXPECT_EQ(l[3].rfind("0.6,3,0.1,1,", 0), 0u) << l[3];
   EXPECT_THROW(write_drag_table_csv(t, csv, Overwrite::Refuse), h5::IoError);
@@ -235,12 +235,15 @@ TEST(DragTable, RunsOfDifferentModelsAreRefusedNamingTheKeyUnlessAllowed) {
   DragTableOptions allow;
   allow.allow_mixed = true;
   const DragTable t = build_drag_table({a, b, c}, allow);
-  // Split by contact law: each row's models use its own zeta; dt is averaged over.
-  ASSERT_EQ(t.rows.size(), 2u);
+  // Split by contact law (each row's models use its own zeta) and by dt, a variant.
+  ASSERT_EQ(t.rows.size(), 3u);
   EXPECT_TRUE(t.several_laws);
   EXPECT_EQ(t.rows[0].zeta, 0.1);
-  EXPECT_EQ(t.rows[0].n_seeds, 2);
-  EXPECT_EQ(t.rows[1].zeta, 0.2);
+  EXPECT_EQ(t.rows[0].n_seeds, 1);
+  EXPECT_EQ(t.rows[0].variant, "run.dt=0.0005");
+  EXPECT_EQ(t.rows[1].zeta, 0.1);
+  EXPECT_EQ(t.rows[1].variant, "run.dt=0.001");
+  EXPECT_EQ(t.rows[2].zeta, 0.2);
   // Each accepted difference is noted (the zeta 0.2 row, a single noise-free run, may add
   // a note on its unconverged block error).
   ASSERT_GE(t.notes.size(), 2u);
@@ -248,8 +251,8 @@ TEST(DragTable, RunsOfDifferentModelsAreRefusedNamingTheKeyUnlessAllowed) {
   EXPECT_NE(t.notes[0].find("--allow-mixed"), std::string::npos) << t.notes[0];
   EXPECT_NE(t.notes[1].find("run.dt"), std::string::npos) << t.notes[1];
   const std::vector<DragCurve> curves = drag_curves(t);
-  ASSERT_EQ(curves.size(), 2u);
-  EXPECT_EQ(curves[0].name, "phi0.6_D2_k1_zeta0.1");
+  ASSERT_EQ(curves.size(), 3u);
+  EXPECT_EQ(curves[0].name, "phi0.6_D2_k1_zeta0.1_run.dt_0.0005");
 }
 
 TEST(DragTable, KeysThatDoNotChangeThePhysicsMayDiffer) {

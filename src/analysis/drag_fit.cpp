@@ -165,15 +165,18 @@ std::string fit_quality(double chi2, int ndof) {
 }  // namespace
 
 std::vector<DragCurve> drag_curves(const DragTable& t) {
-  using Key = std::tuple<double, double, double, double>;
+  using Key = std::tuple<double, double, double, double, std::string>;
   std::map<Key, DragCurve> m;
   for (std::size_t i = 0; i < t.rows.size(); ++i) {
     const DragRow& r = t.rows[i];
-    DragCurve& c = m[Key{r.phi, r.D, r.k, r.zeta}];
+    DragCurve& c = m[Key{r.phi, r.D, r.k, r.zeta, r.variant}];
     if (c.rows.empty()) {
       c.phi = r.phi, c.D = r.D, c.k = r.k, c.zeta = r.zeta;
       c.name = fmt::format("phi{}_D{}", r.phi, r.D);
       if (t.several_laws) c.name += fmt::format("_k{}_zeta{}", r.k, r.zeta);
+      // A variant's words as a name: "run.dt=0.002" -> "_run.dt_0.002".
+      for (const char ch : r.variant) c.name += ch == ' ' || ch == '=' ? '_' : ch;
+      if (!r.variant.empty()) c.name.insert(c.name.size() - r.variant.size(), "_");
     }
     c.rows.push_back(i);
     c.V.push_back(r.V);

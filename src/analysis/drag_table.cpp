@@ -70,6 +70,7 @@ std::string value_of(const Config& c, const std::string& key) {
   if (key == "contact.k") return num(c.contact.k);
   if (key == "contact.zeta") return num(c.contact.zeta);
   if (key == "run.dt") return num(c.run.dt);
+  if (key == "drive.counterforce") return c.drive.counterforce ? "true" : "false";
   return "";
 }
 
@@ -193,17 +194,27 @@ DragTable build_drag_table(const std::vector<std::string>& paths, const DragTabl
                     m.key, values.empty() || m.values[0].empty() ? "" : " = " + values, m.example));
   }
 
-  // Rows: (phi, D, k, zeta, F_ex); the map keeps them sorted.
-  using Key = std::tuple<double, double, double, double, double>;
+  // Accepted differences besides the contact law and the cylinder (which go with the
+  // rows' own columns) split the rows too: each input's variant names its values.
+  for (std::size_t i = 0; i < t.inputs.size(); ++i)
+    for (const Mixed& m : mixed) {
+      if (m.key == "contact.k" || m.key == "contact.zeta" || is_size(m.key)) continue;
+      const std::string v = value_of(configs[i], m.key);
+      std::string& label = t.inputs[i].variant;
+      label += (label.empty() ? "" : " ") + m.key + "=" + (v.empty() ? "?" : v);
+    }
+
+  // Rows: (phi, D, k, zeta, variant, F_ex); the map keeps them sorted.
+  using Key = std::tuple<double, double, double, double, std::string, double>;
   std::map<Key, std::vector<std::size_t>> groups;
   for (std::size_t i = 0; i < t.inputs.size(); ++i) {
     const DragInput& in = t.inputs[i];
-    groups[Key{in.phi, in.D, in.k, in.zeta, in.F_ex}].push_back(i);
+    groups[Key{in.phi, in.D, in.k, in.zeta, in.variant, in.F_ex}].push_back(i);
   }
   std::map<std::pair<double, double>, int> laws;
   int unconverged = 0;  // single-seed rows whose block error did not converge
   for (auto& [key, idx] : groups) {
-    const auto [phi, D, k, zeta, F] = key;
+    const auto& [phi, D, k, zeta, variant, F] = key;
     laws[{k, zeta}] = 1;
     for (std::size_t a = 0; a < idx.size(); ++a)
       for (std::size_t b = a + 1; b < idx.size(); ++b) {
@@ -216,7 +227,7 @@ DragTable build_drag_table(const std::vector<std::string>& paths, const DragTabl
               x.packing_from.empty() ? "" : ", packing " + x.packing_from));
       }
     DragRow row;
-    row.phi = phi, row.D = D, row.F_ex = F, row.k = k, row.zeta = zeta;
+    row.phi = phi, row.D = D, row.F_ex = F, row.k = k, row.zeta = zeta, row.variant = variant;
     row.n_seeds = long(idx.size());
     row.inputs = idx;
     std::vector<double> V, Fc, V_lab;
@@ -287,12 +298,12 @@ void write_drag_table_csv(const DragTable& t, const std::string& path, Overwrite
     std::ofstream f(out.temp_path());
     if (!f) throw h5::IoError(path + ": cannot write (" + out.temp_path() + ")");
     for (int c = 0; c < kDragTableColumnCount; ++c) f << (c ? "," : "") << kDragTableColumns[c];
-    f << '\n';
+    f << ",variant\n";
     for (const DragRow& r : t.rows) {
       const std::vector<double> v = row_values(r);
       for (int c = 0; c < kDragTableColumnCount; ++c)
         f << (c ? "," : "") << (c == 3 ? std::to_string(r.n_seeds) : g10(v[c]));
-      f << '\n';
+      f << ',' << r.variant << '\n';  // key=value words: no commas or quotes
     }
     f.close();
     if (!f) throw h5::IoError(path + ": write failed (" + out.temp_path() + ")");
@@ -336,6 +347,9 @@ void write_drag_table_h5(const DragTable& t, const std::string& path, Overwrite 
     for (const DragRow& r : t.rows)
       blocking.push_back(r.from_blocking), converged.push_back(r.converged);
     h5::write(table, "V_err_from_blocking", blocking, false);
+    std::string variants;
+    for (const DragRow& r : t.rows) variants += r.variant + "\n";
+    h5::write_string(table, "variant", variants);
     h5::write(table, "converged", converged, false);
 
     h5::Handle inputs = h5::create_group(f, "inputs");
@@ -368,6 +382,9 @@ std::string drag_table_text(const DragTable& t) {
       "phi",       "D",      "F_ex", "n", "V", "V_err", "<F_c>", "F_c_err", "F/(m_r(D+1)^2 phi)",
       "collision", "linear", "e", "V_lab"};
   if (t.several_laws) head.insert(head.end(), {"zeta", "k"});
+  const bool variants =
+      std::any_of(t.rows.begin(), t.rows.end(), [](const DragRow& r) { return !r.variant.empty(); });
+  if (variants) head.push_back("variant");
   std::vector<std::vector<std::string>> cells{head};
   bool marked = false;
   for (const DragRow& r : t.rows) {
@@ -387,6 +404,7 @@ std::string drag_table_text(const DragTable& t) {
                                   fmt::format("{:.3f}", r.models.restitution),
                                   fmt::format("{:.5g}", r.V_lab)};
     if (t.several_laws) c.insert(c.end(), {fmt::format("{}", r.zeta), fmt::format("{}", r.k)});
+    if (variants) c.push_back(r.variant);
     cells.push_back(std::move(c));
   }
   std::vector<std::size_t> width(head.size(), 0);

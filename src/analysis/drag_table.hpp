@@ -26,7 +26,8 @@
 //   run.steps, run.duration, run.seed, run.threads, output.*, packing.* and engine.*
 //   (skin and force strategy change the cost, not the trajectory's physics). Otherwise
 //   DragTableError naming both files and the key, unless allow_mixed; then rows are
-//   also split by the contact law (k, zeta), so each row's predictions use its own law.
+//   also split by the contact law (k, zeta), so each row's predictions use its own law,
+//   and by the other differing keys (run.dt, drive.counterforce, ...: DragRow::variant).
 // - Two runs of one row with the same seed and the same packing.from are the same
 //   ensemble member counted twice: refused.
 #pragma once
@@ -64,6 +65,7 @@ struct DragInput {
   double V = 0, V_err = 0, Fc = 0, Fc_err = 0;
   double V_lab = 0, V_lab_err = 0;
   bool V_err_converged = false;
+  std::string variant;  // the accepted model differences, "key=value ..." (DragRow::variant)
   std::size_t row = 0;  // the table row it went into
 };
 
@@ -77,6 +79,10 @@ struct DragRow {
   double drag_normalised = 0;
   DragModels models;  // at V
   double zeta = 0, k = 0;
+  // With --allow-mixed, the values of the accepted model differences other than k, zeta
+  // and the cylinder ("run.dt=0.002 drive.counterforce=true"), "" otherwise: rows of
+  // different variants are kept apart.
+  std::string variant;
   std::vector<std::size_t> inputs;  // indices into DragTable::inputs
 };
 
@@ -101,7 +107,8 @@ DragTable build_drag_table(const std::vector<std::string>& paths, const DragTabl
 inline constexpr int kDragTableColumnCount = 19;
 extern const char* const kDragTableColumns[kDragTableColumnCount];
 
-// CSV: a header line with kDragTableColumns, one line per row (%.10g). Atomic.
+// CSV: a header line with kDragTableColumns and `variant`, one line per row (%.10g; the
+// variant as text). Atomic.
 void write_drag_table_csv(const DragTable& t, const std::string& path, Overwrite policy);
 // HDF5: /table/<column> (1-D, one per CSV column) + /table/V_err_from_blocking and
 // /table/converged (0/1); /inputs/{files, state_hashes} (one per line, input order) and
