@@ -33,6 +33,9 @@ A sweep file (YAML; every key but the lists of forces optional):
     figures:                            # what runs/plots/ draws from this sweep
       - {name: fig2_drag_law, plot: drag_law, options: {log-law: true}}
       - {name: fig4_time_series, plot: time_series, select: {F_ex: 0.036, seed: 1}}
+    quick: {...}                        # keys replacing the above at --config scale=quick
+                                        # (the validation's subset; sweeps without `quick:`
+                                        # are left out at that scale)
     small: {...}                        # keys replacing the above at --config scale=small;
                                         # SMALL_DEFAULTS below apply first, and `overrides`
                                         # merge: the sweep's, SMALL_DEFAULTS', small's
@@ -150,13 +153,32 @@ def load(path: str, scale: str = "full") -> dict:
     if not isinstance(raw, dict):
         raise SweepError(f"{path}: a sweep file is a mapping of keys")
     known = {"description", "cases", "phi", "D", "F_ex", "F_norm", "seeds", "vary", "overrides",
-             "force_overrides", "base", "threads", "analysis", "allow_mixed", "figures", "small"}
+             "force_overrides", "base", "threads", "analysis", "allow_mixed", "figures", "small",
+             "quick"}
     for k in raw:
         if k not in known:
             raise SweepError(f"{path}: unknown key '{k}' (known: {', '.join(sorted(known))})")
     sw = dict(raw)
     small = sw.pop("small", None) or {}
-    if scale == "small":
+    quick = sw.pop("quick", None)
+    sw["skip"] = False
+    if scale == "quick":
+        # The validation's subset for a new user (docs/validation): a sweep's `quick:` keys
+        # replace its own, `overrides` merge; sweeps without them are left out.
+        if quick is None:
+            sw["skip"] = True
+        for k, v in (quick or {}).items():
+            if k not in known - {"small", "quick"}:
+                raise SweepError(f"{path}: quick: unknown key '{k}'")
+            if k == "overrides":
+                sw["overrides"] = {**(sw.get("overrides") or {}), **(v or {})}
+            else:
+                sw[k] = v
+        if "F_ex" in (quick or {}):
+            sw.pop("F_norm", None)
+        if "F_norm" in (quick or {}):
+            sw.pop("F_ex", None)
+    elif scale == "small":
         for k, v in SMALL_DEFAULTS.items():
             if k == "overrides":
                 sw["overrides"] = {**(sw.get("overrides") or {}), **v}
@@ -178,7 +200,7 @@ def load(path: str, scale: str = "full") -> dict:
         if "phi" in small or "D" in small:
             sw.pop("cases", None)
     elif scale != "full":
-        raise SweepError(f"scale must be 'full' or 'small', not '{scale}'")
+        raise SweepError(f"scale must be 'full', 'small' or 'quick', not '{scale}'")
     sw["name"] = os.path.splitext(os.path.basename(path))[0]
     sw["path"] = path
     return sw
@@ -427,14 +449,15 @@ def main(argv=None) -> int:
     repo = os.path.dirname(os.path.dirname(here))
     ap = argparse.ArgumentParser(description="expand sweep files and print the cost estimate")
     ap.add_argument("sweeps", nargs="*", default=["all"])
-    ap.add_argument("--scale", default="full", choices=["full", "small"])
+    ap.add_argument("--scale", default="full", choices=["full", "small", "quick"])
     ap.add_argument("--granudrag", default=os.path.join(repo, "build/release/granudrag"))
     ap.add_argument("--list", action="store_true", help="list every run")
     a = ap.parse_args(argv)
     try:
         files = sweep_files(",".join(a.sweeps), os.path.join(repo, "runs/sweeps"))
         res = Resolver(a.granudrag)
-        ex = [expand(load(f, a.scale), repo, res) for f in files]
+        loaded = [load(f, a.scale) for f in files]
+        ex = [expand(sw, repo, res) for sw in loaded if not sw["skip"]]
     except SweepError as e:
         print(f"error: {e}", file=sys.stderr)
         return 2

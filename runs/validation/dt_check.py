@@ -1,0 +1,98 @@
+#!/usr/bin/python3
+"""runs/validation/dt_check.py: V against the time step (validation item 6).
+
+    /usr/bin/python3 runs/validation/dt_check.py GRANUDRAG RUNS_DIR [--csv OUT.csv] [--png OUT.png]
+
+RUNS_DIR holds the finished runs of runs/sweeps/validation_dt.yaml (OUTDIR/full/
+validation_dt/runs). Each run is summarised by `granudrag analyze --json` (V in the
+packing's frame, its block error); runs of one (phi, D, F_ex) differ only in run.dt and
+start from the same packing. A dt passes when its V agrees with that of dt = 1e-3 within
+two combined errors; the table says which, and the largest dt for which every point passes.
+"""
+import argparse
+import csv
+import glob
+import json
+import os
+import subprocess
+import sys
+
+import h5py
+import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "plots"))
+import plotlib as pl  # noqa: E402
+
+
+def summary(gd, path):
+    out = subprocess.run([gd, "analyze", path, "--json"], capture_output=True, text=True, check=True).stdout
+    s = json.loads(out)
+    with h5py.File(path, "r") as f:
+        cfg = pl.run_config(f)
+    s["dt"] = float(cfg["run"]["dt"])
+    s["path"] = path
+    return s
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("granudrag")
+    ap.add_argument("runs")
+    ap.add_argument("--csv", default="")
+    ap.add_argument("--png", default="")
+    a = ap.parse_args()
+    runs = [summary(a.granudrag, p) for p in sorted(glob.glob(os.path.join(a.runs, "*.h5")))]
+    if not runs:
+        sys.exit(f"dt_check.py: no run files in {a.runs}")
+    points = {}
+    for r in runs:
+        points.setdefault((r["phi"], r["D"], r["F_ex"]), []).append(r)
+    rows = []
+    for key in sorted(points):
+        rs = sorted(points[key], key=lambda r: r["dt"])
+        ref = next((r for r in rs if abs(r["dt"] - 1e-3) < 1e-12), None)
+        for r in rs:
+            z = float("nan")
+            if ref is not None:
+                z = (r["V"] - ref["V"]) / np.hypot(r["V_err"], ref["V_err"])
+            rows.append({"phi": key[0], "D": key[1], "F_ex": key[2], "dt": r["dt"], "V": r["V"],
+                         "V_err": r["V_err"], "V_lab": r["V_lab"],
+                         "steady_from_time": r["steady_from_time"],
+                         "duration": r["steps"] * r["dt"], "steps_per_second": r["steps_per_second"],
+                         "sigmas_from_dt_1e-3": z,
+                         "passes": "yes" if abs(z) < 2 else ("ref" if r is ref else ("no" if z == z else "?"))})
+    for r in rows:
+        print(f"phi {r['phi']:.3f} D {r['D']:g} F {r['F_ex']:<7g} dt {r['dt']:<6g} V {r['V']:.5f} +- {r['V_err']:.5f}"
+              f"  {r['sigmas_from_dt_1e-3']:+.2f} sigma  {r['steps_per_second']:.0f} steps/s")
+    dts = sorted({r["dt"] for r in rows})
+    ok = [dt for dt in dts if all(r["passes"] in ("yes", "ref") for r in rows if r["dt"] == dt)
+          and len([r for r in rows if r["dt"] == dt]) == len(points)]
+    print("dt passing at every point:", ", ".join(f"{d:g}" for d in ok) or "none")
+    if a.csv:
+        with open(a.csv, "w", newline="") as f:
+            w = csv.DictWriter(f, fieldnames=list(rows[0]))
+            w.writeheader()
+            for r in rows:
+                w.writerow({k: (f"{v:.6g}" if isinstance(v, float) else v) for k, v in r.items()})
+        print(f"wrote {a.csv}")
+    if a.png:
+        fig, ax = pl.plt.subplots(figsize=(6.0, 4.0))
+        for key in sorted(points):
+            sel = [r for r in rows if (r["phi"], r["D"], r["F_ex"]) == key]
+            ref = next((r for r in sel if abs(r["dt"] - 1e-3) < 1e-12), sel[0])
+            x = np.array([r["dt"] for r in sel])
+            y = np.array([r["V"] / ref["V"] for r in sel])
+            e = np.array([r["V_err"] / ref["V"] for r in sel])
+            ax.errorbar(x, y, yerr=e, marker="o", capsize=3,
+                        label=f"phi {key[0]:.3f}, D {key[1]:g}, F_ex {key[2]:g} (V = {ref['V']:.3g})")
+        ax.axhline(1.0, color="0.5", lw=0.8)
+        ax.set_xscale("log")
+        ax.set_xlabel("time step dt")
+        ax.set_ylabel("V / V(dt = 0.001)")
+        ax.set_title("Steady V against the time step (packing's frame)")
+        ax.legend(fontsize=7)
+        pl.save(fig, a.png)
+
+
+if __name__ == "__main__":
+    main()
