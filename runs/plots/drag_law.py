@@ -2,11 +2,14 @@
 """Figs. 2 and 3: the drag against V on log-log axes, one symbol series per (phi, D),
 with the collision model (1 + e) V^2 (solid) and the linear law zeta / (1 - e) V
 (dashed), the drag normalised by m_r (D + 1)^2 phi (so both models are one line per
-restitution e). Reads the drag table (granudrag drag-table: CSV, and optionally its HDF5
-form: the fitted crossover speeds V_c, dotted verticals where meaningful). --log-law
-adds the paper's plateau F = a + b ln(c V) (a 0.021, b 0.0020, c 0.80; D = 1,
-phi = 0.635) over 10^-2.5..10^-1.5 (dotted black) and the table's own fits
-F = A + b ln V over their window (dash-dotted) where they exist.
+restitution e; e is the grain pair's, the paper's 0.80 at zeta 0.1, and the
+intruder-grain e is drawn thin beside it). Reads the drag table (granudrag drag-table:
+CSV, and optionally its HDF5 form: the fitted crossover F = V^2 / (1/B + V/A), drawn
+through its points where meaningful, with V_c dotted). --log-law adds the paper's plateau
+a + b ln(c V) (a 0.021, b 0.0020, c 0.80; D = 1, phi = 0.635) over 10^-2.5..10^-1.5 in
+its two readings: F_ex itself (dotted black, as the text says) and the normalised drag
+(dotted grey, the axis of its Fig. 3), and the table's own fits in both readings
+(dash-dotted) where they exist.
 
     drag_law.py TABLE.csv [TABLE.h5] -o FIG.png [--log-law] [--title T]
 """
@@ -19,7 +22,8 @@ from plotlib import plt
 
 def draw(args):
     csv, h5 = pl.split_inputs(args.inputs)
-    t = pl.table(csv, ["phi", "D", "F_ex", "V", "V_err", "drag_normalised", "restitution", "zeta"])
+    t = pl.table(csv, ["phi", "D", "F_ex", "V", "V_err", "drag_normalised", "restitution", "zeta",
+                       "restitution_intruder"])
     ok = (t["V"] > 0) & (t["drag_normalised"] > 0)
     if not ok.all():
         pl.warn(f"{int((~ok).sum())} row(s) with V <= 0 left out of the log-log plot")
@@ -44,26 +48,37 @@ def draw(args):
             vc = g.get("crossover_V") if g else None
             if vc is not None and np.isfinite(vc) and vc > 0:
                 ax.axvline(vc, color=colours[D], lw=0.6, ls=":", alpha=0.7)
-            A, b = (g.get("log_A"), g.get("log_b")) if g else (None, None)
-            if args.log_law and A is not None and b is not None and np.isfinite(A) and np.isfinite(b):
-                Vw = np.geomspace(g["log_V_min"], g["log_V_max"], 30)
-                ax.plot(Vw, (A + b * np.log(Vw)) / pl.normaliser(phi, D), "-.", color=colours[D], lw=1,
-                        label=f"fit $A + b\ln V$: b = {b:.2g} ($\varphi$ = {phi:.3f}, D = {D:g})")
+                cA, cB = g.get("crossover_A"), g.get("crossover_B")
+                Vf = np.geomspace(V.min(), V.max(), 60)
+                ax.plot(Vf, Vf**2 / (1 / cB + Vf / cA) / pl.normaliser(phi, D), "-", color=colours[D],
+                        lw=0.7, alpha=0.6)
+            for prefix, scale, tag in (("log_", pl.normaliser(phi, D), "F_ex"), ("log_norm_", 1.0, "norm.")):
+                A, b = (g.get(prefix + "A"), g.get(prefix + "b")) if g else (None, None)
+                if args.log_law and A is not None and b is not None and np.isfinite(A) and np.isfinite(b):
+                    Vw = np.geomspace(g[prefix + "V_min"], g[prefix + "V_max"], 30)
+                    ax.plot(Vw, (A + b * np.log(Vw)) / scale, "-.", color=colours[D], lw=1,
+                            label=f"fit ({tag}) $A + b\\ln V$: b = {b:.2g} ($\\varphi$ = {phi:.3f}, D = {D:g})")
     Vmin, Vmax = t["V"][ok].min() / 2, t["V"][ok].max() * 2
     Vl = np.geomspace(Vmin, Vmax, 100)
     laws = sorted({(round(float(z), 6), round(float(e), 3)) for z, e in zip(t["zeta"][ok], t["restitution"][ok])})
     for i, (zeta, e) in enumerate(laws):
         grey = str(0.15 + 0.5 * i / max(1, len(laws)))
         ax.plot(Vl, (1 + e) * Vl**2, "-", color=grey, lw=1,
-                label=f"collision model $(1+e)V^2$, e = {e:.2f}")
+                label=f"collision model $(1+e)V^2$, e = {e:.2f} (grain pair)")
         if e < 1:
             ax.plot(Vl, zeta / (1 - e) * Vl, "--", color=grey, lw=1,
                     label=f"linear law $\\zeta V/(1-e)$, $\\zeta$ = {zeta:g}, e = {e:.2f}")
+    for ei in sorted({round(float(e), 3) for e in t["restitution_intruder"][ok]}):
+        if len(laws) == 1 and ei < 1:
+            ax.plot(Vl, laws[0][0] / (1 - ei) * Vl, "--", color="0.6", lw=0.5,
+                    label=f"linear law, intruder-grain e = {ei:.2f}")
     if args.log_law:
         a, b, c = 0.021, 0.0020, 0.80
         Vp = np.geomspace(10**-2.5, 10**-1.5, 50)
         ax.plot(Vp, (a + b * np.log(c * Vp)) / pl.normaliser(0.635, 1.0), ":", color="k", lw=1.5,
-                label="$a + b\\ln(cV)$ (paper, D = 1, $\\varphi$ = 0.635)")
+                label="paper $a + b\\ln(cV)$ read as F_ex (D = 1, $\\varphi$ = 0.635)")
+        ax.plot(Vp, a + b * np.log(c * Vp), ":", color="0.5", lw=1.5,
+                label="paper $a + b\\ln(cV)$ read as the normalised drag")
     pl.drag_axes(ax)
     lo = t["drag_normalised"][ok].min() / 3
     hi = t["drag_normalised"][ok].max() * 3

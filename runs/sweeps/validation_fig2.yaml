@@ -13,6 +13,7 @@ seeds: [1]
 threads: 1
 overrides:
   run.dt: 0.005
+  engine.skin: 0.1  # at dt 0.005 the default 0.05 rebuilds every ~70 steps: 20% slower (VALIDATION.md)
   run.duration: 300.0
   output.sample_every: 20
   output.snapshot_every: 0

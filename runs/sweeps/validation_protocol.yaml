@@ -17,6 +17,7 @@ vary:
   drive.counterforce: [false, true]
 overrides:
   run.dt: 0.005
+  engine.skin: 0.1  # at dt 0.005 the default 0.05 rebuilds every ~70 steps: 20% slower (VALIDATION.md)
   run.duration: 400.0
   output.sample_every: 20
 force_overrides:

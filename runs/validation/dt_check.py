@@ -10,11 +10,8 @@ start from the same packing. A dt passes when its V agrees with that of dt = 1e-
 two combined errors; the table says which, and the largest dt for which every point passes.
 """
 import argparse
-import csv
 import glob
-import json
 import os
-import subprocess
 import sys
 
 import h5py
@@ -23,10 +20,12 @@ import numpy as np
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "plots"))
 import plotlib as pl  # noqa: E402
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import vlib  # noqa: E402
+
 
 def summary(gd, path):
-    out = subprocess.run([gd, "analyze", path, "--json"], capture_output=True, text=True, check=True).stdout
-    s = json.loads(out)
+    s = vlib.analyze_json(gd, path)
     with h5py.File(path, "r") as f:
         cfg = pl.run_config(f)
     s["dt"] = float(cfg["run"]["dt"])
@@ -69,12 +68,7 @@ def main():
           and len([r for r in rows if r["dt"] == dt]) == len(points)]
     print("dt passing at every point:", ", ".join(f"{d:g}" for d in ok) or "none")
     if a.csv:
-        with open(a.csv, "w", newline="") as f:
-            w = csv.DictWriter(f, fieldnames=list(rows[0]))
-            w.writeheader()
-            for r in rows:
-                w.writerow({k: (f"{v:.6g}" if isinstance(v, float) else v) for k, v in r.items()})
-        print(f"wrote {a.csv}")
+        vlib.write_csv(a.csv, rows)
     if a.png:
         fig, ax = pl.plt.subplots(figsize=(6.0, 4.0))
         for key in sorted(points):

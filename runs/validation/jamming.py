@@ -13,7 +13,6 @@ grain (the FIRE tolerance 1e-9 on forces leaves overlaps of order 1e-9 below jam
 Unconverged packings are reported as such: near phi_J FIRE slows down.
 """
 import argparse
-import csv
 import os
 import re
 import subprocess
@@ -22,6 +21,9 @@ import tempfile
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "plots"))
 import plotlib as pl  # noqa: E402
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import vlib  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 BASE = os.path.join(ROOT, "runs/table/phi0.635_D5.toml")
@@ -65,11 +67,7 @@ def main():
     jammed = sorted({r["phi"] for r in rows if all(q["energy_per_grain"] > 1e-12 for q in rows if q["phi"] == r["phi"])})
     print("lowest jammed phi:", jammed[0] if jammed else "none in the range")
     if a.csv:
-        with open(a.csv, "w", newline="") as f:
-            wr = csv.DictWriter(f, fieldnames=list(rows[0]))
-            wr.writeheader()
-            for r in rows:
-                wr.writerow({k: (f"{v:.6g}" if isinstance(v, float) else v) for k, v in r.items()})
+        vlib.write_csv(a.csv, rows)
     if a.png:
         fig, (a1, a2) = pl.plt.subplots(1, 2, figsize=(8.0, 3.4))
         phis = [r["phi"] for r in rows]

@@ -16,7 +16,6 @@ and part ways within some tens of time units (the dynamics amplify rounding), so
 compared is the statistics: |V_g - V_l| against the errors combined.
 """
 import argparse
-import csv
 import os
 import subprocess
 import sys
@@ -26,7 +25,8 @@ import h5py
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from vstats import steady_v  # noqa: E402
+import vlib  # noqa: E402
+from vlib import steady_v  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 IN_DRAG = os.path.join(ROOT, "bench/lammps/in.drag")
@@ -105,12 +105,7 @@ def main():
             print(f"F_ex {F}: V granudrag {g[0]:.5f} +- {g[1]:.5f}, LAMMPS {l[0]:.5f} +- {l[1]:.5f} "
                   f"({z:+.2f} sigma); lab frame {g_lab[0]:.5f} / {l_lab[0]:.5f}", flush=True)
     if a.csv:
-        with open(a.csv, "w", newline="") as f:
-            wr = csv.DictWriter(f, fieldnames=list(rows[0]))
-            wr.writeheader()
-            for r in rows:
-                wr.writerow({k: (f"{v:.6g}" if isinstance(v, float) else v) for k, v in r.items()})
-        print(f"wrote {a.csv}")
+        vlib.write_csv(a.csv, rows)
     print(f"system: {a.config}, seed {a.seed}, {a.duration} time units of dt {dt}, V from t >= {a.t_from}")
 
 

@@ -1,6 +1,8 @@
-"""runs/validation/vstats.py: the steady velocity of a track, the same way for every code
-the validation compares (granudrag's own estimator is in src/analysis; this one reads
-plain arrays so that LAMMPS's output goes through the identical arithmetic).
+"""runs/validation/vlib.py: what the validation scripts share: a run's summary from
+`granudrag analyze --json`, CSV tables, and the steady velocity of a track computed the
+same way for every code the validation compares (granudrag's own estimator is in
+src/analysis; this one reads plain arrays so that LAMMPS's output goes through the
+identical arithmetic).
 
 steady_v(t, x, t_from): V = (x(t_end) - x(t_from)) / (t_end - t_from), the mean of the
 interval velocities after t_from, with its error by block averaging (Flyvbjerg-Petersen:
@@ -9,7 +11,27 @@ each level rises to a plateau when the blocks outlast the correlation time; the 
 estimate among the levels with at least 32 blocks is taken, which is the plateau or, for a
 series too short to reach it, a lower bound that says so).
 """
+import csv
+import json
+import subprocess
+
 import numpy as np
+
+
+def analyze_json(granudrag, path):
+    """`granudrag analyze PATH --json` as a dict."""
+    out = subprocess.run([granudrag, "analyze", path, "--json"], capture_output=True, text=True, check=True)
+    return json.loads(out.stdout)
+
+
+def write_csv(path, rows):
+    """Rows (dicts with the same keys) as CSV, floats with 6 significant digits."""
+    with open(path, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0]))
+        w.writeheader()
+        for r in rows:
+            w.writerow({k: (f"{v:.6g}" if isinstance(v, float) else v) for k, v in r.items()})
+    print(f"wrote {path}")
 
 
 def block_error(u):
