@@ -58,9 +58,34 @@ import tomllib
 
 import yaml
 
-# Measured cost of the time loop, bench/RESULTS.md: ~40 ns per particle-step per core
-# (the 12,478-grain system, default strategy, one core: 42 ns).
+# The cost of the time loop where no finished run says better (measured_ns): ~40 ns per
+# particle-step per core (13 ns on one core of the Zen 5 machine of bench/RESULTS.md,
+# 63 ns on a 2.0 GHz Xeon; docs/validation/VALIDATION.md).
 NS_PER_PARTICLE_STEP = 40.0
+
+
+def measured_ns(outdir: str, limit: int = 200):
+    """The median cost per particle-step per core of the finished runs under OUTDIR
+    (SCALE/SWEEP/runs/*.h5: their /run steps_per_second, N and threads), or None. This
+    machine's own figure, so estimates and Slurm time limits follow the hardware."""
+    try:
+        import h5py
+    except ImportError:
+        return None
+    costs = []
+    for path in sorted(glob.glob(os.path.join(outdir, "*", "*", "runs", "*.h5")))[-limit:]:
+        try:
+            with h5py.File(path, "r") as f:
+                a = f["run"].attrs
+                sps, n, th = float(a["steps_per_second"]), float(a["N"]), float(a["threads"])
+        except (OSError, KeyError, ValueError):
+            continue
+        if sps > 0 and n > 0 and th > 0:
+            costs.append(1e9 * th / (sps * n))
+    if not costs:
+        return None
+    costs.sort()
+    return costs[len(costs) // 2]
 
 # What every sweep becomes at --config scale=small, before its own `small:` keys: the
 # test system's cylinder (R 4, Lx 12: ~700 grains), one seed, one thread, short runs.
