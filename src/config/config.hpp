@@ -31,8 +31,8 @@ struct Config {
   } contact;
   struct Drive {
     double force = 0;  // required
-    // -force / N on every grain as well: the total momentum stays zero, so the packing's
-    // centre of mass stays at rest and the lab frame is the packing's frame.
+    // -force / N on every grain as well: the total momentum stays zero, so the system's
+    // centre of mass stays at rest (the grains' drifts back at -m0 V / N, 1% of V at D 5).
     bool counterforce = false;
   } drive;
   struct Run {

@@ -31,7 +31,7 @@ struct EngineParams {
   double skin = 0.05;
   double external_force = 0.0;  // along +x, on the intruder
   // The momentum-conserving drive: -external_force / N along x on every grain as well,
-  // so the total force is zero and the packing's centre of mass stays at rest.
+  // so the total force is zero and the system's centre of mass stays at rest.
   bool counterforce = false;
   bool hold_intruder = false;   // intruder fixed in place (packing preparation)
   ForceStrategy strategy = ForceStrategy::FullList;  // see ARCHITECTURE.md
