@@ -34,6 +34,9 @@ Sample sample_at(const System& s) {
   m.vel[0] = s.intruder().vx;
   m.fc = intruder_contacts(s).fc;
   m.contacts = intruder_contacts(s).count;
+  const CentreOfMass c = grains_centre_of_mass(s);
+  m.com_pos[0] = c.position[0] + 100.0 * double(m.step);  // distinct per sample
+  m.com_vel[0] = c.velocity[0];
   return m;
 }
 
@@ -70,7 +73,11 @@ TEST(RunFile, RecordsOfSeveralCheckpointsReadBackInTheLayout) {
     EXPECT_EQ(r.vx[i], written[i].vel[0]);
     EXPECT_EQ(r.fc[i], written[i].fc);
     EXPECT_EQ(r.contacts[i], written[i].contacts);
+    EXPECT_EQ(r.com_x[i], written[i].com_pos[0]);
+    EXPECT_EQ(r.com_vx[i], written[i].com_vel[0]);
   }
+  EXPECT_TRUE(r.has_com);
+  EXPECT_EQ(r.intruder_mass, s.intruder().mass);
   EXPECT_EQ(r.status.steps_done, s.steps());
   EXPECT_EQ(r.config_toml, "[system]\nphi = 0.6\n");
 
@@ -98,6 +105,7 @@ TEST(RunFile, RecordsOfSeveralCheckpointsReadBackInTheLayout) {
   EXPECT_EQ(a.intruder.x, b.intruder.x);
   EXPECT_EQ(a.intruder.image, b.intruder.image);
   EXPECT_EQ(a.steps, b.steps);
+  EXPECT_EQ(a.grain_images, b.grain_images);
   EXPECT_EQ(System(params(), b).hash(), s.hash());
 }
 
