@@ -82,7 +82,7 @@ def main():
         ax.axhline(1.0, color="0.5", lw=0.8)
         ax.set_xscale("log")
         ax.set_xlabel("time step dt")
-        ax.set_ylabel("V / V(dt = 0.001)")
+        ax.set_ylabel("V / V at the reference dt (0.001, else the smallest run)")
         ax.set_title("Steady V against the time step (packing's frame)")
         ax.legend(fontsize=7)
         pl.save(fig, a.png)

@@ -29,6 +29,7 @@ if [ "$scale" = quick ]; then
 else
   /usr/bin/python3 "$here/lammps_drag.py" "$gd" --forces 0.5,2.0 --duration 80 --from 25 \
     --csv "$docs/lammps_drag.csv"
-  /usr/bin/python3 "$here/jamming.py" "$gd" --csv "$docs/jamming.csv" --png "$docs/jamming.png"
+  /usr/bin/python3 "$here/jamming.py" "$gd" --phi 0.60,0.62,0.63,0.635,0.64,0.645 --max-iterations 100000 \
+    --csv "$docs/jamming.csv" --png "$docs/jamming.png"
 fi
 DOCS="$docs" "$here/collect.sh" "$gd" "$root/runs/out" "$scale"
