@@ -23,12 +23,14 @@ force_overrides:
 analysis: {pdf: false, spectrum: false}
 figures:
   - {name: validation_fig2_drag_law, plot: drag_law}
-quick:
-  cases: [[0.600, 5]]
-  F_norm: [0.01, 0.05, 0.2]
-  seeds: [1]
+quick:  # phi 0.55, 0.60, 0.62 at D 5, four forces: ~20 core-minutes at 63 ns per particle-step
+  cases: [[0.550, 5], [0.600, 5], [0.620, 5]]
+  F_norm: [0.005, 0.02, 0.1, 0.5]
+  force_overrides:
+    - {max_F_norm: 0.0051, set: {run.duration: 1000.0}}
+    - {max_F_norm: 0.021, set: {run.duration: 500.0}}
+    - {max_F_norm: 0.11, set: {run.duration: 300.0}}
   overrides: {run.duration: 200.0}
-  force_overrides: []
 small:
   cases: [[0.600, 3]]
   F_norm: [0.05, 0.2]
