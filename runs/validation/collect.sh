@@ -31,4 +31,9 @@ if [ -d "$base/validation_fig2/runs" ] && ls "$base"/validation_fig2/runs/*.h5 >
   "$py" "$root/runs/plots/drag_law.py" "$docs/drag_fig2.csv" "$tmp/t.h5" -o "$docs/drag_fig2.png" \
     --title "Drag below jamming (packing's frame)"
 fi
+runs=$(ls "$base"/validation_protocol/runs/*.h5 "$base"/validation_fig2/runs/*.h5 2> /dev/null || true)
+if [ -n "$runs" ]; then
+  # shellcheck disable=SC2086
+  "$py" "$here/transients.py" "$gd" $runs --csv "$docs/transients.csv"
+fi
 echo "collected into $docs"
