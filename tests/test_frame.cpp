@@ -167,6 +167,8 @@ TEST(Frame, VIsMeasuredRelativeToTheGrains) {
   const double drift = 0.5 * a * (t0 + t1);  // the centre's mean speed over the window
   EXPECT_GT(drift, 0.1);                      // five times V: a lab reading would be far off
   EXPECT_NEAR(s.V_lab.mean - s.V.mean, drift, 1e-9);
+  // The travel up to the cut is in the packing's frame: V t0 give or take the noise's walk.
+  EXPECT_NEAR(s.steady_from_travel, V * t0, 5 * noise * std::sqrt(t0 + 1) + 1e-12);
 }
 
 }  // namespace

@@ -36,6 +36,7 @@ RunSummary summarize(const RunRecord& r, const Frames& f, long sample_every, dou
   const std::size_t start = steady_state_start(u);
   s.steady_from_step = r.step[start];
   s.steady_from_time = r.time[start];
+  s.steady_from_travel = f.packing.x[start] - f.packing.x[0];
   s.steady_samples = long(u.size() - start);
   s.V = block_average(std::span<const double>(u).subspan(start));
   s.V_lab = block_average(std::span<const double>(u_lab).subspan(start));
@@ -80,6 +81,7 @@ std::string to_json(const RunSummary& s) {
   add("record_ok", s.record_ok ? "true" : "false");
   add("steady_from_step", std::to_string(s.steady_from_step));
   add("steady_from_time", num(s.steady_from_time));
+  add("steady_from_travel", num(s.steady_from_travel));
   add("steady_samples", std::to_string(s.steady_samples));
   add("zeta", num(s.zeta));
   add("restitution", num(s.models.restitution));
@@ -101,8 +103,9 @@ std::string to_text(const RunSummary& s) {
   std::string o;
   o += fmt::format("run: phi = {}, D = {}, N = {}, F_ex = {}; {} of {} steps{}\n", t.phi, t.diameter,
                    t.n, t.force, t.steps_done, t.steps_total, t.complete ? "" : " (incomplete)");
-  o += fmt::format("steady state from t = {:.1f} (step {}), {} samples (MSER-5)\n", s.steady_from_time,
-                   s.steady_from_step, s.steady_samples);
+  o += fmt::format("steady state from t = {:.1f} (step {}, after {:.1f} grain diameters of travel), {} "
+                   "samples (MSER-5)\n", s.steady_from_time, s.steady_from_step, s.steady_from_travel,
+                   s.steady_samples);
   o += fmt::format("V     = {:.6g} +- {:.2g}{}  (packing's frame: relative to the grains' centre of "
                    "mass, {})\n", s.V.mean, s.V.error,
                    s.V.converged ? "" : "  (error not converged: run longer)", s.com_source);

@@ -18,6 +18,7 @@ struct RunSummary {
   long samples = 0;            // samples in the record
   long steady_from_step = 0;   // first step of the steady state
   double steady_from_time = 0;
+  double steady_from_travel = 0;  // the intruder's travel relative to the grains up to then
   long steady_samples = 0;
   MeanError V, Fc;  // V in the packing's frame (frame.hpp)
   MeanError V_lab;  // the same window in the lab frame

@@ -132,6 +132,7 @@ void write_summary(hid_t f, const RunSummary& s, const std::string& run_file) {
   h5::set_attr(g, "record_ok", i64(s.record_ok));
   h5::set_attr(g, "steady_from_step", i64(s.steady_from_step));
   h5::set_attr(g, "steady_from_time", s.steady_from_time);
+  h5::set_attr(g, "steady_from_travel", s.steady_from_travel);
   h5::set_attr(g, "steady_samples", i64(s.steady_samples));
   h5::set_attr(g, "zeta", s.zeta);
   h5::set_attr(g, "k", s.k);
