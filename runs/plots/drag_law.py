@@ -32,7 +32,10 @@ def draw(args):
     fig, ax = plt.subplots(figsize=(6.4, 4.8))
     Ds = sorted(set(t["D"][ok]))
     phis = sorted(set(t["phi"][ok]))
-    colours = {D: plt.cm.viridis(i / max(1, len(Ds) - 1) * 0.85) for i, D in enumerate(Ds)}
+    # Colour by D; by phi where there is one D, so that the curves stay apart.
+    by = Ds if len(Ds) > 1 else phis
+    shade = {v: plt.cm.viridis(i / max(1, len(by) - 1) * 0.85) for i, v in enumerate(by)}
+    colours = {(phi, D): shade[D if len(Ds) > 1 else phi] for phi in phis for D in Ds}
     markers = dict(zip(phis, "osD^v<>ph*"))
     fit = pl.fits(h5)
     for phi in phis:
@@ -42,21 +45,21 @@ def draw(args):
                 continue
             order = np.argsort(t["V"][m])
             V, Verr, F = t["V"][m][order], t["V_err"][m][order], t["drag_normalised"][m][order]
-            ax.errorbar(V, F, xerr=Verr, fmt=markers[phi], ms=5, mfc="none", color=colours[D],
+            ax.errorbar(V, F, xerr=Verr, fmt=markers[phi], ms=5, mfc="none", color=colours[(phi, D)],
                         lw=0.8, capsize=2, label=f"$\\varphi$ = {phi:.3f}, D = {D:g}")
             g = fit.get(f"phi{phi:g}_D{D:g}") or fit.get(f"phi{phi:.3f}_D{D:g}")
             vc = g.get("crossover_V") if g else None
             if vc is not None and np.isfinite(vc) and vc > 0:
-                ax.axvline(vc, color=colours[D], lw=0.6, ls=":", alpha=0.7)
+                ax.axvline(vc, color=colours[(phi, D)], lw=0.6, ls=":", alpha=0.7)
                 cA, cB = g.get("crossover_A"), g.get("crossover_B")
                 Vf = np.geomspace(V.min(), V.max(), 60)
-                ax.plot(Vf, Vf**2 / (1 / cB + Vf / cA) / pl.normaliser(phi, D), "-", color=colours[D],
+                ax.plot(Vf, Vf**2 / (1 / cB + Vf / cA) / pl.normaliser(phi, D), "-", color=colours[(phi, D)],
                         lw=0.7, alpha=0.6)
             for prefix, scale, tag in (("log_", pl.normaliser(phi, D), "F_ex"), ("log_norm_", 1.0, "norm.")):
                 A, b = (g.get(prefix + "A"), g.get(prefix + "b")) if g else (None, None)
                 if args.log_law and A is not None and b is not None and np.isfinite(A) and np.isfinite(b):
                     Vw = np.geomspace(g[prefix + "V_min"], g[prefix + "V_max"], 30)
-                    ax.plot(Vw, (A + b * np.log(Vw)) / scale, "-.", color=colours[D], lw=1,
+                    ax.plot(Vw, (A + b * np.log(Vw)) / scale, "-.", color=colours[(phi, D)], lw=1,
                             label=f"fit ({tag}) $A + b\\ln V$: b = {b:.2g} ($\\varphi$ = {phi:.3f}, D = {D:g})")
     Vmin, Vmax = t["V"][ok].min() / 2, t["V"][ok].max() * 2
     Vl = np.geomspace(Vmin, Vmax, 100)
