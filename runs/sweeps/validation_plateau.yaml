@@ -4,7 +4,7 @@
 # sampled every 0.1 time units (20 steps of dt 0.005) for P(dx) at lag 0.1, its moments,
 # the spectrum and the stick-slip segments. Runs of 2,000 time units (the plateau's V ~ 3e-3
 # travels ~6 diameters; D = 1 has no transient to speak of), 5,000 below F_ex 0.015.
-# Cost ~4.5 core-hours for the two seeds at 70 ns per particle-step.
+# Cost ~4.5 core-hours for the two seeds at 76 ns per particle-step.
 description: "Validation: the D = 1 plateau at phi 0.635 (Figs. 3-6)"
 cases: [[0.635, 1]]
 F_ex: [0.005, 0.0075, 0.01, 0.0125, 0.015, 0.0175, 0.02, 0.0225, 0.025, 0.0275, 0.03, 0.0325, 0.036, 0.04, 0.05, 0.1, 0.2, 0.5]

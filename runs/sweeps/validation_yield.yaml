@@ -2,7 +2,7 @@
 # phi 0.645, D 5 (a jammed packing here: z = 6.95) pulled by small forces; the intruder must
 # advance relative to the packing at every F > 0. Criterion: V > 3 V_err over the steady
 # window of a run of 5,000 time units (V ~ 1e-3 would travel 5 diameters). dt 0.005.
-# Cost ~1.3 core-hours at 70 ns per particle-step.
+# Cost ~1.3 core-hours at 76 ns per particle-step.
 description: "Validation: is there a yield force at phi 0.645, D 5?"
 cases: [[0.645, 5]]
 F_ex: [0.002, 0.005, 0.01, 0.02, 0.05]
