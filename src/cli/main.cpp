@@ -76,6 +76,9 @@ int main(int argc, char** argv) {
       return 0;
     }
   } catch (const std::exception& e) {
+    // What was printed goes first: in a log that holds both streams the error then stands
+    // at the end, after the report it belongs to (stdout is buffered when redirected).
+    std::fflush(stdout);
     std::fprintf(stderr, "granudrag: error: %s\n", e.what());
     if (dynamic_cast<const gd::NumericalFault*>(&e)) return kNumericalFault;
     const bool bad_input = dynamic_cast<const gd::ConfigError*>(&e) || dynamic_cast<const gd::h5::IoError*>(&e);
