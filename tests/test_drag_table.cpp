@@ -142,7 +142,7 @@ TEST(DragTable, RowsMeansAndStandardErrorsOverSeeds) {
   // One seed: the run's own block-averaging errors, flagged.
   EXPECT_TRUE(r3.from_blocking);
   const RunRecord rec = read_run(paths.back());
-  const RunSummary s = summarize(rec, intruder_frames(rec, 27.0, false), 10, 1.0, 0.1);
+  const RunSummary s = summarize(rec, intruder_frames(rec, false), 10, 1.0, 0.1);
   EXPECT_EQ(r3.V, s.V.mean);
   EXPECT_EQ(r3.V_err, s.V.error);
   EXPECT_EQ(r3.Fc_err, s.Fc.error);

@@ -115,8 +115,8 @@ TEST(Frame, AnOldRecordIsReconstructedExactly) {
   RunRecord old = rec;
   old.has_com = false;
   old.com_x.clear(), old.com_vx.clear();
-  const Frames a = intruder_frames(rec, rec.intruder_mass, false);
-  const Frames b = intruder_frames(old, old.intruder_mass, false);
+  const Frames a = intruder_frames(rec, false);
+  const Frames b = intruder_frames(old, false);
   EXPECT_EQ(a.com_source, "recorded");
   EXPECT_EQ(b.com_source, "reconstructed from P_x = F_ex t");
   ASSERT_EQ(a.packing.x.size(), b.packing.x.size());
@@ -132,8 +132,8 @@ TEST(Frame, AnOldRecordIsReconstructedExactly) {
   RunRecord late = old;
   late.step.erase(late.step.begin()), late.time.erase(late.time.begin());
   late.x.erase(late.x.begin()), late.vx.erase(late.vx.begin());
-  EXPECT_THROW(intruder_frames(late, late.intruder_mass, false), FrameError);
-  EXPECT_THROW(intruder_frames(old, old.intruder_mass, true), FrameError);
+  EXPECT_THROW(intruder_frames(late, false), FrameError);
+  EXPECT_THROW(intruder_frames(old, true), FrameError);
 }
 
 // A planted record: the grains' centre accelerates uniformly, the intruder moves at V
@@ -159,7 +159,7 @@ TEST(Frame, VIsMeasuredRelativeToTheGrains) {
     r.vx.push_back(V + a * t);
     r.fc.push_back(0.0);
   }
-  const RunSummary s = summarize(r, intruder_frames(r, 8, false), 1000, 1.0, 0.1);
+  const RunSummary s = summarize(r, intruder_frames(r, false), 1000, 1.0, 0.1);
   // White noise: V's error is noise / sqrt(samples in the window) ~ 8e-5; 5 sigma.
   EXPECT_LT(s.V.error, 2e-4);
   EXPECT_NEAR(s.V.mean, V, 5 * 2e-4);

@@ -59,12 +59,12 @@ def main():
                          "steady_from_time": r["steady_from_time"],
                          "duration": r["steps"] * r["dt"], "steps_per_second": r["steps_per_second"],
                          "sigmas_from_dt_1e-3": z,
-                         "passes": "yes" if abs(z) < 2 else ("ref" if r is ref else ("no" if z == z else "?"))})
+                         "passes": "yes" if abs(z) < 2 else ("no" if z == z else "?")})
     for r in rows:
         print(f"phi {r['phi']:.3f} D {r['D']:g} F {r['F_ex']:<7g} dt {r['dt']:<6g} V {r['V']:.5f} +- {r['V_err']:.5f}"
               f"  {r['sigmas_from_dt_1e-3']:+.2f} sigma  {r['steps_per_second']:.0f} steps/s")
     dts = sorted({r["dt"] for r in rows})
-    ok = [dt for dt in dts if all(r["passes"] in ("yes", "ref") for r in rows if r["dt"] == dt)
+    ok = [dt for dt in dts if all(r["passes"] == "yes" for r in rows if r["dt"] == dt)
           and len([r for r in rows if r["dt"] == dt]) == len(points)]
     print("dt passing at every point:", ", ".join(f"{d:g}" for d in ok) or "none")
     if a.csv:

@@ -22,37 +22,39 @@ def g(x, digits=4):
     return f"{float(x):.{digits}g}"
 
 
+def markdown(header, cells):
+    """A markdown table: the header's columns, a rule, one line per row of cells."""
+    line = lambda c: "| " + " | ".join(c) + " |"  # noqa: E731
+    return [line(header), line(["---"] * len(header))] + [line(c) for c in cells]
+
+
+def pm(value, err, digits=5):
+    return f"{float(value):.{digits}f} +- {float(err):.{digits}f}"
+
+
 def protocol(d):
-    out = []
-    for r in rows(os.path.join(d, "protocol.csv")):
-        out.append(f"| {g(r['F_ex'])} | {float(r['V_plain']):.5f} +- {float(r['V_plain_err']):.5f} | "
-                   f"{float(r['V_counter']):.5f} +- {float(r['V_counter_err']):.5f} | "
-                   f"{float(r['difference_sigmas']):+.2f} errors | {float(r['V_lab_plain']):.5f} / "
-                   f"{float(r['V_lab_counter']):.5f} |")
-    return ["| F_ex | V plain drive | V counterforce | difference | V_lab plain / counterforce |",
-            "| --- | --- | --- | --- | --- |"] + out
+    return markdown(["F_ex", "V plain drive", "V counterforce", "difference", "V_lab plain / counterforce"],
+                    [[g(r["F_ex"]), pm(r["V_plain"], r["V_plain_err"]), pm(r["V_counter"], r["V_counter_err"]),
+                      f"{float(r['difference_sigmas']):+.2f} errors",
+                      f"{float(r['V_lab_plain']):.5f} / {float(r['V_lab_counter']):.5f}"]
+                     for r in rows(os.path.join(d, "protocol.csv"))])
 
 
 def dt(d):
-    out = []
-    for r in rows(os.path.join(d, "dt_check.csv")):
-        z = float(r["sigmas_from_dt_1e-3"])
-        out.append(f"| {float(r['phi']):.3f} | {g(r['D'])} | {g(r['F_ex'])} | {g(r['dt'])} | "
-                   f"{float(r['V']):.5f} +- {float(r['V_err']):.5f} | "
-                   f"{'reference' if r['passes'] == 'ref' else ('-' if z != z else f'{z:+.2f}')} | "
-                   f"{g(r['duration'])} |")
-    return ["| phi | D | F_ex | dt | V | vs dt 1e-3 (errors) | run (t.u.) |",
-            "| --- | --- | --- | --- | --- | --- | --- |"] + out
+    def vs(z):
+        return "-" if z != z else f"{z:+.2f}"
+    return markdown(["phi", "D", "F_ex", "dt", "V", "vs dt 1e-3 (errors)", "run (t.u.)"],
+                    [[f"{float(r['phi']):.3f}", g(r["D"]), g(r["F_ex"]), g(r["dt"]), pm(r["V"], r["V_err"]),
+                      vs(float(r["sigmas_from_dt_1e-3"])), g(r["duration"])]
+                     for r in rows(os.path.join(d, "dt_check.csv"))])
 
 
 def transients(d):
-    out = []
-    for r in rows(os.path.join(d, "transients.csv")):
-        out.append(f"| {r['run']} | {g(r['steady_from_time'])} | {float(r['travel_before_steady']):.1f} of "
-                   f"{float(r['travel_total']):.1f} | {g(r['V_first_tenth'], 3)} / {g(r['V'], 3)} / "
-                   f"{g(r['V_max_tenth'], 3)} |")
-    return ["| run | steady from t | travel before steady (d) | V first tenth / steady / largest tenth |",
-            "| --- | --- | --- | --- |"] + out
+    return markdown(["run", "steady from t", "travel before steady (d)", "V first tenth / steady / largest tenth"],
+                    [[r["run"], g(r["steady_from_time"]),
+                      f"{float(r['travel_before_steady']):.1f} of {float(r['travel_total']):.1f}",
+                      f"{g(r['V_first_tenth'], 3)} / {g(r['V'], 3)} / {g(r['V_max_tenth'], 3)}"]
+                     for r in rows(os.path.join(d, "transients.csv"))])
 
 
 TABLES = {"protocol": protocol, "dt": dt, "transients": transients}

@@ -175,8 +175,8 @@ std::vector<DragCurve> drag_curves(const DragTable& t) {
       c.name = fmt::format("phi{}_D{}", r.phi, r.D);
       if (t.several_laws) c.name += fmt::format("_k{}_zeta{}", r.k, r.zeta);
       // A variant's words as a name: "run.dt=0.002" -> "_run.dt_0.002".
+      if (!r.variant.empty()) c.name += '_';
       for (const char ch : r.variant) c.name += ch == ' ' || ch == '=' ? '_' : ch;
-      if (!r.variant.empty()) c.name.insert(c.name.size() - r.variant.size(), "_");
     }
     c.rows.push_back(i);
     c.V.push_back(r.V);

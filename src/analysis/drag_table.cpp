@@ -123,7 +123,7 @@ DragTable build_drag_table(const std::vector<std::string>& paths, const DragTabl
           fmt::format("{}: incomplete run ({} of {} steps); pass --allow-incomplete "
                       "to include it",
                       path, r.status.steps_done, r.status.steps_total));
-    const Frames frames = intruder_frames(r, r.intruder_mass, c.drive.counterforce);
+    const Frames frames = intruder_frames(r, c.drive.counterforce);
     const RunSummary s = summarize(r, frames, c.output.sample_every, c.contact.k, c.contact.zeta);
     if (s.steady_samples < 2)
       throw DragTableError(

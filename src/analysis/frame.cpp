@@ -4,7 +4,7 @@
 
 namespace gd {
 
-Frames intruder_frames(const RunRecord& r, double m0, bool counterforce) {
+Frames intruder_frames(const RunRecord& r, bool counterforce) {
   Frames f;
   f.lab = {r.x, r.vx};
   const std::size_t n = r.x.size();
@@ -28,7 +28,7 @@ Frames intruder_frames(const RunRecord& r, double m0, bool counterforce) {
         "v_x {}) is not a start from rest, from which it could be reconstructed (P_x = F_ex t)",
         r.step[0], r.vx[0]));
   f.com_source = "reconstructed from P_x = F_ex t";
-  const double F = r.status.force, N = double(r.status.n);
+  const double F = r.status.force, N = double(r.status.n), m0 = r.intruder_mass;
   for (std::size_t i = 0; i < n; ++i) {
     const double t = r.time[i] - r.time[0];
     const double com_x = (0.5 * F * t * t - m0 * (r.x[i] - r.x[0])) / N;

@@ -33,9 +33,9 @@ struct Frames {
   std::string com_source;  // "recorded" or "reconstructed from P_x = F_ex t"
 };
 
-// The tracks of record r, whose intruder has mass m0, driven with or without the
+// The tracks of record r (its intruder's mass r.intruder_mass), driven with or without the
 // counterforce. Throws FrameError where an old record cannot be reconstructed (its first
 // sample is not a start from rest at step 0, or it was run with the counterforce).
-Frames intruder_frames(const RunRecord& r, double m0, bool counterforce);
+Frames intruder_frames(const RunRecord& r, bool counterforce);
 
 }  // namespace gd

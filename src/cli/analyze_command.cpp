@@ -255,7 +255,7 @@ int run_analysis(const AnalyzeArgs& a) {
 
   const RunRecord r = read_run(a.run_file);
   const Config c = parse_config(r.config_toml, a.run_file + ":/parameters/config");
-  const Frames frames = intruder_frames(r, r.intruder_mass, c.drive.counterforce);
+  const Frames frames = intruder_frames(r, c.drive.counterforce);
   const RunSummary s = summarize(r, frames, c.output.sample_every, c.contact.k, c.contact.zeta);
   const IntruderTrack& track = a.frame == "lab" ? frames.lab : frames.packing;
   // The steady state: the samples from the summary's first steady step on.

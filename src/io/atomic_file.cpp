@@ -8,7 +8,6 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <vector>
 
 #include "h5.hpp"
 
@@ -69,37 +68,6 @@ void sync_path(const std::string& path) {
   const int err = errno;
   close(fd);
   if (rc != 0) throw IoError(path + ": cannot sync to storage: " + std::strerror(err));
-}
-
-void copy_whole_file(const std::string& from, const std::string& to) {
-  const int in = ::open(from.c_str(), O_RDONLY);
-  if (in < 0) throw IoError(from + ": cannot open to copy: " + std::strerror(errno));
-  const int out = ::open(to.c_str(), O_CREAT | O_WRONLY | O_TRUNC, 0644);
-  if (out < 0) {
-    const int err = errno;
-    ::close(in);
-    throw IoError(to + ": cannot create: " + std::strerror(err));
-  }
-  auto fail = [&](const std::string& what, int err) {
-    ::close(in);
-    ::close(out);
-    throw IoError(what + ": " + std::strerror(err));
-  };
-  std::vector<char> buf(std::size_t(1) << 20);
-  while (true) {
-    const ssize_t n = ::read(in, buf.data(), buf.size());
-    if (n < 0 && errno == EINTR) continue;
-    if (n < 0) fail(from + ": cannot read", errno);
-    if (n == 0) break;
-    for (ssize_t done = 0; done < n;) {
-      const ssize_t w = ::write(out, buf.data() + done, std::size_t(n - done));
-      if (w < 0 && errno == EINTR) continue;
-      if (w < 0) fail(to + ": cannot write (disk full?)", errno);
-      done += w;
-    }
-  }
-  ::close(in);
-  if (::close(out) != 0) throw IoError(to + ": cannot finish writing: " + std::strerror(errno));
 }
 
 void AtomicFile::commit() {

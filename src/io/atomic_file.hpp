@@ -30,9 +30,4 @@ class AtomicFile {
 // fsync a file or folder by path; throws IoError on failure.
 void sync_path(const std::string& path);
 
-// Copy a file byte for byte with every read and write checked (std::filesystem::copy_file
-// can end a copy short on a full disk without an error: a corrupt checkpoint); the
-// target is replaced. Throws IoError naming the file and the cause.
-void copy_whole_file(const std::string& from, const std::string& to);
-
 }  // namespace gd

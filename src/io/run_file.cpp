@@ -194,7 +194,7 @@ void RunWriter::commit(const RunStatus& status, const RestartState& state,
   {
     h5::Handle f;
     if (exists_) {
-      copy_whole_file(path_, out.temp_path());
+      fs::copy_file(path_, out.temp_path(), fs::copy_options::overwrite_existing);
       f = h5::open_file(out.temp_path(), true);
     } else {
       f = h5::create_file(out.temp_path());

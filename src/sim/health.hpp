@@ -25,10 +25,9 @@ class EnergyBalance {
   explicit EnergyBalance(const System& s);
   // "" when the balance holds, else a diagnostic with the step and the energies.
   std::string check(const System& s) const;
-  // The drive's work since the reference state.
-  double drive_work(const System& s) const;
 
  private:
+  double drive_work(const System& s) const;  // the drive's work since the reference state
   double e0_, x0_, com0_;
 };
 

@@ -47,6 +47,7 @@ System::System(const EngineParams& params, Grains grains, Intruder intruder)
       in_(intruder),
       grid_(params.cylinder, kGrainDiameter + params.skin) {
   check_params();
+  set_counterforce();
   rebuild();
   shares_.fit(int(g_.size()));
   compute_forces(false);
@@ -58,6 +59,7 @@ System::System(const EngineParams& params, const RestartState& r)
       in_(r.intruder),
       grid_(params.cylinder, kGrainDiameter + params.skin) {
   check_params();
+  set_counterforce();
   const std::size_t n = g_.size();
   if (r.ref_x.size() != n || r.ref_y.size() != n || r.ref_z.size() != n)
     throw std::invalid_argument("restart state: reference positions do not match the grains");
@@ -87,6 +89,12 @@ RestartState System::restart_state() const {
 void System::check_params() const {
   if (!(p_.skin > 0.0)) throw std::invalid_argument("neighbour skin must be positive");
   if (!(p_.dt > 0.0)) throw std::invalid_argument("time step must be positive");
+}
+
+void System::set_counterforce() {
+  // The counterforce on the grains rides with the intruder's pushes (add_wall_and_push);
+  // F_ex and N are fixed, so it is set once.
+  push_.body_fx = p_.counterforce && g_.size() > 0 ? -p_.external_force / double(g_.size()) : 0.0;
 }
 
 void System::advance(long steps) {
@@ -205,8 +213,6 @@ bool System::needs_rebuild(double worst2) const {
 }
 
 void System::drive_and_wall() {
-  // The counterforce on the grains rides with the intruder's pushes (add_wall_and_push).
-  push_.body_fx = p_.counterforce && g_.size() > 0 ? -p_.external_force / double(g_.size()) : 0.0;
   in_.fx = p_.external_force;
   in_.fy = in_.fz = 0.0;
   wall_force_intruder(p_.law, p_.cylinder, in_);
@@ -234,7 +240,7 @@ void System::compute_forces(bool kick_grains) {
 void System::rebuild() {
   const Cylinder& cyl = p_.cylinder;
   const int n = int(g_.size());
-  long long wraps = 0;  // an integer sum: exact at any thread count
+  std::int64_t wraps = 0;  // an integer sum: exact at any thread count
 #pragma omp parallel for schedule(static) reduction(+ : wraps)
   for (int i = 0; i < n; ++i) {
     const double w = cyl.wrap(g_.x[i]);

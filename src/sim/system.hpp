@@ -130,6 +130,7 @@ class System {
   // The ways of running the inner steps that EngineParams leaves open.
   std::vector<SweepVariant> sweep_variants();
   void check_params() const;
+  void set_counterforce();  // EngineParams::counterforce as the grains' uniform push
   // Forces on everything; the stored strategy can end with the grains' half kick.
   void compute_forces(bool kick_grains);
 
