@@ -7,7 +7,7 @@ set(GRANUDRAG_TEST_SOURCES
   test_restart.cpp test_lammps_data.cpp test_run_file.cpp test_analysis.cpp
   test_statistics.cpp test_spectrum.cpp test_segments.cpp test_xdmf.cpp
   test_drag_table.cpp test_drag_fit.cpp test_health.cpp test_grain_shares.cpp test_sweep_choice.cpp
-  test_team.cpp test_frame.cpp)
+  test_team.cpp test_frame.cpp test_observables.cpp)
 foreach(src IN LISTS GRANUDRAG_TEST_SOURCES)
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
@@ -28,6 +28,9 @@ granudrag_cli_test(disk_full ${small})
 set_tests_properties(cli.disk_full PROPERTIES SKIP_RETURN_CODE 77)  # no tmpfs mount allowed
 granudrag_cli_test(kill_resume ${small})
 granudrag_cli_test(drag_table ${small})
+granudrag_cli_test(unconverged_pack ${small})
+granudrag_cli_test(analysis_reference ${small})
+set_tests_properties(cli.analysis_reference PROPERTIES SKIP_RETURN_CODE 77)
 # Every committed run config is valid.
 file(GLOB GRANUDRAG_RUN_CONFIGS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/runs/*.toml
      ${PROJECT_SOURCE_DIR}/runs/table/*.toml)

@@ -7,7 +7,11 @@ bin=$(realpath "$1") config=$(realpath "$2")
 work=$(mktemp -d)
 tiny=$work/tiny
 mkdir -p "$tiny"
-mount -t tmpfs -o size=3M tmpfs "$tiny" 2> /dev/null || { echo "SKIP: cannot mount a tmpfs"; rm -rf "$work"; exit 77; }
+mount -t tmpfs -o size=3M tmpfs "$tiny" 2> /dev/null || {
+  echo "SKIP: cannot mount a tmpfs (needs root with CAP_SYS_ADMIN; unprivileged containers and non-root CI skip this test)"
+  rm -rf "$work"
+  exit 77
+}
 trap 'umount "$tiny"; rm -rf "$work"' EXIT
 cd "$work"
 field() { "$bin" analyze "$1" --json | sed -n "s/^  \"$2\": \"\{0,1\}\([^\",]*\)\"\{0,1\},\{0,1\}$/\1/p"; }

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # kill -9 at random moments (in the time loop, during checkpoint and snapshot writes),
 # resume each time: the final state hash equals an uninterrupted run's and the record
-# holds every sample exactly once. SIGTERM checkpoints and exits 143. An existing output
+# holds every sample exactly once. SIGTERM checkpoints and exits 143; resumed at another
+# thread count, the run ends on the same hash. An existing output
 # is never replaced without --force.
 set -euo pipefail
 bin=$(realpath "$1") config=$(realpath "$2")
@@ -9,7 +10,7 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work"
 field() { "$bin" analyze "$1" --json | sed -n "s/^  \"$2\": \"\{0,1\}\([^\",]*\)\"\{0,1\},\{0,1\}$/\1/p"; }
-args=(--set run.steps=30000 --set output.checkpoint_every=300 --set output.snapshot_every=1000)
+args=(--set run.steps=30000 --set output.checkpoint_every=300 --set output.snapshot_every=1000 --set run.threads=2)
 
 "$bin" pack "$config" -o pack.h5 > /dev/null 2>&1
 args+=(--set packing.from=pack.h5)
@@ -17,19 +18,29 @@ args+=(--set packing.from=pack.h5)
 ref=$(field ref.h5 state_hash)
 echo "uninterrupted: $ref"
 
-kills=0
+# Kills and the SIGTERM are triggered by progress (a new checkpoint in the run file), not by
+# wall time, so the test means the same on a fast or a loaded machine.
+steps_of() { local s; s=$(field "$1" steps 2> /dev/null) || true; echo "${s:-0}"; }
+# Waits until run file $1 holds a checkpoint beyond step $2; fails if process $3 ends first.
+wait_progress() {
+  for _ in $(seq 1 6000); do
+    [ -f "$1" ] && [ "$(steps_of "$1")" -gt "$2" ] && return 0
+    kill -0 "$3" 2> /dev/null || return 1
+    sleep 0.02
+  done
+  return 1
+}
+kills=0 last=0
 "$bin" run "$config" -o k.h5 "${args[@]}" > /dev/null 2>&1 &
 pid=$!
-for round in $(seq 1 40); do
-  sleep "0.$(( (RANDOM % 25) + 2 ))"
+while [ "$kills" -lt 4 ]; do
+  wait_progress k.h5 "$last" "$pid" || break
+  sleep "0.0$(( RANDOM % 10 ))"  # a random moment: in the time loop or in the next write
   if kill -9 "$pid" 2> /dev/null; then kills=$((kills + 1)); fi
   wait "$pid" 2> /dev/null || true
-  [ -f k.h5 ] && [ "$(field k.h5 complete)" = true ] && break
-  if [ -f k.h5 ]; then
-    "$bin" run "$config" -o k.h5 "${args[@]}" --resume > /dev/null 2>&1 &
-  else  # killed before the first checkpoint: start again
-    "$bin" run "$config" -o k.h5 "${args[@]}" > /dev/null 2>&1 &
-  fi
+  last=$(steps_of k.h5)
+  [ "$(field k.h5 complete)" = true ] && break
+  "$bin" run "$config" -o k.h5 "${args[@]}" --resume > /dev/null 2>&1 &
   pid=$!
 done
 wait "$pid" 2> /dev/null || true
@@ -39,22 +50,23 @@ echo "after $kills kills and resumes: $got, record_ok $(field k.h5 record_ok), s
 [ "$got" = "$ref" ] || { echo "FAIL: hash differs"; "$bin" analyze k.h5; exit 1; }
 [ "$(field k.h5 record_ok)" = true ] || { echo "FAIL: samples missing or repeated"; exit 1; }
 [ "$(field k.h5 samples)" = "$(field ref.h5 samples)" ] || { echo "FAIL: sample count differs"; exit 1; }
-[ "$kills" -ge 2 ] || { echo "FAIL: the run was killed only $kills times (too fast to test?)"; exit 1; }
+[ "$kills" -ge 2 ] || { echo "FAIL: the run was killed only $kills times"; exit 1; }
 ls k.h5.tmp* > /dev/null 2>&1 && { echo "FAIL: temporary files left behind"; exit 1; }
 
 # SIGTERM: a checkpoint, exit code 143, and the resumed run ends on the same hash.
 rm -f t.h5
 "$bin" run "$config" -o t.h5 "${args[@]}" > term.txt 2>&1 &
 pid=$!
-sleep 0.4
+wait_progress t.h5 0 "$pid" || { echo "FAIL: the run ended before its first checkpoint"; cat term.txt; exit 1; }
 kill -TERM "$pid"
 rc=0
 wait "$pid" || rc=$?
 [ "$rc" = 143 ] || { echo "FAIL: SIGTERM gave exit code $rc, not 143"; cat term.txt; exit 1; }
 grep -q "checkpoint written" term.txt || { echo "FAIL: no checkpoint message"; cat term.txt; exit 1; }
 [ "$(field t.h5 complete)" = false ] || { echo "FAIL: run ended before SIGTERM; nothing tested"; exit 1; }
-"$bin" run "$config" -o t.h5 "${args[@]}" --resume > /dev/null 2>&1
-[ "$(field t.h5 state_hash)" = "$ref" ] || { echo "FAIL: hash after SIGTERM + resume differs"; exit 1; }
+# Resumed at another thread count (2 before, 1 after): the default path keeps its bits.
+"$bin" run "$config" -o t.h5 "${args[@]}" --set run.threads=1 --resume > /dev/null 2>&1
+[ "$(field t.h5 state_hash)" = "$ref" ] || { echo "FAIL: hash after SIGTERM + resume at 1 thread differs"; exit 1; }
 
 # No overwrite without --force; the file is untouched.
 before=$(sha256sum ref.h5)

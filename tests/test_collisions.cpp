@@ -15,6 +15,7 @@
 #include <cmath>
 #include <functional>
 
+#include "models.hpp"
 #include "support.hpp"
 
 namespace gd {
@@ -83,20 +84,37 @@ TEST_P(GrainGrain, RestitutionAndContactTime) {
     return g.vx[slot_of(sys, 1)] - g.vx[slot_of(sys, 2)];
   };
   const Measured m = collide(s, [&](const System& sys) { return 1.0 - dx(sys); }, closing);
-  const Analytic a = damped_oscillator(1.0, zeta, 0.5);
-  expect_relative(m.contact_time, a.contact_time, "contact time");
-  expect_relative(m.restitution, a.restitution, "restitution");
+  expect_relative(m.contact_time, contact_time(p.law, 0.5), "contact time");
+  expect_relative(m.restitution, restitution(p.law, 0.5), "restitution");
 }
 
 // SPEC.md: zeta = 0.1 gives e = 0.80, t_c = 2.23; zeta = 1.0 gives e = 0.043.
 INSTANTIATE_TEST_SUITE_P(Zeta, GrainGrain,
                          ::testing::Values(std::make_pair(0.1, 1e-3), std::make_pair(1.0, 1e-4)));
 
-TEST(SpecValues, GrainGrainRestitutionAsQuoted) {
-  EXPECT_NEAR(damped_oscillator(1, 0.1, 0.5).restitution, 0.80, 0.005);
-  EXPECT_NEAR(damped_oscillator(1, 0.1, 0.5).contact_time, 2.23, 0.005);
-  EXPECT_NEAR(damped_oscillator(1, 1.0, 0.5).restitution, 0.043, 0.0005);
-  EXPECT_NEAR(damped_oscillator(1, 0.1, 125.0 / 126.0).restitution, 0.85, 0.005);
+// gd::restitution and gd::contact_time, the functions the drag models and the reports use,
+// against SPEC.md's quoted values and the closed form above, including the overdamped
+// pair: zeta >= 2 sqrt(k mu) (1.414 for a grain pair) never rebounds.
+TEST(SpecValues, ProductionFormulasAsQuoted) {
+  const ContactLaw z01{1.0, 0.1}, z1{1.0, 1.0}, z10{1.0, 10.0};
+  EXPECT_NEAR(restitution(z01, 0.5), 0.80, 0.005);
+  EXPECT_NEAR(contact_time(z01, 0.5), 2.23, 0.005);
+  EXPECT_NEAR(restitution(z1, 0.5), 0.043, 0.0005);
+  EXPECT_NEAR(restitution(z01, 125.0 / 126.0), 0.85, 0.005);  // intruder-grain, D = 5
+  for (double zeta : {0.1, 1.0, 1.4}) {
+    for (double mu : {0.5, 8.0 / 9.0, 125.0 / 126.0}) {
+      const Analytic a = damped_oscillator(1.0, zeta, mu);
+      EXPECT_NEAR(restitution({1.0, zeta}, mu), a.restitution, 1e-14 + 1e-12 * a.restitution);
+      EXPECT_NEAR(contact_time({1.0, zeta}, mu), a.contact_time, 1e-12 * a.contact_time);
+    }
+  }
+  // k = 4, mu = 1/2: w0^2 = 8, g = zeta; zeta = 2 gives w = 2, t_c = pi / 2, e = exp(-pi).
+  EXPECT_NEAR(contact_time({4.0, 2.0}, 0.5), M_PI / 2, 1e-14);
+  EXPECT_NEAR(restitution({4.0, 2.0}, 0.5), std::exp(-M_PI), 1e-15);
+  EXPECT_EQ(restitution(z10, 0.5), 0.0);
+  EXPECT_TRUE(std::isinf(contact_time(z10, 0.5)));
+  EXPECT_EQ(restitution({1.0, 1.5}, 0.5), 0.0);  // just past critical damping
+  EXPECT_GT(restitution({1.0, 1.41}, 0.5), 0.0);  // just before it
 }
 
 TEST(IntruderGrain, RestitutionAndContactTimeForD5) {
@@ -110,9 +128,8 @@ TEST(IntruderGrain, RestitutionAndContactTimeForD5) {
   auto closing = [](const System& sys) { return sys.intruder().vx - sys.grains().vx[0]; };
   const Measured m = collide(s, overlap, closing);
   const double mu = D * D * D / (D * D * D + 1.0);
-  const Analytic a = damped_oscillator(1.0, 0.1, mu);
-  expect_relative(m.contact_time, a.contact_time, "contact time");
-  expect_relative(m.restitution, a.restitution, "restitution");
+  expect_relative(m.contact_time, contact_time(p.law, mu), "contact time");
+  expect_relative(m.restitution, restitution(p.law, mu), "restitution");
 }
 
 TEST(Wall, GrainBouncesAsOffAnInfiniteMass) {

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -39,10 +41,38 @@ TEST_P(Determinism, OneAndTwoThreads) {
   const std::uint64_t a = run(GetParam(), 1), b = run(GetParam(), 2);
   std::printf("%s: 1 thread %s, 2 threads %s: %s\n", strategy_name(GetParam()),
               hash_hex(a).c_str(), hash_hex(b).c_str(), a == b ? "identical" : "differ");
-  // The per-thread buffers sum in thread order, so only that strategy may differ.
+  // The per-thread buffers sum in thread order, so only that strategy may differ: there
+  // the contract is the same trajectory up to rounding, checked below.
   if (GetParam() != ForceStrategy::HalfListBuffers) {
     EXPECT_EQ(a, b);
   }
+}
+
+// half-buffers at 1 and 2 threads: not the same bits, but the same trajectory to rounding
+// over a short run (measured: 0 after one step, 1.1e-16 after 3000; the bound leaves room
+// for the amplification of rounding by a dense packing, and none for a wrong force).
+TEST(Determinism, HalfBuffersOneAndTwoThreadsAgreeToRounding) {
+  auto by_id = [](const System& s) {
+    std::vector<double> x(s.grains().size());
+    for (std::size_t i = 0; i < x.size(); ++i) x[std::size_t(s.grains().id[i] - 1)] = s.grains().x[i];
+    return x;
+  };
+  double worst[2] = {0, 0};
+  const long lengths[2] = {1, 3000};
+  for (int k = 0; k < 2; ++k) {
+    omp_set_num_threads(1);
+    System one = start(ForceStrategy::HalfListBuffers);
+    one.advance(lengths[k]);
+    omp_set_num_threads(2);
+    System two = start(ForceStrategy::HalfListBuffers);
+    two.advance(lengths[k]);
+    const std::vector<double> a = by_id(one), b = by_id(two);
+    for (std::size_t i = 0; i < a.size(); ++i) worst[k] = std::max(worst[k], std::abs(a[i] - b[i]));
+  }
+  std::printf("half-buffers, 1 vs 2 threads: largest |dx| %.2e after 1 step, %.2e after 3000\n", worst[0],
+              worst[1]);
+  EXPECT_LT(worst[0], 1e-15);
+  EXPECT_LT(worst[1], 1e-10);
 }
 
 // advance(k) runs its inner steps as one fused pass each (stored_step.hpp) and step() as

@@ -141,13 +141,18 @@ TEST(DragTable, RowsMeansAndStandardErrorsOverSeeds) {
   EXPECT_FALSE(r1.from_blocking);
   // One seed: the run's own block-averaging errors, flagged.
   EXPECT_TRUE(r3.from_blocking);
-  const RunRecord rec = read_run(paths.back());
-  const RunSummary s = summarize(rec, intruder_frames(rec, false), 10, 1.0, 0.1);
-  EXPECT_EQ(r3.V, s.V.mean);
-  EXPECT_EQ(r3.V_err, s.V.error);
-  EXPECT_EQ(r3.Fc_err, s.Fc.error);
-  EXPECT_GT(r3.V_err, 0.0);
-  EXPECT_NEAR(r3.V, 0.004, 5 * r3.V_err);
+  // Planted: interval velocities 0.004 plus white noise of 0.002, F_c 0.02 plus 0.002, 399
+  // intervals, of which the steady state keeps at least half (MSER never cuts more). So
+  // the standard error of either mean is 0.002 / sqrt(n) with 200 <= n <= 399: between
+  // 1.0e-4 and 1.42e-4; the block estimate may stray from it by its own scatter (+-30% at
+  // these lengths), hence the bounds below.
+  const double se_lo = 0.002 / std::sqrt(399.0), se_hi = 0.002 / std::sqrt(200.0);
+  EXPECT_GT(r3.V_err, 0.6 * se_lo);
+  EXPECT_LT(r3.V_err, 1.6 * se_hi);
+  EXPECT_GT(r3.Fc_err, 0.6 * se_lo);
+  EXPECT_LT(r3.Fc_err, 1.6 * se_hi);
+  EXPECT_NEAR(r3.V, 0.004, 4 * se_hi);  // 4 true standard errors, not the estimate's
+  EXPECT_NEAR(r3.Fc, 0.02, 4 * se_hi);
   // F / (m_r (D + 1)^2 phi): D = 2 gives m_r (D + 1)^2 = 8, D = 3 gives 27/28 16.
   EXPECT_NEAR(r1.drag_normalised, 0.1 / (8 * 0.6), 1e-15);
   EXPECT_NEAR(r3.drag_normalised, 0.1 / (27.0 / 28 * 16 * 0.6), 1e-15);

@@ -1,5 +1,5 @@
-// Every force strategy, with the wall and the intruder, against a plain O(N^2)
-// double-precision loop that writes the law of SPEC.md out again.
+// Every force strategy, with the wall and the intruder, against the plain O(N^2)
+// double-precision loops of tests/reference.hpp that write the law of SPEC.md out again.
 //
 // Tolerance: each force component is a sum of terms of both signs, so its rounding
 // error scales with the sum of the magnitudes of its terms, not with the result (which
@@ -11,83 +11,19 @@
 #include <cmath>
 #include <vector>
 
+#include "reference.hpp"
 #include "support.hpp"
 
 namespace gd {
 namespace {
 
-struct Reference {
-  std::vector<double> fx, fy, fz, scale;  // by grain id (index id - 1)
-  double ix = 0, iy = 0, iz = 0, iscale = 0;
-};
+using test::reference_forces;
+using test::ReferenceForces;
 
-Reference reference_forces(const EngineParams& p, const Grains& g, const Intruder& in) {
-  const std::size_t n = g.size();
-  const double k = p.law.k, zeta = p.law.zeta, R = p.cylinder.radius, L = p.cylinder.length;
-  Reference r;
-  r.fx.assign(n, 0), r.fy.assign(n, 0), r.fz.assign(n, 0), r.scale.assign(n, 0);
-  auto add = [&](std::size_t i, double fx, double fy, double fz) {
-    const int a = g.id[i] - 1;
-    r.fx[a] += fx, r.fy[a] += fy, r.fz[a] += fz;
-    r.scale[a] += std::sqrt(fx * fx + fy * fy + fz * fz);
-  };
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j = i + 1; j < n; ++j) {
-      double dx = g.x[i] - g.x[j];
-      dx -= L * std::round(dx / L);
-      const double dy = g.y[i] - g.y[j], dz = g.z[i] - g.z[j];
-      const double dist = std::sqrt(dx * dx + dy * dy + dz * dz);
-      const double delta = 1.0 - dist;
-      if (delta <= 0) continue;
-      const double nx = dx / dist, ny = dy / dist, nz = dz / dist;
-      const double vn = (g.vx[i] - g.vx[j]) * nx + (g.vy[i] - g.vy[j]) * ny + (g.vz[i] - g.vz[j]) * nz;
-      const double f = k * delta - zeta * vn;
-      add(i, f * nx, f * ny, f * nz);
-      add(j, -f * nx, -f * ny, -f * nz);
-    }
-  for (std::size_t i = 0; i < n; ++i) {  // wall
-    const double rho = std::hypot(g.y[i], g.z[i]);
-    const double delta = rho + 0.5 - R;
-    if (delta <= 0) continue;
-    const double ny = -g.y[i] / rho, nz = -g.z[i] / rho;
-    const double f = k * delta - zeta * (g.vy[i] * ny + g.vz[i] * nz);
-    add(i, 0, f * ny, f * nz);
-  }
-  r.ix = p.external_force;
-  const double dij = 0.5 * (in.diameter + 1.0);
-  for (std::size_t j = 0; j < n; ++j) {  // intruder
-    double dx = in.x - g.x[j];
-    dx -= L * std::round(dx / L);
-    const double dy = in.y - g.y[j], dz = in.z - g.z[j];
-    const double dist = std::sqrt(dx * dx + dy * dy + dz * dz);
-    const double delta = dij - dist;
-    if (delta <= 0) continue;
-    const double nx = dx / dist, ny = dy / dist, nz = dz / dist;
-    const double vn = (in.vx - g.vx[j]) * nx + (in.vy - g.vy[j]) * ny + (in.vz - g.vz[j]) * nz;
-    const double f = k * delta - zeta * vn;
-    r.ix += f * nx, r.iy += f * ny, r.iz += f * nz;
-    r.iscale += std::abs(f);
-    add(j, -f * nx, -f * ny, -f * nz);
-  }
-  return r;
-}
-
-class ForcesVsReference : public ::testing::TestWithParam<ForceStrategy> {};
-
-TEST_P(ForcesVsReference, EveryGrainAndTheIntruder) {
-  EngineParams p;
-  p.cylinder = Cylinder{4.0, 10.0};
-  p.law = ContactLaw{1.0, 0.3};
-  p.external_force = 0.25;
-  p.strategy = GetParam();
-  Grains g = test::random_grains(p.cylinder, 650, 0.5, 11);
-  // Grains pressed into the wall, one with its centre beyond the wall.
-  for (int i = 0; i < 4; ++i) g.y[i] = p.cylinder.radius - 0.3 + 0.2 * i, g.z[i] = 0.1 * i;
-  Intruder in = test::make_intruder(3.0, 0.4, 0.5, -0.3);  // straddles the periodic boundary
-  in.vx = 0.2, in.vy = -0.1;
-  System s(p, std::move(g), in);
-
-  const Reference r = reference_forces(p, s.grains(), s.intruder());
+// The engine's forces on the state of `s` against the reference; returns the number of
+// grains in contact with something.
+int expect_reference_forces(const System& s) {
+  const ReferenceForces r = reference_forces(s.params(), s.grains(), s.intruder());
   const Grains& sg = s.grains();
   int touched = 0;
   for (std::size_t i = 0; i < sg.size(); ++i) {
@@ -98,12 +34,60 @@ TEST_P(ForcesVsReference, EveryGrainAndTheIntruder) {
     EXPECT_NEAR(sg.fz[i], r.fz[a], tol) << "grain id " << sg.id[i];
     touched += r.scale[a] > 0;
   }
-  EXPECT_GT(touched, 600);
-  const double itol = 1e-12 * (r.iscale + std::abs(p.external_force));
-  EXPECT_GT(s.intruder_near().size(), 20u);
+  const double itol = 1e-12 * r.iscale;
   EXPECT_NEAR(s.intruder().fx, r.ix, itol);
   EXPECT_NEAR(s.intruder().fy, r.iy, itol);
   EXPECT_NEAR(s.intruder().fz, r.iz, itol);
+  return touched;
+}
+
+EngineParams random_case_params(ForceStrategy strategy) {
+  EngineParams p;
+  p.cylinder = Cylinder{4.0, 10.0};
+  p.law = ContactLaw{1.0, 0.3};
+  p.external_force = 0.25;
+  p.strategy = strategy;
+  return p;
+}
+
+class ForcesVsReference : public ::testing::TestWithParam<ForceStrategy> {};
+
+TEST_P(ForcesVsReference, EveryGrainAndTheIntruder) {
+  const EngineParams p = random_case_params(GetParam());
+  Grains g = test::random_grains(p.cylinder, 650, 0.5, 11);
+  // Grains pressed into the wall, one with its centre beyond the wall.
+  for (int i = 0; i < 4; ++i) g.y[i] = p.cylinder.radius - 0.3 + 0.2 * i, g.z[i] = 0.1 * i;
+  Intruder in = test::make_intruder(3.0, 0.4, 0.5, -0.3);  // straddles the periodic boundary
+  in.vx = 0.2, in.vy = -0.1;
+  System s(p, std::move(g), in);
+  EXPECT_GT(expect_reference_forces(s), 600);
+  EXPECT_GT(s.intruder_near().size(), 20u);
+}
+
+TEST_P(ForcesVsReference, IntruderPressedIntoTheWall) {
+  // The intruder overlaps the wall by 0.15 at an angle, moving outward and along the axis,
+  // among grains (its wall force, spring and dashpot, adds to the grains' push).
+  EngineParams p = random_case_params(GetParam());
+  p.counterforce = true;
+  Grains g = test::random_grains(p.cylinder, 500, 0.5, 12);
+  const double D = 3.0, rho = p.cylinder.radius - 0.5 * D + 0.15, angle = 2.2;
+  Intruder in = test::make_intruder(D, 6.0, rho * std::cos(angle), rho * std::sin(angle));
+  in.vx = 0.1, in.vy = 0.3 * std::cos(angle), in.vz = 0.3 * std::sin(angle) + 0.05;
+  System s(p, std::move(g), in);
+  EXPECT_GT(expect_reference_forces(s), 400);
+  EXPECT_GT(s.intruder_near().size(), 5u);
+  // The wall's part alone (a grain far away), by hand: along the inward normal -(cos, sin)
+  // the intruder moves at vn = -(vy cos + vz sin) < 0, so the dashpot adds to the spring.
+  EngineParams alone = p;
+  alone.counterforce = false;
+  alone.external_force = 0;
+  System wall_only(alone, test::make_grains({{1.0, 0, 0, 0, 0, 0}}), in);
+  const double vn = -(in.vy * std::cos(angle) + in.vz * std::sin(angle));  // along the inward normal
+  const double f = p.law.k * 0.15 - p.law.zeta * vn;
+  EXPECT_NEAR(wall_only.intruder().fy, -f * std::cos(angle), 1e-14);
+  EXPECT_NEAR(wall_only.intruder().fz, -f * std::sin(angle), 1e-14);
+  EXPECT_EQ(wall_only.intruder().fx, 0.0);
+  EXPECT_GT(std::abs(s.intruder().fy - wall_only.intruder().fy), 0.01);  // the grains push too
 }
 
 INSTANTIATE_TEST_SUITE_P(Strategies, ForcesVsReference,

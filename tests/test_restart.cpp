@@ -23,14 +23,18 @@ TEST_P(Restart, ContinuesBitForBit) {
   const EngineParams p = small_params(GetParam());
   System whole = test::relaxed_system(p, 0.6, 2.0, 0.05, 11);
   System first = whole;
+  const long at_start = whole.rebuilds();  // the build at construction
   whole.advance(3000);
   first.advance(1234);  // stop between two list builds
   const RestartState saved = first.restart_state();
   System resumed(p, saved);
   EXPECT_EQ(resumed.hash(), first.hash());
   EXPECT_EQ(resumed.steps(), 1234);
+  const long before = first.rebuilds();
   resumed.advance(3000 - 1234);
-  EXPECT_GT(whole.rebuilds(), 3);  // the lists were rebuilt on both sides of the restart
+  // The lists were rebuilt on both sides of the restart.
+  EXPECT_GT(before, at_start) << "no rebuild before the restart";
+  EXPECT_GT(resumed.rebuilds(), before) << "no rebuild after the restart";
   EXPECT_EQ(resumed.rebuilds(), whole.rebuilds());
   EXPECT_EQ(resumed.hash(), whole.hash());
   // The grains' wraps travel with the state, so their centre of mass continues exactly.
@@ -47,6 +51,28 @@ INSTANTIATE_TEST_SUITE_P(AllStrategies, Restart,
                              if (c == '-') c = '_';
                            return n;
                          });
+
+// The README's promise for the default path: a run stopped at one thread count and resumed
+// at another ends on the same bits as the run made in one go at either.
+TEST(Restart, AtAnotherThreadCountTheDefaultPathContinuesBitForBit) {
+  for (ForceStrategy st : {ForceStrategy::FullList, ForceStrategy::HalfListStored}) {
+    const EngineParams p = small_params(st);
+    omp_set_num_threads(1);
+    System whole = test::relaxed_system(p, 0.6, 2.0, 0.05, 11);
+    System first = whole;
+    whole.advance(3000);
+    first.advance(1234);
+    omp_set_num_threads(2);
+    System resumed(p, first.restart_state());
+    resumed.advance(3000 - 1234);
+    EXPECT_EQ(resumed.hash(), whole.hash()) << strategy_name(st) << ": 1 thread, then 2";
+    System back(p, resumed.restart_state());  // and the other way: from 2 threads to 1
+    omp_set_num_threads(1);
+    back.advance(500);
+    whole.advance(500);
+    EXPECT_EQ(back.hash(), whole.hash()) << strategy_name(st) << ": 2 threads, then 1";
+  }
+}
 
 TEST(Restart, RejectsAStateWhoseReferencePositionsDoNotMatch) {
   const EngineParams p = small_params(ForceStrategy::HalfListStored);

@@ -1,6 +1,8 @@
 // The run file: records written over several checkpoints read back whole, in the
 // H5MD-style layout of src/io/run_file.hpp, and the restart state round-trips exactly.
 #include <gtest/gtest.h>
+
+#include <algorithm>
 #include <unistd.h>
 
 #include <filesystem>
@@ -132,7 +134,9 @@ TEST(RunFile, ACorruptFileIsAnIoErrorNamingIt) {
 
 TEST(PackFile, RoundTripInIdOrder) {
   TempDir tmp;
-  System s = test::relaxed_system(params(), 0.6, 1.5, 0.0, 8);  // memory order != id order
+  System s = test::relaxed_system(params(), 0.6, 1.5, 0.0, 8);
+  ASSERT_FALSE(std::is_sorted(s.grains().id.begin(), s.grains().id.end()))
+      << "memory order is id order: the round trip would not test the reordering";
   Packing p;
   p.cylinder = params().cylinder;
   p.grains = s.grains();

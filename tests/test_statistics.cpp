@@ -86,6 +86,22 @@ TEST(DisplacementStats, DisplacementsOfAGammaWalkOverTheLag) {
   expect_within(s.variance, 5, 4, "variance");
   expect_within(s.skewness, 2 / std::sqrt(5.0), 4, "skewness");
   expect_within(s.excess_kurtosis, 1.2, 4, "excess kurtosis");
+  // The errors themselves, so that an inflated error cannot make the checks above pass.
+  // The mean of the n overlapping dx is (up to the ends) 10 (x_n - x_0) / n: its standard
+  // error is exactly 10 sqrt(var_increment / n) = sqrt(50 / n) = 0.0195.
+  const double se_mean = std::sqrt(50.0 / double(n));
+  EXPECT_GT(s.mean.error, 0.7 * se_mean);
+  EXPECT_LT(s.mean.error, 1.4 * se_mean);
+  // Skewness and kurtosis: the scale is that of n / 10 independent (non-overlapping)
+  // samples of a Gaussian, sqrt(6 / m) and sqrt(24 / m); Gamma(5)'s heavier tail raises
+  // them (by ~1.1 and ~2.4), overlap adds no information, so a factor of 2 below or 4
+  // above that scale would be a wrong error.
+  const double m = double(n) / 10;
+  EXPECT_GT(s.skewness.error, 0.5 * std::sqrt(6 / m));
+  EXPECT_LT(s.skewness.error, 2.0 * std::sqrt(6 / m));
+  EXPECT_GT(s.excess_kurtosis.error, 0.5 * std::sqrt(24 / m));
+  EXPECT_LT(s.excess_kurtosis.error, 4.0 * std::sqrt(24 / m));
+  std::printf("mean %.4f +- %.4f (exact 5, standard error %.4f)\n", s.mean.value, s.mean.error, se_mean);
   std::printf("gamma walk, lag 10 samples: skewness %.4f +- %.4f (exact %.4f), excess kurtosis %.4f +- %.4f (exact 1.2), "
               "tau %.2f, %zu blocks of %zu\n",
               s.skewness.value, s.skewness.error, 2 / std::sqrt(5.0), s.excess_kurtosis.value,

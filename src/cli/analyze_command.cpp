@@ -292,6 +292,16 @@ int run_analysis(const AnalyzeArgs& a) {
     for (std::size_t k = 1; k < sr.psd.psd.size(); ++k)
       if (sr.psd.psd[k] > sr.psd.psd[peak]) peak = k;
     sr.peak_frequency = sr.psd.psd.size() > 1 ? sr.psd.frequency[peak] : 0.0;
+    // Segments of a few correlation times lose the slow part of the signal with their
+    // means: the spectrum then holds a small share of the variance.
+    if (double(L) < 10 * sr.tau_samples) {
+      std::fflush(stdout);
+      fmt::print(stderr,
+                 "granudrag: warning: the spectrum's segments ({:g} time units) are shorter than 10 integrated "
+                 "correlation times of v_x ({:.3g}): its integral is {:.0f}% of the variance of v_x; a longer "
+                 "run or --segment-length resolves the slow motion\n",
+                 double(L) * dt, sr.tau_samples * dt, 100 * sr.psd.integral / sr.psd.variance);
+    }
     spec = std::move(sr);
   }
 

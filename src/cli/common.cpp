@@ -4,6 +4,7 @@
 #include <omp.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 
 #include "lammps_data.hpp"
@@ -77,6 +78,16 @@ void print_packing_report(const Packing& p) {
   fmt::print("  largest residual force {:.3e}, largest overlap {:.3e}\n", r.max_force, r.max_overlap);
   fmt::print("  mean contact number {:.3f}, elastic energy per grain {:.3e}\n", r.mean_contacts,
              r.energy_per_grain);
+}
+
+void warn_if_unconverged(const Packing& p) {
+  if (p.report.converged) return;
+  std::fflush(stdout);  // after the report, in logs that hold both streams
+  fmt::print(stderr,
+             "granudrag: warning: the packing is not converged: FIRE stopped after {} iterations with a "
+             "largest residual force of {:.2e}, above packing.tolerance = {:.1e} (raise "
+             "packing.max_iterations); a run from it starts with that force unbalanced\n",
+             p.report.iterations, p.report.max_force, p.tolerance);
 }
 
 }  // namespace gd

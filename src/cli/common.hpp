@@ -20,5 +20,7 @@ Packing prepare_packing(const Config& c);
 Packing starting_packing(const Config& c, Provenance& prov);
 
 void print_packing_report(const Packing& p);
+// A warning on stderr when the packing's energy minimisation stopped short of its tolerance.
+void warn_if_unconverged(const Packing& p);
 
 }  // namespace gd

@@ -20,9 +20,7 @@ int pack_command(const Config& c, const std::string& out, bool force, int argc, 
   write_packing(out, p, prov, force ? Overwrite::Allow : Overwrite::Refuse);
   print_packing_report(p);
   fmt::print("wrote {}\n", out);
-  if (!p.report.converged)
-    fmt::print(stderr, "granudrag: warning: FIRE stopped at packing.max_iterations = {} before reaching "
-                       "packing.tolerance = {:.1e}\n", c.packing.max_iterations, c.packing.tolerance);
+  warn_if_unconverged(p);
   return 0;
 }
 

@@ -135,6 +135,7 @@ int run_command(const Config& c, const RunOptions& o, int argc, char** argv) {
                c.source, c.system.phi, c.system.intruder_diameter, c.drive.force, total, c.run.dt,
                threads);
     print_packing_report(pk);
+    warn_if_unconverged(pk);
     sys.emplace(p, std::move(pk.grains), pk.intruder);
     st = initial_status(c, long(sys->grains().size()), threads);
     writer.add(sample_of(*sys));
