@@ -77,7 +77,7 @@ target_link_libraries(granudrag_analysis PUBLIC granudrag_config PRIVATE Eigen3:
 
 add_executable(granudrag src/cli/main.cpp src/cli/progress.cpp src/cli/common.cpp
   src/cli/pack_command.cpp src/cli/run_command.cpp src/cli/analyze_command.cpp src/cli/export_lammps.cpp
-  src/cli/drag_table_command.cpp)
+  src/cli/drag_table_command.cpp src/cli/verify_command.cpp)
 target_include_directories(granudrag PRIVATE src/cli)
 target_link_libraries(granudrag PRIVATE granudrag_config granudrag_io granudrag_analysis CLI11::CLI11 fmt::fmt granudrag_warnings)
 target_compile_definitions(granudrag PRIVATE GRANUDRAG_VERSION="${PROJECT_VERSION}")

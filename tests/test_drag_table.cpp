@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 
 #include "config.hpp"
@@ -19,6 +20,7 @@
 #include "rng.hpp"
 #include "run_file.hpp"
 #include "summary.hpp"
+#include "state_hash.hpp"
 #include "support.hpp"
 
 namespace gd {
@@ -71,7 +73,7 @@ std::string write_run(const TempDir& tmp, const std::string& name, const Planted
   st.steps_total = c.total_steps();
   st.steps_done = p.complete ? st.steps_total : (n - 1) * every;
   st.complete = p.complete;
-  st.state_hash = "hash_" + name;
+  st.state_hash = hash_hex(std::hash<std::string>{}(name));  // one per file
   st.threads = 1;
   RestartState r;
   r.grains.resize(1);
@@ -144,13 +146,15 @@ TEST(DragTable, RowsMeansAndStandardErrorsOverSeeds) {
   // Planted: interval velocities 0.004 plus white noise of 0.002, F_c 0.02 plus 0.002, 399
   // intervals, of which the steady state keeps at least half (MSER never cuts more). So
   // the standard error of either mean is 0.002 / sqrt(n) with 200 <= n <= 399: between
-  // 1.0e-4 and 1.42e-4; the block estimate may stray from it by its own scatter (+-30% at
-  // these lengths), hence the bounds below.
+  // 1.0e-4 and 1.42e-4 (measured: 1.02e-4 and 1.19e-4); the block estimate may stray from
+  // it by its own scatter (about 10% with the hundreds of blocks white noise allows), hence
+  // the bounds below, which an error off by a factor of 2 does not meet.
   const double se_lo = 0.002 / std::sqrt(399.0), se_hi = 0.002 / std::sqrt(200.0);
+  std::printf("single seed: V_err %.3g, Fc_err %.3g (standard errors %.3g to %.3g)\n", r3.V_err, r3.Fc_err, se_lo, se_hi);
   EXPECT_GT(r3.V_err, 0.6 * se_lo);
-  EXPECT_LT(r3.V_err, 1.6 * se_hi);
+  EXPECT_LT(r3.V_err, 1.3 * se_hi);
   EXPECT_GT(r3.Fc_err, 0.6 * se_lo);
-  EXPECT_LT(r3.Fc_err, 1.6 * se_hi);
+  EXPECT_LT(r3.Fc_err, 1.3 * se_hi);
   EXPECT_NEAR(r3.V, 0.004, 4 * se_hi);  // 4 true standard errors, not the estimate's
   EXPECT_NEAR(r3.Fc, 0.02, 4 * se_hi);
   // F / (m_r (D + 1)^2 phi): D = 2 gives m_r (D + 1)^2 = 8, D = 3 gives 27/28 16.
@@ -207,7 +211,7 @@ TEST(DragTable, RowsMeansAndStandardErrorsOverSeeds) {
   std::getline(files, line);
   EXPECT_EQ(line, paths[0]);
   std::getline(hashes, line);
-  EXPECT_EQ(line, "hash_b0.h5");
+  EXPECT_EQ(line, hash_hex(std::hash<std::string>{}("b0.h5")));
   ASSERT_TRUE(h5::exists(f, "fits/phi0.6_D2"));
   ASSERT_TRUE(h5::exists(f, "fits/phi0.6_D3"));
   h5::Handle g = h5::open_group(f, "fits/phi0.6_D2");

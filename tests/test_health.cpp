@@ -84,11 +84,12 @@ TEST(EnergyBalance, DriveWorkLessTheDashpotsDissipation) {
 }
 
 TEST(EnergyBalance, WithTheCounterforceItsWorkCounts) {
-  const Balance b = energy_balance(true, 2e-3, 3.0);
-  std::printf("counterforce: W %.6g, D %.6g; worst residual %.3g at dt 2e-3\n", b.work, b.dissipated,
+  // Half the counterforce would leave a residual of 3e-4 here (measured).
+  const Balance b = energy_balance(true, 1e-3, 3.0);
+  std::printf("counterforce: W %.6g, D %.6g; worst residual %.3g at dt 1e-3\n", b.work, b.dissipated,
               b.worst);
   EXPECT_GT(b.work, 0.1);
-  EXPECT_LT(b.worst, 2e-3 * b.dissipated);
+  EXPECT_LT(b.worst, 1e-3 * b.dissipated);
 }
 
 TEST(EnergyBalance, HoldsInADrivenDensePacking) {

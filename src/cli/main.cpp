@@ -10,6 +10,7 @@
 #include "h5.hpp"
 #include "pack_command.hpp"
 #include "run_command.hpp"
+#include "verify_command.hpp"
 
 namespace {
 // Exit codes: 0 success, 1 runtime failure, 2 bad input (command line, config, files that
@@ -56,6 +57,9 @@ int main(int argc, char** argv) {
   gd::DragTableArgs drag_args;
   auto* drag_table = gd::add_drag_table_subcommand(app, drag_args);
 
+  gd::VerifyArgs verify_args;
+  auto* verify = gd::add_verify_subcommand(app, verify_args);
+
   auto* config = app.add_subcommand("config", "check a config file and print it resolved, with every default");
   config->add_option("CONFIG", config_path, "TOML config file")->required();
   config->add_option("--set", overrides, "override a key: section.key=value (repeatable)");
@@ -71,6 +75,7 @@ int main(int argc, char** argv) {
     if (*export_lmp) return gd::export_lammps_command(export_in, out_path, export_force);
     if (*analyze) return gd::analyze_command(analyze_args);
     if (*drag_table) return gd::drag_table_command(drag_args, argc, argv);
+    if (*verify) return gd::verify_command(verify_args, argc, argv);
     if (*config) {
       std::fputs(gd::load_config(config_path, overrides).to_toml().c_str(), stdout);
       return 0;

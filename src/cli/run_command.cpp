@@ -138,6 +138,8 @@ int run_command(const Config& c, const RunOptions& o, int argc, char** argv) {
     warn_if_unconverged(pk);
     sys.emplace(p, std::move(pk.grains), pk.intruder);
     st = initial_status(c, long(sys->grains().size()), threads);
+    st.initial_hash = hash_hex(sys->hash());  // what `granudrag verify` rebuilds first
+    st.force_path = c.engine.strategy;
     writer.add(sample_of(*sys));
     if (c.output.snapshot_every > 0) writer.add(snapshot_of(*sys));
   }

@@ -28,6 +28,8 @@ template <>
 hid_t mem_type<std::int64_t>() { return H5T_NATIVE_INT64; }
 template <>
 hid_t mem_type<std::int32_t>() { return H5T_NATIVE_INT32; }
+template <>
+hid_t mem_type<std::uint64_t>() { return H5T_NATIVE_UINT64; }
 
 template <class T>
 hid_t file_type();
@@ -37,6 +39,8 @@ template <>
 hid_t file_type<std::int64_t>() { return H5T_STD_I64LE; }
 template <>
 hid_t file_type<std::int32_t>() { return H5T_STD_I32LE; }
+template <>
+hid_t file_type<std::uint64_t>() { return H5T_STD_U64LE; }
 
 template <class T>
 constexpr H5T_class_t type_class() {
@@ -347,6 +351,7 @@ bool has_attr(hid_t loc, const std::string& name) { return H5Aexists(loc, name.c
 GD_H5_INSTANTIATE(double)
 GD_H5_INSTANTIATE(std::int64_t)
 GD_H5_INSTANTIATE(std::int32_t)
+GD_H5_INSTANTIATE(std::uint64_t)
 #undef GD_H5_INSTANTIATE
 
 }  // namespace gd::h5

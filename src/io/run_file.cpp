@@ -1,6 +1,8 @@
 #include "run_file.hpp"
 
+#include <charconv>
 #include <filesystem>
+#include <stdexcept>
 
 #include "h5.hpp"
 
@@ -155,6 +157,30 @@ void write_status(hid_t f, const RunStatus& s) {
   h5::set_attr(g, "steps_per_second", s.wall_seconds > 0 ? double(s.steps_done) / s.wall_seconds : 0.0);
   h5::set_attr(g, "state_hash", s.state_hash);
   h5::set_attr(g, "threads", std::int64_t(s.threads));
+  if (!s.initial_hash.empty()) h5::set_attr(g, "initial_hash", s.initial_hash);
+  if (!s.force_path.empty()) h5::set_attr(g, "force_path", s.force_path);
+}
+
+// One row of /checkpoints for the state being committed. A file from before the table
+// gets it at its first checkpoint after a resume (its earlier checkpoints go unrecorded).
+void append_checkpoint(hid_t f, const RunStatus& s) {
+  if (!h5::exists(f, "checkpoints")) {
+    h5::create_growing<std::int64_t>(f, "checkpoints/step", {}, 256);
+    h5::create_growing<std::uint64_t>(f, "checkpoints/state_hash", {}, 256);
+    h5::create_growing<std::int32_t>(f, "checkpoints/threads", {}, 256);
+    h5::Handle g = h5::open_group(f, "checkpoints");
+    h5::set_attr(g, "description", std::string("one row per checkpoint: the step, the state hash there "
+                                               "(granudrag verify recomputes it) and the thread count"));
+  }
+  const std::int64_t step = s.steps_done;
+  std::uint64_t hash = 0;
+  const char* end = s.state_hash.data() + s.state_hash.size();
+  if (std::from_chars(s.state_hash.data(), end, hash, 16).ptr != end)
+    throw std::logic_error("run file: the state hash '" + s.state_hash + "' is not hexadecimal");
+  const std::int32_t threads = std::int32_t(s.threads);
+  h5::append(f, "checkpoints/step", &step, 1);
+  h5::append(f, "checkpoints/state_hash", &hash, 1);
+  h5::append(f, "checkpoints/threads", &threads, 1);
 }
 
 RunStatus read_status(hid_t f, const std::string& path) {
@@ -171,6 +197,8 @@ RunStatus read_status(hid_t f, const std::string& path) {
   s.wall_seconds = h5::attr_double(g, "wall_seconds");
   s.state_hash = h5::attr_string(g, "state_hash");
   s.threads = long(h5::attr_int(g, "threads"));
+  if (h5::has_attr(g, "initial_hash")) s.initial_hash = h5::attr_string(g, "initial_hash");
+  if (h5::has_attr(g, "force_path")) s.force_path = h5::attr_string(g, "force_path");
   return s;
 }
 
@@ -209,6 +237,7 @@ void RunWriter::commit(const RunStatus& status, const RestartState& state,
     append_snapshots(f, snapshots_);
     write_restart(f, state, !exists_, com_);
     write_status(f, status);
+    if (!status.state_hash.empty()) append_checkpoint(f, status);
     write_provenance(f, prov);
     h5::flush(f);
     h5::close_file(f, out.temp_path());
@@ -255,6 +284,14 @@ RunRecord read_run(const std::string& path) {
     r.com_x.resize(n);
     r.com_vx.resize(n);
     for (std::size_t i = 0; i < n; ++i) r.com_x[i] = cp[3 * i], r.com_vx[i] = cv[3 * i];
+  }
+  if (h5::exists(f, "checkpoints")) {
+    const auto at = h5::read<std::int64_t>(f, "checkpoints/step");
+    const auto hash = h5::read<std::uint64_t>(f, "checkpoints/state_hash");
+    const auto threads = h5::read<std::int32_t>(f, "checkpoints/threads");
+    if (hash.size() != at.size() || threads.size() != at.size())
+      throw h5::IoError(path + ": the /checkpoints columns have different lengths");
+    for (std::size_t i = 0; i < at.size(); ++i) r.checkpoints.push_back({long(at[i]), hash[i], int(threads[i])});
   }
   return r;
 }

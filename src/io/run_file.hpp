@@ -16,6 +16,10 @@
 //                                         [sum(count[:f]), sum(count[:f+1])) of
 //   /contacts/{pairs (K, 2) ids, 0 = intruder; normal_force (K), k delta}
 //   /restart                              the state to continue from (checkpoint)
+//   /checkpoints/{step, state_hash, threads}  one row per checkpoint written (and the end):
+//                                         the state hash there and the thread count in
+//                                         effect; /run's initial_hash is the hash of the
+//                                         state the run started from, force_path its path
 //
 // The file is the checkpoint: it is rewritten atomically (copy, append, rename) at each
 // checkpoint and at the end, so after a crash it holds every record up to the last
@@ -60,6 +64,15 @@ struct RunStatus {
   double wall_seconds = 0;  // time loop only, summed over resumed segments
   std::string state_hash;
   long threads = 0;
+  std::string initial_hash;  // of the state at step 0, built from the packing
+  std::string force_path;    // engine.strategy
+};
+
+// A row of /checkpoints.
+struct CheckpointRecord {
+  long step = 0;
+  std::uint64_t state_hash = 0;
+  int threads = 0;
 };
 
 class RunWriter {
@@ -96,6 +109,8 @@ struct RunRecord {
   bool has_com = false;
   double intruder_mass = 0;  // from /restart
   std::vector<double> com_x, com_vx;
+  // Empty where the file predates the record of checkpoints.
+  std::vector<CheckpointRecord> checkpoints;
 };
 RunRecord read_run(const std::string& path);
 RestartState read_restart(const std::string& path);
