@@ -46,3 +46,8 @@ set_tests_properties(lammps.same_trajectory PROPERTIES SKIP_RETURN_CODE 77 TIMEO
 add_test(NAME workflow.small
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/workflow_small.sh $<TARGET_FILE:granudrag> ${PROJECT_SOURCE_DIR})
 set_tests_properties(workflow.small PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+# The workflow through runs/profiles/slurm on a real single-node Slurm the test starts
+# (tests/slurm_cluster.sh); skipped without slurm-wlm, munge, snakemake or root.
+add_test(NAME slurm.workflow
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm_workflow.sh $<TARGET_FILE:granudrag> ${PROJECT_SOURCE_DIR})
+set_tests_properties(slurm.workflow PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 1200 LABELS slurm)

@@ -3,8 +3,9 @@
 # (every sweep of runs/sweeps/ on a ~700-grain cylinder, short runs, one seed) in a
 # temporary folder: packings, runs, analyses, drag tables and every figure. Checks that
 # each figure PNG and each drag table exists and is not empty. Exit 77 (skipped) only
-# when snakemake is not installed.
-#   workflow_small.sh GRANUDRAG_BINARY SOURCE_DIR
+# when snakemake is not installed. With a third argument, a snakemake profile (Slurm:
+# tests/slurm_workflow.sh), the jobs go through it.
+#   workflow_small.sh GRANUDRAG_BINARY SOURCE_DIR [PROFILE]
 set -euo pipefail
 bin=$(realpath "$1") src=$(realpath "$2")
 if ! command -v snakemake > /dev/null; then
@@ -18,7 +19,9 @@ cd "$work"
 cp "$bin" "$work/granudrag"
 bin="$work/granudrag"
 t0=$(date +%s)
-if ! snakemake -s "$src/runs/Snakefile" --cores 2 -q \
+how=(--cores 2)
+[ -n "${3:-}" ] && how=(--profile "$(realpath "$3")")
+if ! snakemake -s "$src/runs/Snakefile" "${how[@]}" -q \
     --config scale=small granudrag="$bin" outdir="$work/out" > snakemake.log 2>&1; then
   echo "FAIL: snakemake exited with an error; its output:"
   tail -n 60 snakemake.log

@@ -31,6 +31,31 @@ if [ -d "$base/validation_fig2/runs" ] && ls "$base"/validation_fig2/runs/*.h5 >
   "$py" "$root/runs/plots/drag_law.py" "$docs/drag_fig2.csv" "$tmp/t.h5" -o "$docs/drag_fig2.png" \
     --title "Drag below jamming (packing's frame)"
 fi
+if ls "$base"/validation_plateau/runs/*.h5 > /dev/null 2>&1; then
+  # The D = 1 plateau at phi 0.635 (Figs. 3-6): the drag with both log-law readings, and
+  # per run the moments of P(dx) at lag 0.1 and the stick-slip intervals (the sweep's
+  # analysis options).
+  ptmp=$(mktemp -d)
+  "$gd" drag-table "$base"/validation_plateau/runs/*.h5 -o "$docs/drag_plateau.csv" --h5 "$ptmp/t.h5" --force \
+    > "$docs/drag_plateau.txt"
+  "$py" "$root/runs/plots/drag_law.py" "$docs/drag_plateau.csv" "$ptmp/t.h5" -o "$docs/drag_plateau.png" \
+    --log-law --title "phi 0.635, D 1: the plateau (packing's frame)"
+  for r in "$base"/validation_plateau/runs/*.h5; do
+    "$gd" analyze "$r" -o "$ptmp/$(basename "$r")" --pdf --lag 0.1 --spectrum --segment-length 100 --segments --scale median \
+      --force > /dev/null 2>> "$ptmp/warnings.txt"
+  done
+  "$py" "$here/plateau.py" "$ptmp"/phi*.h5 --csv "$docs/plateau.csv"
+  "$py" "$root/runs/plots/moments.py" "$ptmp"/phi*.h5 -o "$docs/plateau_moments.png" \
+    --title "phi 0.635, D 1: moments of P(dx) at lag 0.1"
+  pdfs=$(ls "$ptmp"/phi*_F0.02_s1.h5 "$ptmp"/phi*_F0.5_s1.h5 2> /dev/null || true)
+  # shellcheck disable=SC2086
+  [ -n "$pdfs" ] && "$py" "$root/runs/plots/displacement_pdf.py" $pdfs -o "$docs/plateau_pdf.png" \
+    --title "phi 0.635, D 1: P(dx) at lag 0.1"
+  ts=$(ls "$ptmp"/phi*_F0.036_s1.h5 2> /dev/null || true)
+  [ -n "$ts" ] && "$py" "$root/runs/plots/time_series.py" "$ts" -o "$docs/plateau_time_series.png" \
+    --title "phi 0.635, D 1, F_ex 0.036"
+  rm -rf "$ptmp"
+fi
 runs=$(ls "$base"/validation_protocol/runs/*.h5 "$base"/validation_fig2/runs/*.h5 2> /dev/null || true)
 if [ -n "$runs" ]; then
   # shellcheck disable=SC2086

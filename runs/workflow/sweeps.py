@@ -64,14 +64,13 @@ import yaml
 NS_PER_PARTICLE_STEP = 40.0
 
 
-def measured_ns(outdir: str, limit: int = 200):
-    """The median cost per particle-step per core of the finished runs under OUTDIR
-    (SCALE/SWEEP/runs/*.h5: their /run steps_per_second, N and threads), or None. This
-    machine's own figure, so estimates and Slurm time limits follow the hardware."""
+def measured_costs(outdir: str, limit: int = 200) -> list[tuple[int, float]]:
+    """(threads, cost per particle-step per core in ns) of the finished runs under OUTDIR
+    (SCALE/SWEEP/runs/*.h5: their /run steps_per_second, N and threads)."""
     try:
         import h5py
     except ImportError:
-        return None
+        return []
     costs = []
     for path in sorted(glob.glob(os.path.join(outdir, "*", "*", "runs", "*.h5")))[-limit:]:
         try:
@@ -81,11 +80,30 @@ def measured_ns(outdir: str, limit: int = 200):
         except (OSError, KeyError, ValueError):
             continue
         if sps > 0 and n > 0 and th > 0:
-            costs.append(1e9 * th / (sps * n))
-    if not costs:
-        return None
-    costs.sort()
-    return costs[len(costs) // 2]
+            costs.append((int(th), 1e9 * th / (sps * n)))
+    return costs
+
+
+def _median(v: list[float]) -> float:
+    v = sorted(v)
+    return v[len(v) // 2]
+
+
+def measured_ns(outdir: str, limit: int = 200):
+    """The median cost per particle-step per core of the finished runs under OUTDIR, or
+    None. This machine's own figure, so estimates and Slurm time limits follow the
+    hardware."""
+    costs = measured_costs(outdir, limit)
+    return _median([c for _, c in costs]) if costs else None
+
+
+def measured_ns_by_threads(outdir: str, limit: int = 200) -> dict[int, float]:
+    """The same median per thread count: the cost per core grows with the threads (the
+    parallel efficiency), so a run's time limit uses the figure of its own count."""
+    by: dict[int, list[float]] = {}
+    for th, c in measured_costs(outdir, limit):
+        by.setdefault(th, []).append(c)
+    return {th: _median(v) for th, v in by.items()}
 
 # What every sweep becomes at --config scale=small, before its own `small:` keys: the
 # test system's cylinder (R 4, Lx 12: ~700 grains), one seed, one thread, short runs.
@@ -425,8 +443,12 @@ def core_hours(runs, packs, ns=NS_PER_PARTICLE_STEP) -> tuple[float, float]:
     return run_h, pack_h
 
 
-def run_minutes(run: dict, ns=NS_PER_PARTICLE_STEP) -> float:
-    """Wall minutes of one run on its threads (50% efficiency margin), for Slurm's --time."""
+def run_minutes(run: dict, ns=NS_PER_PARTICLE_STEP, ns_by_threads: dict | None = None) -> float:
+    """Wall minutes of one run on its threads, for Slurm's --time: the measured cost per
+    core at the run's thread count where there is one (else `ns` with a 50% parallel
+    efficiency margin), doubled for a noisy node, plus 10 minutes of set-up."""
+    if ns_by_threads and run["threads"] in ns_by_threads:
+        return run["N"] * run["steps"] * ns_by_threads[run["threads"]] * 1e-9 / 60.0 / run["threads"] * 2.0 + 10.0
     return run["N"] * run["steps"] * ns * 1e-9 / 60.0 / (0.5 * run["threads"]) + 10.0
 
 

@@ -36,8 +36,10 @@ CLI::App* add_verify_subcommand(CLI::App& app, VerifyArgs& a) {
 
 namespace {
 
-// The packing file the run started from: --packing, the recorded path, or the same name
-// beside the run file; empty when the run made its own packing.
+// The packing file the run started from: --packing, the recorded path (as given, or
+// relative to a folder above the run file: a sweep's runs name it relative to the
+// workflow's output folder), or the same name beside the run file; empty when the run
+// made its own packing.
 std::string find_packing(const VerifyArgs& a, const Config& c) {
   if (!a.packing.empty()) {
     if (!fs::exists(a.packing)) throw ConfigError("--packing: file '" + a.packing + "' does not exist");
@@ -45,7 +47,13 @@ std::string find_packing(const VerifyArgs& a, const Config& c) {
   }
   if (c.packing.from.empty()) return {};
   if (fs::exists(c.packing.from)) return c.packing.from;
-  const fs::path beside = fs::path(a.run_file).parent_path() / fs::path(c.packing.from).filename();
+  const fs::path recorded(c.packing.from), dir = fs::absolute(a.run_file).parent_path();
+  if (recorded.is_relative())
+    for (fs::path up = dir; !up.empty(); up = up.parent_path()) {
+      if (fs::exists(up / recorded)) return (up / recorded).string();
+      if (up == up.parent_path()) break;
+    }
+  const fs::path beside = dir / recorded.filename();
   if (fs::exists(beside)) return beside.string();
   throw ConfigError(fmt::format("{}: the run started from the packing '{}', found neither there nor beside "
                                 "the run file; give it with --packing",
