@@ -24,6 +24,19 @@
 
 namespace gd {
 
+// The thread contract of the engine: the passes split their work by omp_get_thread_num()
+// over omp_get_max_threads() shares, so every parallel region must get the whole team.
+// OpenMP may give fewer threads under OMP_DYNAMIC=true or OMP_THREAD_LIMIT; this turns
+// dynamic adjustment off and lowers the count to the limit, so the team is what the
+// passes count on. The bits do not change where the force path keeps them at any thread
+// count. Returns the team size. Called where the System starts and before each advance().
+inline int settle_team() {
+  if (omp_get_dynamic()) omp_set_dynamic(0);
+  const int limit = omp_get_thread_limit();
+  if (omp_get_max_threads() > limit) omp_set_num_threads(limit);
+  return omp_get_max_threads();
+}
+
 // The largest of values found by the threads of a pass, one cache line per thread (max
 // is exact, so the order they are combined in does not matter).
 // Up to kInline threads it lives on the stack: passes run every step.

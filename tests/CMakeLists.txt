@@ -30,6 +30,7 @@ granudrag_cli_test(kill_resume ${small})
 granudrag_cli_test(drag_table ${small})
 granudrag_cli_test(unconverged_pack ${small})
 granudrag_cli_test(verify ${small})
+granudrag_cli_test(thread_env ${small})
 granudrag_cli_test(analysis_reference ${small})
 set_tests_properties(cli.analysis_reference PROPERTIES SKIP_RETURN_CODE 77)
 # Every committed run config is valid.

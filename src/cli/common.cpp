@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "lammps_data.hpp"
+#include "team.hpp"
 #include "pack_file.hpp"
 #include "progress.hpp"
 
@@ -15,7 +16,12 @@ namespace gd {
 
 int apply_threads(const Config& c) {
   if (c.run.threads > 0) omp_set_num_threads(int(c.run.threads));
-  return omp_get_max_threads();
+  const int asked = omp_get_max_threads();
+  const int threads = settle_team();  // the engine needs the whole team in every region
+  if (threads < asked)
+    fmt::print(stderr, "granudrag: note: OMP_THREAD_LIMIT = {} caps the threads at {} (asked for {})\n",
+               omp_get_thread_limit(), threads, asked);
+  return threads;
 }
 
 FireParams fire_params(const Config& c) {

@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "integrate.hpp"
+#include "team.hpp"
 #include "pair_kernel.hpp"
 #include "state_hash.hpp"
 #include "two_step.hpp"
@@ -46,6 +47,7 @@ System::System(const EngineParams& params, Grains grains, Intruder intruder)
       g_(std::move(grains)),
       in_(intruder),
       grid_(params.cylinder, kGrainDiameter + params.skin) {
+  settle_team();
   check_params();
   set_counterforce();
   rebuild();
@@ -58,6 +60,7 @@ System::System(const EngineParams& params, const RestartState& r)
       g_(r.grains),
       in_(r.intruder),
       grid_(params.cylinder, kGrainDiameter + params.skin) {
+  settle_team();
   check_params();
   set_counterforce();
   const std::size_t n = g_.size();
@@ -98,6 +101,7 @@ void System::set_counterforce() {
 }
 
 void System::advance(long steps) {
+  settle_team();
   // Fused strategies: pass 1, then (steps - 1) times pass 2 fused with the next pass 1,
   // then pass 2; the full-step velocities exist only at the end, where a caller can read
   // them. Otherwise every step is pass 1 and the separate kernels.
