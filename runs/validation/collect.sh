@@ -35,12 +35,18 @@ if ls "$base"/validation_plateau/runs/*.h5 > /dev/null 2>&1; then
   # The D = 1 plateau at phi 0.635 (Figs. 3-6): the drag with both log-law readings, and
   # per run the moments of P(dx) at lag 0.1 and the stick-slip intervals (the sweep's
   # analysis options).
+  # F_ex 0.5 is left out: V ~ 4 there, beyond the speeds at which k = 1 contacts stop
+  # the intruder (VALIDATION.md, the plateau section).
   ptmp=$(mktemp -d)
-  "$gd" drag-table "$base"/validation_plateau/runs/*.h5 -o "$docs/drag_plateau.csv" --h5 "$ptmp/t.h5" --force \
+  plateau_runs=()
+  for r in "$base"/validation_plateau/runs/*.h5; do
+    case "$r" in *_F0.5_s*.h5) ;; *) plateau_runs+=("$r") ;; esac
+  done
+  "$gd" drag-table "${plateau_runs[@]}" -o "$docs/drag_plateau.csv" --h5 "$ptmp/t.h5" --force \
     > "$docs/drag_plateau.txt"
   "$py" "$root/runs/plots/drag_law.py" "$docs/drag_plateau.csv" "$ptmp/t.h5" -o "$docs/drag_plateau.png" \
     --log-law --title "phi 0.635, D 1: the plateau (packing's frame)"
-  for r in "$base"/validation_plateau/runs/*.h5; do
+  for r in "${plateau_runs[@]}"; do
     "$gd" analyze "$r" -o "$ptmp/$(basename "$r")" --pdf --lag 0.1 --spectrum --segment-length 100 --segments --scale median \
       --force > /dev/null 2>> "$ptmp/warnings.txt"
   done
