@@ -3,6 +3,7 @@
 # checkpoint, leaves no temporary file, and the checkpoint resumes elsewhere to the
 # uninterrupted hash. Skipped (77) where a tmpfs cannot be mounted.
 set -u
+source "$(dirname "$0")/cli_lib.sh"  # field
 bin=$(realpath "$1") config=$(realpath "$2")
 work=$(mktemp -d)
 tiny=$work/tiny
@@ -14,7 +15,6 @@ mount -t tmpfs -o size=3M tmpfs "$tiny" 2> /dev/null || {
 }
 trap 'umount "$tiny"; rm -rf "$work"' EXIT
 cd "$work"
-field() { "$bin" analyze "$1" --json | sed -n "s/^  \"$2\": \"\{0,1\}\([^\",]*\)\"\{0,1\},\{0,1\}$/\1/p"; }
 args=(--set run.steps=20000 --set output.checkpoint_every=1000 --set output.snapshot_every=500)
 "$bin" pack "$config" -o pack.h5 > /dev/null 2>&1
 args+=(--set packing.from="$work/pack.h5")

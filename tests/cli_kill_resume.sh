@@ -5,11 +5,8 @@
 # thread count, the run ends on the same hash. An existing output
 # is never replaced without --force.
 set -euo pipefail
-bin=$(realpath "$1") config=$(realpath "$2")
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work"
-field() { "$bin" analyze "$1" --json | sed -n "s/^  \"$2\": \"\{0,1\}\([^\",]*\)\"\{0,1\},\{0,1\}$/\1/p"; }
+source "$(dirname "$0")/cli_lib.sh"
+cli_setup "$1" "$2"
 args=(--set run.steps=30000 --set output.checkpoint_every=300 --set output.snapshot_every=1000 --set run.threads=2)
 
 "$bin" pack "$config" -o pack.h5 > /dev/null 2>&1
@@ -20,16 +17,6 @@ echo "uninterrupted: $ref"
 
 # Kills and the SIGTERM are triggered by progress (a new checkpoint in the run file), not by
 # wall time, so the test means the same on a fast or a loaded machine.
-steps_of() { local s; s=$(field "$1" steps 2> /dev/null) || true; echo "${s:-0}"; }
-# Waits until run file $1 holds a checkpoint beyond step $2; fails if process $3 ends first.
-wait_progress() {
-  for _ in $(seq 1 6000); do
-    [ -f "$1" ] && [ "$(steps_of "$1")" -gt "$2" ] && return 0
-    kill -0 "$3" 2> /dev/null || return 1
-    sleep 0.02
-  done
-  return 1
-}
 kills=0 last=0
 "$bin" run "$config" -o k.h5 "${args[@]}" > /dev/null 2>&1 &
 pid=$!

@@ -4,11 +4,8 @@
 # when the limit caps the count, and ends on the same state hash as the plain run (the
 # default force path gives the same bits at any thread count).
 set -euo pipefail
-bin=$(realpath "$1") config=$(realpath "$2")
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work"
-fail() { echo "FAIL: $*"; exit 1; }
+source "$(dirname "$0")/cli_lib.sh"
+cli_setup "$1" "$2"
 hash_of() { sed -n 's/^final state hash \([0-9a-f]*\);.*/\1/p' "$1"; }
 "$bin" pack "$config" -o pack.h5 > /dev/null
 args=(--set packing.from=pack.h5 --set run.threads=2 --set run.steps=2000)

@@ -3,11 +3,8 @@
 # `pack` writes it with converged = 0 and a warning naming the residual force, and `run`
 # from it (or minimising it itself) warns the same way and still runs to the end.
 set -euo pipefail
-bin=$(realpath "$1") config=$(realpath "$2")
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work"
-fail() { echo "FAIL: $*"; exit 1; }
+source "$(dirname "$0")/cli_lib.sh"
+cli_setup "$1" "$2"
 "$bin" pack "$config" -o pack.h5 --set packing.max_iterations=50 > out.txt 2> err.txt || fail "pack exited $?"
 cat err.txt
 grep -q "NOT converged" out.txt || fail "the report does not say NOT converged"

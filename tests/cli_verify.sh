@@ -4,11 +4,9 @@
 # packing was swapped is refused (exit 2), and one whose recorded hash was altered is
 # reported as not reproduced (exit 1) at that checkpoint.
 set -euo pipefail
-bin=$(realpath "$1") config=$(realpath "$2")
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work"
-fail() { echo "FAIL: $*"; cat out.txt 2> /dev/null || true; exit 1; }
+source "$(dirname "$0")/cli_lib.sh"
+cli_setup "$1" "$2"
+fail() { echo "FAIL: $*"; cat out.txt 2> /dev/null || true; exit 1; }  # with the last output
 args=(--set run.steps=4000 --set output.checkpoint_every=1000 --set run.threads=2)
 "$bin" pack "$config" -o pack.h5 > /dev/null
 "$bin" pack "$config" -o other.h5 --set run.seed=2 > /dev/null
@@ -53,11 +51,7 @@ fi
 # A run stopped by SIGTERM and resumed (at another thread count) verifies to its end.
 "$bin" run "$config" -o t.h5 --set packing.from=pack.h5 "${args[@]}" --set run.steps=40000 > term.txt 2>&1 &
 pid=$!
-for _ in $(seq 1 3000); do
-  [ -f t.h5 ] && break
-  kill -0 "$pid" 2> /dev/null || break
-  sleep 0.02
-done
+wait_progress t.h5 0 "$pid" || true
 kill -TERM "$pid" 2> /dev/null || true
 wait "$pid" || true
 "$bin" run "$config" -o t.h5 --set packing.from=pack.h5 "${args[@]}" --set run.steps=6000 --set run.threads=1 --resume > /dev/null

@@ -18,39 +18,52 @@ struct RefContact {
   double nx, ny, nz, delta, vn;
 };
 
+using ContactVisitor = std::function<void(long, long, const RefContact&)>;
+
+// Two spheres a, b (slots; -1 the intruder) of contact distance dij, the x axis periodic.
+inline void sphere_contact(const Cylinder& cyl, long a, long b, double dij, double xa, double ya,
+                           double za, double vxa, double vya, double vza, double xb, double yb,
+                           double zb, double vxb, double vyb, double vzb, const ContactVisitor& visit) {
+  const double dy = ya - yb, dz = za - zb;
+  if (std::abs(dy) >= dij || std::abs(dz) >= dij) return;  // apart (cheap test first)
+  double dx = xa - xb;
+  dx -= cyl.length * std::round(dx / cyl.length);
+  const double dist = std::sqrt(dx * dx + dy * dy + dz * dz);
+  if (dist >= dij) return;
+  const double nx = dx / dist, ny = dy / dist, nz = dz / dist;
+  visit(a, b, {nx, ny, nz, dij - dist, (vxa - vxb) * nx + (vya - vyb) * ny + (vza - vzb) * nz});
+}
+
+// A sphere of the given radius against the wall (b = -2), the normal inward.
+inline void wall_contact_ref(const Cylinder& cyl, long a, double radius, double y, double z, double vy,
+                             double vz, const ContactVisitor& visit) {
+  const double rho = std::hypot(y, z);
+  if (rho + radius <= cyl.radius) return;
+  const double ny = -y / rho, nz = -z / rho;
+  visit(a, -2, {0, ny, nz, rho + radius - cyl.radius, vy * ny + vz * nz});
+}
+
+// The intruder's contacts (a = -1): with every grain, then with the wall.
+inline void for_each_intruder_contact(const EngineParams& p, const Grains& g, const Intruder& in,
+                                      const ContactVisitor& visit) {
+  for (std::size_t j = 0; j < g.size(); ++j)
+    sphere_contact(p.cylinder, -1, long(j), 0.5 * (in.diameter + 1.0), in.x, in.y, in.z, in.vx, in.vy,
+                   in.vz, g.x[j], g.y[j], g.z[j], g.vx[j], g.vy[j], g.vz[j], visit);
+  wall_contact_ref(p.cylinder, -1, 0.5 * in.diameter, in.y, in.z, in.vy, in.vz, visit);
+}
+
 // Calls visit(a, b, contact) for every contact, with a and b grain slots, -1 for the
 // intruder and -2 for the wall (b only).
 inline void for_each_contact(const EngineParams& p, const Grains& g, const Intruder& in,
-                             const std::function<void(long, long, const RefContact&)>& visit) {
+                             const ContactVisitor& visit) {
   const std::size_t n = g.size();
-  const double R = p.cylinder.radius, L = p.cylinder.length;
-  auto sphere = [&](long a, long b, double dij, double xa, double ya, double za, double vxa,
-                    double vya, double vza, double xb, double yb, double zb, double vxb,
-                    double vyb, double vzb) {
-    const double dy = ya - yb, dz = za - zb;
-    if (std::abs(dy) >= dij || std::abs(dz) >= dij) return;  // apart (cheap test first)
-    double dx = xa - xb;
-    dx -= L * std::round(dx / L);
-    const double dist = std::sqrt(dx * dx + dy * dy + dz * dz);
-    if (dist >= dij) return;
-    const double nx = dx / dist, ny = dy / dist, nz = dz / dist;
-    visit(a, b, {nx, ny, nz, dij - dist, (vxa - vxb) * nx + (vya - vyb) * ny + (vza - vzb) * nz});
-  };
-  auto wall = [&](long a, double radius, double y, double z, double vy, double vz) {
-    const double rho = std::hypot(y, z);
-    if (rho + radius <= R) return;
-    const double ny = -y / rho, nz = -z / rho;  // inward
-    visit(a, -2, {0, ny, nz, rho + radius - R, vy * ny + vz * nz});
-  };
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = i + 1; j < n; ++j)
-      sphere(long(i), long(j), 1.0, g.x[i], g.y[i], g.z[i], g.vx[i], g.vy[i], g.vz[i], g.x[j],
-             g.y[j], g.z[j], g.vx[j], g.vy[j], g.vz[j]);
-  for (std::size_t i = 0; i < n; ++i) wall(long(i), 0.5, g.y[i], g.z[i], g.vy[i], g.vz[i]);
-  for (std::size_t j = 0; j < n; ++j)
-    sphere(-1, long(j), 0.5 * (in.diameter + 1.0), in.x, in.y, in.z, in.vx, in.vy, in.vz, g.x[j],
-           g.y[j], g.z[j], g.vx[j], g.vy[j], g.vz[j]);
-  wall(-1, 0.5 * in.diameter, in.y, in.z, in.vy, in.vz);
+      sphere_contact(p.cylinder, long(i), long(j), 1.0, g.x[i], g.y[i], g.z[i], g.vx[i], g.vy[i], g.vz[i],
+                     g.x[j], g.y[j], g.z[j], g.vx[j], g.vy[j], g.vz[j], visit);
+  for (std::size_t i = 0; i < n; ++i)
+    wall_contact_ref(p.cylinder, long(i), 0.5, g.y[i], g.z[i], g.vy[i], g.vz[i], visit);
+  for_each_intruder_contact(p, g, in, visit);
 }
 
 struct ReferenceForces {

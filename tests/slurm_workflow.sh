@@ -15,11 +15,11 @@ bin=$(realpath "$1") src=$(realpath "$2")
 command -v snakemake > /dev/null || { echo "SKIP: snakemake is not installed"; exit 77; }
 work=$(mktemp -d)
 source "$src/tests/slurm_cluster.sh"
+source "$src/tests/cli_lib.sh"  # fail, field, steps_of
 trap 'slurm_stop; rm -rf "$work"' EXIT
 slurm_start "$work/cluster" || exit $?
 cp "$bin" "$work/granudrag"
 bin=$work/granudrag
-fail() { echo "FAIL: $*"; exit 1; }
 
 # 1. The small workflow, every job through sbatch (SLURM_TEST_CASES=23 skips it).
 if [ "${SLURM_TEST_CASES:-123}" != 23 ]; then
@@ -35,7 +35,7 @@ mkdir -p "$work/elsewhere" && cd "$work/elsewhere"
 "$bin" pack "$src/tests/data/small_run.toml" -o probe_pack.h5 > /dev/null
 "$bin" run "$src/tests/data/small_run.toml" -o probe.h5 --set packing.from=probe_pack.h5 --set run.threads=1 \
   --set run.steps=5000 > /dev/null
-sps=$("$bin" analyze probe.h5 --json | sed -n 's/^  "steps_per_second": \([0-9.]*\),$/\1/p')
+sps=$(field probe.h5 steps_per_second)
 steps=$(awk -v s="$sps" 'BEGIN { n = int(120 * s / 1000) * 1000; print (n < 20000 ? 20000 : n) }')
 echo "== 2. a run of $steps steps ($sps steps/s on one thread: ~120 s) in jobs of --time=1"
 cat > "$work/long.yaml" << EOF
@@ -64,8 +64,7 @@ for _ in $(seq 1 400); do
 done
 [ -n "$timed_out" ] || fail "no job ended by its time limit"
 f=$(ls "$work"/out_long/full/long/work/*.h5 | head -1)
-steps_in() { "$bin" analyze "$1" --json 2> /dev/null | sed -n 's/^  "steps": \([0-9]*\),$/\1/p'; }
-at=$(steps_in "$f")
+at=$(steps_of "$f")
 echo "job $timed_out stopped by its time limit; the run file holds step $at of $steps"
 [ "${at:-0}" -gt 0 ] && [ "$at" -lt "$steps" ] || fail "no checkpoint from the stopped job"
 
@@ -74,7 +73,7 @@ echo "== 3. the resubmitted job cancelled mid-run"
 job="" now=0
 for _ in $(seq 1 600); do
   job=$(jobs_of_run | awk '$2 == "RUNNING" {print $1}' | head -1)
-  now=$(steps_in "$f")
+  now=$(steps_of "$f")
   [ -n "$job" ] && [ "${now:-0}" -gt "$at" ] && break
   kill -0 "$smpid" 2> /dev/null || fail "snakemake ended before the resubmitted job ran: $(tail -5 long1.log)"
   sleep 0.5
@@ -85,13 +84,11 @@ echo "cancelled job $job with the run file at step $now"
 wait "$smpid" && fail "snakemake succeeded although its run's job was cancelled"
 "${sm[@]}" > long2.log 2>&1 || fail "the second snakemake failed: $(tail -20 long2.log)"
 out=$(ls "$work"/out_long/full/long/runs/*.h5)
-json=$("$bin" analyze "$out" --json)
-field() { sed -n "s/^  \"$1\": \"\{0,1\}\([^\",]*\)\"\{0,1\},\{0,1\}$/\1/p" <<< "$json"; }
-echo "finished: $(field steps) steps, $(field samples) samples, record_ok $(field record_ok)"
+echo "finished: $(field "$out" steps) steps, $(field "$out" samples) samples, record_ok $(field "$out" record_ok)"
 echo "jobs of the run: $(jobs_of_run | tr '\n' ' ')"
-[ "$(field complete)" = true ] || fail "the run is not complete"
-[ "$(field record_ok)" = true ] || fail "samples missing or repeated"
-[ "$(field samples)" = $((steps / 100 + 1)) ] || fail "$(field samples) samples, $((steps / 100 + 1)) expected"
+[ "$(field "$out" complete)" = true ] || fail "the run is not complete"
+[ "$(field "$out" record_ok)" = true ] || fail "samples missing or repeated"
+[ "$(field "$out" samples)" = $((steps / 100 + 1)) ] || fail "$(field "$out" samples) samples, $((steps / 100 + 1)) expected"
 jobs_of_run | grep -q CANCELLED || fail "no cancelled job recorded"
 # The same run made in one go: verify reruns it from its packing to the last checkpoint.
 "$bin" verify "$out" --to-checkpoint last --threads 2 > verify.txt || { cat verify.txt; fail "verify"; }

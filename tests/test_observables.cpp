@@ -8,6 +8,7 @@
 #include <cstdio>
 
 #include "observables.hpp"
+#include "reference.hpp"
 #include "support.hpp"
 
 namespace gd {
@@ -35,10 +36,10 @@ TEST(IntruderContactForce, ElasticPartAlongXByHand) {
 
 TEST(IntruderContactForce, WithTheDashpotsPartBalancesTheDrive) {
   // The intruder's momentum over [t0, t1]: m (v(t1) - v(t0)) = sum of dt f over the steps,
-  // f = F_ex - F_c - F_d, where F_d = -sum zeta vn n_x is the dashpots' part of the push
-  // (n from the intruder to the grain, vn the closing speed). The engine evaluates the
+  // f = F_ex - F_c - F_d, where F_d is the dashpots' part of the push against the drive.
+  // The engine evaluates the
   // dashpot with the half-step velocities v - dt f / (2 m) of the state after each step,
-  // so F_d is computed here from those, by a loop over all grains; then the balance is
+  // so F_d is computed here from those, by the reference loop (tests/reference.hpp); then the balance is
   // exact but for rounding, and it fails if F_c held a dashpot part, a wrong sign or angle.
   omp_set_num_threads(2);
   EngineParams p;
@@ -47,26 +48,23 @@ TEST(IntruderContactForce, WithTheDashpotsPartBalancesTheDrive) {
   System s = test::relaxed_system(p, 0.60, 3.0, 0.0, 3);
   s.advance(15000);  // the transient: the intruder reaches its steady speed
   const Intruder& in = s.intruder();
-  const double dt = p.dt, m = in.mass, dij = 0.5 * (in.diameter + 1.0);
+  const double dt = p.dt, m = in.mass;
   const double v0 = in.vx + 0.5 * dt * in.fx / m;  // v_{n+1/2}, before the first step's f
   const long steps = 20000;
   double sum_fc = 0, sum_fd = 0;
   for (long n = 0; n < steps; ++n) {
     s.step();
-    const Grains& g = s.grains();
+    Grains half = s.grains();  // the state the dashpots saw: half-step velocities
+    for (std::size_t j = 0; j < half.size(); ++j)
+      half.vx[j] -= 0.5 * dt * half.fx[j], half.vy[j] -= 0.5 * dt * half.fy[j], half.vz[j] -= 0.5 * dt * half.fz[j];
+    Intruder ih = in;
+    ih.vx -= 0.5 * dt * in.fx / m, ih.vy -= 0.5 * dt * in.fy / m, ih.vz -= 0.5 * dt * in.fz / m;
+    // With the reference's n (from the grain to the intruder) and vn = (v_in - v_g) . n the
+    // dashpot pushes the intruder with -zeta vn n: against the drive, zeta vn n_x.
     double fd = 0;
-    const double ivx = in.vx - 0.5 * dt * in.fx / m, ivy = in.vy - 0.5 * dt * in.fy / m,
-                 ivz = in.vz - 0.5 * dt * in.fz / m;
-    for (std::size_t j = 0; j < g.size(); ++j) {
-      const double dx = p.cylinder.min_image(g.x[j] - in.x), dy = g.y[j] - in.y, dz = g.z[j] - in.z;
-      const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
-      if (r >= dij) continue;
-      const double nx = dx / r, ny = dy / r, nz = dz / r;
-      const double closing = (ivx - (g.vx[j] - 0.5 * dt * g.fx[j])) * nx +
-                             (ivy - (g.vy[j] - 0.5 * dt * g.fy[j])) * ny +
-                             (ivz - (g.vz[j] - 0.5 * dt * g.fz[j])) * nz;
-      fd += p.law.zeta * closing * nx;
-    }
+    test::for_each_intruder_contact(p, half, ih, [&](long, long b, const test::RefContact& c) {
+      if (b >= 0) fd += p.law.zeta * c.vn * c.nx;
+    });
     sum_fd += fd;
     sum_fc += intruder_contacts(s).fc;
   }

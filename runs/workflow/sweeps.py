@@ -89,19 +89,17 @@ def _median(v: list[float]) -> float:
     return v[len(v) // 2]
 
 
-def measured_ns(outdir: str, limit: int = 200):
-    """The median cost per particle-step per core of the finished runs under OUTDIR, or
-    None. This machine's own figure, so estimates and Slurm time limits follow the
-    hardware."""
-    costs = measured_costs(outdir, limit)
+def measured_ns(costs: list[tuple[int, float]]):
+    """The median cost per particle-step per core of measured_costs(), or None: this
+    machine's own figure, so estimates and Slurm time limits follow the hardware."""
     return _median([c for _, c in costs]) if costs else None
 
 
-def measured_ns_by_threads(outdir: str, limit: int = 200) -> dict[int, float]:
+def measured_ns_by_threads(costs: list[tuple[int, float]]) -> dict[int, float]:
     """The same median per thread count: the cost per core grows with the threads (the
     parallel efficiency), so a run's time limit uses the figure of its own count."""
     by: dict[int, list[float]] = {}
-    for th, c in measured_costs(outdir, limit):
+    for th, c in costs:
         by.setdefault(th, []).append(c)
     return {th: _median(v) for th, v in by.items()}
 

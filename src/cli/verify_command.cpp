@@ -66,7 +66,7 @@ std::vector<CheckpointRecord> recorded_points(const RunRecord& r, const std::str
   if (r.status.state_hash.empty() || r.status.steps_done <= 0)
     throw ConfigError(path + ": no checkpoint is recorded: nothing to verify against");
   fmt::print("note: {} records no checkpoint table (written before it existed): verifying its last state\n", path);
-  return {{r.status.steps_done, std::stoull(r.status.state_hash, nullptr, 16), int(r.status.threads)}};
+  return {{r.status.steps_done, parse_hash_hex(r.status.state_hash), int(r.status.threads)}};
 }
 
 std::size_t chosen_point(const VerifyArgs& a, const std::vector<CheckpointRecord>& points) {
@@ -153,12 +153,11 @@ int verify_command(const VerifyArgs& a, int argc, char** argv) {
     fmt::print("  initial state {} from {}: as the run's\n", initial, origin);
   }
 
-  std::vector<int> other_threads;
-  for (std::size_t i = 0; i <= target; ++i)
-    if (points[i].threads != threads) other_threads.push_back(points[i].threads);
-  if (!other_threads.empty())
+  const auto other = std::find_if(points.begin(), points.begin() + long(target) + 1,
+                                  [&](const CheckpointRecord& p) { return p.threads != threads; });
+  if (other != points.begin() + long(target) + 1)
     fmt::print("  the run wrote checkpoints at {} threads, this check runs at {}: the {} force path {}\n",
-               other_threads.front(), threads, force_path,
+               other->threads, threads, force_path,
                same_bits_any_threads(force_path)
                    ? "promises the same bits at any thread count, so they must agree"
                    : "sums per-thread buffers in thread order, so other thread counts give other bits: a "

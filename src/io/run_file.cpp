@@ -1,10 +1,9 @@
 #include "run_file.hpp"
 
-#include <charconv>
 #include <filesystem>
-#include <stdexcept>
 
 #include "h5.hpp"
+#include "state_hash.hpp"
 
 namespace gd {
 
@@ -173,10 +172,7 @@ void append_checkpoint(hid_t f, const RunStatus& s) {
                                                "(granudrag verify recomputes it) and the thread count"));
   }
   const std::int64_t step = s.steps_done;
-  std::uint64_t hash = 0;
-  const char* end = s.state_hash.data() + s.state_hash.size();
-  if (std::from_chars(s.state_hash.data(), end, hash, 16).ptr != end)
-    throw std::logic_error("run file: the state hash '" + s.state_hash + "' is not hexadecimal");
+  const std::uint64_t hash = parse_hash_hex(s.state_hash);
   const std::int32_t threads = std::int32_t(s.threads);
   h5::append(f, "checkpoints/step", &step, 1);
   h5::append(f, "checkpoints/state_hash", &hash, 1);
