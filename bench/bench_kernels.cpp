@@ -14,6 +14,9 @@
 
 #include "cell_list.hpp"
 #include "forces.hpp"
+#include "grain_shares.hpp"
+#include "pair_kernel.hpp"
+#include "step.hpp"
 #include "neighbor_list.hpp"
 #include "fire.hpp"
 #include "packing.hpp"
@@ -82,16 +85,16 @@ struct Lists {
   CellList cells;
   NeighborList nl;
   std::vector<int> wall, near;
-  Lists(const Packing& p, ListKind kind, double skin)
+  Lists(const Packing& p, double skin)
       : pk(p), grid(p.cyl, 1.0 + skin) {
     cells.build(grid, pk.grains);
     Doubles s;
     Ints is;
     pk.grains.permute(cells.order(), s, is);
-    nl.build(kind, 1.0 + skin, pk.cyl, grid, cells, pk.grains);
+    nl.build(1.0 + skin, pk.cyl, grid, cells, pk.grains);
     build_wall_list(pk.cyl.radius - 0.5 - skin, pk.grains, wall);
-    build_intruder_list(pk.intruder, 0.5 * (pk.intruder.diameter + 1) + skin, pk.cyl, pk.grains,
-                        near);
+    build_intruder_list(pk.intruder, intruder_contact_distance(pk.intruder.diameter) + skin, pk.cyl,
+                        pk.grains, near);
   }
 };
 
@@ -104,17 +107,26 @@ void per_particle(benchmark::State& st, std::size_t n) {
 constexpr double kSkin = 0.05;  // the default of engine.skin
 const ContactLaw kLaw{1.0, 0.1};
 
-void BM_PairForces(benchmark::State& st, ForceStrategy strategy) {
+// The closing pass alone (step.hpp: pair forces, wall, intruder's push), on the packed
+// state, without the kick.
+void BM_ForcePass(benchmark::State& st) {
   omp_set_num_threads(int(st.range(1)));
-  Lists l(packing(int(st.range(0))), list_kind(strategy), kSkin);
-  ForceWorkspace ws;
+  Lists l(packing(int(st.range(0))), kSkin);
+  const StepContext ctx{kLaw, l.pk.cyl, l.nl, l.wall, l.near, l.pk.grains.x, l.pk.grains.y,
+                        l.pk.grains.z, l.pk.intruder, 1e-3};
+  StepBuffers buf;
+  IntruderPush push;
+  GrainShares shares;
+  shares.fit(int(l.pk.grains.size()));
+  pack_state(l.pk.grains, buf.packed);
   for (auto _ : st) {
-    pair_forces(strategy, kLaw, l.pk.cyl, l.nl, ws, l.pk.grains);
+    close_pass(ctx, push, false, shares, buf, l.pk.grains);
+    shares.rebalance(l.nl.block_start());
     benchmark::ClobberMemory();
   }
   per_particle(st, l.pk.grains.size());
   st.counters["pairs_per_particle"] = double(l.nl.pairs()) / double(l.pk.grains.size());
-  st.counters["reach"] = l.nl.reach();  // full lists only
+  st.counters["reach"] = l.nl.reach();
 }
 
 void BM_MortonSort(benchmark::State& st) {
@@ -133,31 +145,19 @@ void BM_MortonSort(benchmark::State& st) {
   per_particle(st, g.size());
 }
 
-void BM_ListBuild(benchmark::State& st, ListKind kind) {
+void BM_ListBuild(benchmark::State& st) {
   omp_set_num_threads(int(st.range(1)));
-  Lists l(packing(int(st.range(0))), kind, kSkin);
+  Lists l(packing(int(st.range(0))), kSkin);
   for (auto _ : st) {
-    l.nl.build(kind, 1.0 + kSkin, l.pk.cyl, l.grid, l.cells, l.pk.grains);
+    l.nl.build(1.0 + kSkin, l.pk.cyl, l.grid, l.cells, l.pk.grains);
     benchmark::ClobberMemory();
   }
   per_particle(st, l.pk.grains.size());
 }
 
-void BM_WallForces(benchmark::State& st) {
-  omp_set_num_threads(int(st.range(1)));
-  Lists l(packing(int(st.range(0))), ListKind::Half, kSkin);
-  for (auto _ : st) {
-    wall_forces(kLaw, l.pk.cyl, l.wall, l.pk.grains);
-    benchmark::ClobberMemory();
-  }
-  per_particle(st, l.pk.grains.size());
-  st.counters["near_wall"] = double(l.wall.size());
-}
-
-// per_sweep, stores: EngineParams::steps_per_sweep and stores (`full` only; 0 and Auto:
-// chosen by measurement).
+// stores: EngineParams::stores (Auto: streamed where the state outgrows kStreamFloor).
 using Stores = EngineParams::Stores;
-void BM_Step(benchmark::State& st, ForceStrategy strategy, int per_sweep, Stores stores) {
+void BM_Step(benchmark::State& st, Stores stores) {
   omp_set_num_threads(int(st.range(1)));
   const Packing& p = packing(int(st.range(0)));
   EngineParams ep;
@@ -170,8 +170,6 @@ void BM_Step(benchmark::State& st, ForceStrategy strategy, int per_sweep, Stores
   // ~1,500 (bench/RESULTS.md).
   const double d = p.intruder.diameter / 5.0;
   ep.external_force = 0.5 * d * d;
-  ep.strategy = strategy;
-  ep.steps_per_sweep = per_sweep;
   ep.stores = stores;
   System s(ep, p.grains, p.intruder);
   // An iteration is the stretch between two samples of a run at output.sample_every's
@@ -185,7 +183,7 @@ void BM_Step(benchmark::State& st, ForceStrategy strategy, int per_sweep, Stores
   st.counters["rebuild_every"] = double(s.steps()) / double(std::max(1L, s.rebuilds() - 1));
   st.counters["bytes_per_grain"] = double(s.memory_bytes()) / double(p.grains.size());
   st.counters["grains"] = double(p.grains.size());
-  st.counters["paired"] = double(s.paired_steps()) / double(std::max(1L, s.steps()));
+  st.counters["streamed"] = double(s.streamed_steps()) / double(std::max(1L, s.steps()));
 }
 
 void sizes_and_threads(benchmark::internal::Benchmark* b) {
@@ -194,32 +192,19 @@ void sizes_and_threads(benchmark::internal::Benchmark* b) {
   b->ArgNames({"large", "threads"})->Unit(benchmark::kMicrosecond)->UseRealTime();
 }
 
-BENCHMARK_CAPTURE(BM_PairForces, full, ForceStrategy::FullList)->Apply(sizes_and_threads);
-BENCHMARK_CAPTURE(BM_PairForces, half_buffers, ForceStrategy::HalfListBuffers)->Apply(sizes_and_threads);
-BENCHMARK_CAPTURE(BM_PairForces, half_stored, ForceStrategy::HalfListStored)->Apply(sizes_and_threads);
+BENCHMARK(BM_ForcePass)->Apply(sizes_and_threads);
 BENCHMARK(BM_MortonSort)->Apply(sizes_and_threads);
-BENCHMARK_CAPTURE(BM_ListBuild, full, ListKind::Full)->Apply(sizes_and_threads);
-BENCHMARK_CAPTURE(BM_ListBuild, half, ListKind::Half)->Apply(sizes_and_threads);
-BENCHMARK(BM_WallForces)->Apply(sizes_and_threads);
-// Steps: the default (chosen by measurement) and each variant fixed.
-#define GD_STEP_VARIANTS(APPLY)                                                              \
-  BENCHMARK_CAPTURE(BM_Step, full, ForceStrategy::FullList, 0, Stores::Auto) APPLY;           \
-  BENCHMARK_CAPTURE(BM_Step, full_one_per_sweep, ForceStrategy::FullList, 1, Stores::Cached)  \
-  APPLY;                                                                                     \
-  BENCHMARK_CAPTURE(BM_Step, full_two_per_sweep, ForceStrategy::FullList, 2, Stores::Cached)  \
-  APPLY;                                                                                     \
-  BENCHMARK_CAPTURE(BM_Step, full_one_per_sweep_streamed, ForceStrategy::FullList, 1,         \
-                    Stores::Streamed) APPLY;                                                 \
-  BENCHMARK_CAPTURE(BM_Step, full_two_per_sweep_streamed, ForceStrategy::FullList, 2,         \
-                    Stores::Streamed) APPLY
+BENCHMARK(BM_ListBuild)->Apply(sizes_and_threads);
+// Steps: the default and each store fixed.
+#define GD_STEP_VARIANTS(APPLY)                                  \
+  BENCHMARK_CAPTURE(BM_Step, full, Stores::Auto) APPLY;          \
+  BENCHMARK_CAPTURE(BM_Step, cached, Stores::Cached) APPLY;      \
+  BENCHMARK_CAPTURE(BM_Step, streamed, Stores::Streamed) APPLY
 GD_STEP_VARIANTS(->Apply(sizes_and_threads));
-BENCHMARK_CAPTURE(BM_Step, half_buffers, ForceStrategy::HalfListBuffers, 1, Stores::Auto)->Apply(sizes_and_threads);
-BENCHMARK_CAPTURE(BM_Step, half_stored, ForceStrategy::HalfListStored, 1, Stores::Auto)->Apply(sizes_and_threads);
 // A million grains.
 GD_STEP_VARIANTS(->Args({2, 1})->Args({2, 2})->ArgNames({"large", "threads"})
                  ->Unit(benchmark::kMicrosecond)->UseRealTime());
-BENCHMARK_CAPTURE(BM_PairForces, full, ForceStrategy::FullList)
-    ->Args({2, 1})->Args({2, 2})->ArgNames({"large", "threads"})
+BENCHMARK(BM_ForcePass)->Args({2, 1})->Args({2, 2})->ArgNames({"large", "threads"})
     ->Unit(benchmark::kMicrosecond)->UseRealTime();
 
 // The core's rates, for the limit estimate in bench/RESULTS.md.

@@ -2,8 +2,9 @@
 // the 2-thread analysis in bench/RESULTS.md (fifth round):
 //
 //   BM_LineRoundTrip  one cache line handed from one thread to the other and back
-//   BM_ForkJoin       an empty `#pragma omp parallel` (a pass outside a hold)
-//   BM_HeldPass       an empty Team::run() inside Team::hold() (kernels/team.hpp)
+//   BM_ForkJoin       an empty `#pragma omp parallel`
+//   BM_TeamPass       an empty run_team() (kernels/team.hpp): what a pass of a step costs
+//                     besides its work
 //
 // Run with as many threads as the passes use, e.g.
 //   OMP_NUM_THREADS=2 build/release/bench/bench_threads
@@ -89,15 +90,12 @@ void BM_ForkJoin(benchmark::State& st) {
 }
 BENCHMARK(BM_ForkJoin)->UseRealTime();
 
-void BM_HeldPass(benchmark::State& st) {
+void BM_TeamPass(benchmark::State& st) {
   const int nt = omp_get_max_threads();
-  Team team;
-  team.hold(nt, [&] {
-    for (auto _ : st) team.run(nt, [](int t) { benchmark::DoNotOptimize(t); });
-  });
+  for (auto _ : st) run_team(nt, [](int t) { benchmark::DoNotOptimize(t); });
   st.counters["threads"] = nt;
 }
-BENCHMARK(BM_HeldPass)->UseRealTime();
+BENCHMARK(BM_TeamPass)->UseRealTime();
 
 }  // namespace
 }  // namespace gd

@@ -1,11 +1,15 @@
-// kernels/contact.hpp: the pair law of SPEC.md, written once and used by every loop
-// (pairs, wall, intruder, reference loops, observables).
+// kernels/contact.hpp: the pair law of SPEC.md and the contact distances, written once and
+// used by every loop (grain pairs in scalar and vector lanes, wall, intruder, reference
+// loops, observables).
 //
 //   f_ij = k delta n - zeta (v_ij . n) n   for delta = d_ij - r_ij > 0, else 0,
 //
 // with n = r_ij / r_ij and zeta a constant (not scaled by the reduced mass).
 #pragma once
 #include <cmath>
+
+#include "geometry.hpp"
+#include "lanes.hpp"
 
 namespace gd {
 
@@ -14,17 +18,31 @@ struct ContactLaw {
   double zeta = 0.1;
 };
 
+// Grains have diameter 1 (the unit of length); the intruder's contact distance with a
+// grain is the mean of their diameters.
+inline constexpr double kGrainDiameter = 1.0;
+inline constexpr double kGrainRadius = 0.5 * kGrainDiameter;
+inline double intruder_contact_distance(double intruder_diameter) {
+  return 0.5 * (intruder_diameter + kGrainDiameter);
+}
+
 // Scalar s with f_ij = s * r_ij, for separation r_ij = r_i - r_j and relative velocity
-// v_ij = v_i - v_j. Branch-free: the contact test is a select, so loops that call it
-// vectorise. Pairs out of contact give exactly 0.
-inline double contact_scale(const ContactLaw& law, double dij, double dx, double dy, double dz,
-                            double dvx, double dvy, double dvz) {
-  const double r2 = dx * dx + dy * dy + dz * dz;
-  const double inv_r = 1.0 / std::sqrt(r2);
-  const double delta = dij - r2 * inv_r;
-  const double vn = (dx * dvx + dy * dvy + dz * dvz) * inv_r;
-  const double s = (law.k * delta - law.zeta * vn) * inv_r;
-  return delta > 0.0 ? s : 0.0;
+// v_ij = v_i - v_j, in one lane or several (lanes.hpp): the same operations either way.
+// Branch-free: the contact test is a select, so loops that call it vectorise. Pairs out
+// of contact give exactly 0. Every operation is odd in (r_ij, v_ij), so f_ji = -f_ij to
+// the last bit.
+template <class L>
+inline L contact_scale(const ContactLaw& law, L dij, L dx, L dy, L dz, L dvx, L dvy, L dvz) {
+  using namespace lanes;
+  // The roundings of the scalar law as GCC 12 contracted it before the law was written in
+  // lanes, so that the scalar loops kept their bits: r2 sums dy^2 first (not squared()'s
+  // order), and k delta is rounded before zeta vn is taken off.
+  const L r2 = fmadd(dz, dz, fmadd(dx, dx, mul(dy, dy)));
+  const L inv_r = div(splat(1.0, dx), sqrt(r2));
+  const L delta = fnmadd(r2, inv_r, dij);
+  const L vn = mul(fmadd(dz, dvz, fmadd(dy, dvy, mul(dx, dvx))), inv_r);
+  const L f = fnmadd(splat(law.zeta, dx), vn, mul(splat(law.k, dx), delta));
+  return mul_where_positive(delta, f, inv_r);
 }
 
 // Force on a particle of radius a from the wall, added to (fy, fz). The inward normal

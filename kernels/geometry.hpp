@@ -3,6 +3,8 @@
 #pragma once
 #include <cmath>
 
+#include "lanes.hpp"
+
 namespace gd {
 
 struct Cylinder {
@@ -12,7 +14,12 @@ struct Cylinder {
   // Minimum image of an axial separation. rint is symmetric (rint(-u) == -rint(u)),
   // so the image of -dx is exactly the negated image of dx: pair forces stay exactly
   // antisymmetric, which the momentum test relies on.
-  double min_image(double dx) const { return dx - length * std::rint(dx * (1.0 / length)); }
+  // One lane or several (lanes.hpp), by the same operations.
+  template <class L>
+  L min_image(L dx) const {
+    using namespace lanes;
+    return fnmadd(splat(length, dx), round_to_int(mul(dx, splat(1.0 / length, dx))), dx);
+  }
 
   // Wrap an axial coordinate into [0, Lx).
   double wrap(double x) const {
@@ -21,16 +28,13 @@ struct Cylinder {
   }
 };
 
-// Squared length; the one expression of every displacement test, so that each compiles
-// to the same operations (the list rebuilds depend on its last bit).
-// With FMA the fused form is spelled out: contraction may fuse either product first, and
-// the vector kernels must match the scalar loops bit for bit.
-inline double squared(double dx, double dy, double dz) {
-#if defined(__FMA__)
-  return std::fma(dz, dz, std::fma(dy, dy, dx * dx));
-#else
-  return dx * dx + dy * dy + dz * dz;
-#endif
+// Squared length, in one lane or several (lanes.hpp); the one expression of every
+// displacement and distance test, so that each compiles to the same operations (the list
+// rebuilds depend on its last bit).
+template <class L>
+inline L squared(L dx, L dy, L dz) {
+  using namespace lanes;
+  return fmadd(dz, dz, fmadd(dy, dy, mul(dx, dx)));
 }
 
 }  // namespace gd

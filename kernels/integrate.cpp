@@ -7,6 +7,7 @@
 #include "geometry.hpp"
 #include "neighbor_list.hpp"
 #include "pair_kernel.hpp"
+#include "team.hpp"
 
 namespace gd {
 
@@ -27,11 +28,10 @@ double kick_drift(Grains& g, double h, double dt, const Doubles& rx, const Doubl
   const double* __restrict y0 = ry.data();
   const double* __restrict z0 = rz.data();
   double* __restrict out = packed ? packed->data() : nullptr;
-  double worst = 0.0;  // max is exact, so the reduction order does not matter
-#pragma omp parallel num_threads(shares.threads()) reduction(max : worst)
-  {
-    const int t = omp_get_thread_num();
+  ThreadMax most(shares.threads());
+  run_team(shares.threads(), [&](int t) {
     const int lo = shares.lo(t), hi = shares.hi(t);
+    double worst = 0.0;
 #pragma omp simd reduction(max : worst)
     for (int i = lo; i < hi; ++i) {
       vx[i] += h * fx[i];
@@ -47,24 +47,9 @@ double kick_drift(Grains& g, double h, double dt, const Doubles& rx, const Doubl
       o[0] = x[i], o[1] = y[i], o[2] = z[i], o[3] = 0.0;
       o[4] = vx[i], o[5] = vy[i], o[6] = vz[i], o[7] = 0.0;
     }
-  }
-  return worst;
-}
-
-void kick(Grains& g, double h) {
-  const int n = int(g.size());
-  double* __restrict vx = g.vx.data();
-  double* __restrict vy = g.vy.data();
-  double* __restrict vz = g.vz.data();
-  const double* __restrict fx = g.fx.data();
-  const double* __restrict fy = g.fy.data();
-  const double* __restrict fz = g.fz.data();
-#pragma omp parallel for simd schedule(static)
-  for (int i = 0; i < n; ++i) {
-    vx[i] += h * fx[i];
-    vy[i] += h * fy[i];
-    vz[i] += h * fz[i];
-  }
+    most[t] = worst;
+  });
+  return most.value();
 }
 
 void mix_velocities(Grains& g, double a, double b) {

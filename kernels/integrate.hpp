@@ -9,13 +9,10 @@
 namespace gd {
 
 // v += h f; x += dt v. Returns the largest squared displacement from (rx, ry, rz).
-// With `packed`, also writes the packed state of pair_kernel.hpp (the first pass of the
-// step of stored_step.hpp). Threads take the grains of `shares`.
+// With `packed`, also writes the packed state of pair_kernel.hpp (the opening pass of
+// the step, step.hpp). Threads take the grains of `shares`.
 double kick_drift(Grains& g, double h, double dt, const Doubles& rx, const Doubles& ry,
                   const Doubles& rz, const GrainShares& shares, Doubles* packed = nullptr);
-// v += h f.
-void kick(Grains& g, double h);
-
 // v = a v + b f (the FIRE mixing step), a pass over the grains.
 void mix_velocities(Grains& g, double a, double b);
 

@@ -37,18 +37,15 @@ int select_in_range(const Candidates& c, const Cylinder& cyl, double r2max, int 
                     double xi, double yi, double zi, int* out) {
   int k = 0;
 #if defined(__AVX512F__) && defined(__AVX512VL__)
+  using lanes::Lanes8;
   const __m512d vx = _mm512_set1_pd(xi), vy = _mm512_set1_pd(yi), vz = _mm512_set1_pd(zi);
-  const __m512d length = _mm512_set1_pd(cyl.length), inv = _mm512_set1_pd(1.0 / cyl.length);
   const __m512d limit = _mm512_set1_pd(r2max);
   const __m256i vi = _mm256_set1_epi32(i), vfirst = _mm256_set1_epi32(first);
   for (int q = 0; q < c.count; q += 8) {
-    __m512d dx = _mm512_sub_pd(vx, _mm512_loadu_pd(c.x.data() + q));
-    const __m512d images =
-        _mm512_roundscale_pd(_mm512_mul_pd(dx, inv), _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
-    dx = _mm512_fnmadd_pd(length, images, dx);
-    const __m512d dy = _mm512_sub_pd(vy, _mm512_loadu_pd(c.y.data() + q));
-    const __m512d dz = _mm512_sub_pd(vz, _mm512_loadu_pd(c.z.data() + q));
-    const __m512d r2 = _mm512_fmadd_pd(dz, dz, _mm512_fmadd_pd(dy, dy, _mm512_mul_pd(dx, dx)));
+    const Lanes8 dx = cyl.min_image(Lanes8{_mm512_sub_pd(vx, _mm512_loadu_pd(c.x.data() + q))});
+    const Lanes8 dy{_mm512_sub_pd(vy, _mm512_loadu_pd(c.y.data() + q))};
+    const Lanes8 dz{_mm512_sub_pd(vz, _mm512_loadu_pd(c.z.data() + q))};
+    const __m512d r2 = squared(dx, dy, dz).v;
     const __m256i j = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(c.j.data() + q));
     const __mmask8 take = _mm512_cmp_pd_mask(r2, limit, _CMP_LT_OQ) &
                           _mm256_cmpneq_epi32_mask(j, vi) &
@@ -68,9 +65,8 @@ int select_in_range(const Candidates& c, const Cylinder& cyl, double r2max, int 
 }
 }  // namespace
 
-void NeighborList::build(ListKind kind, double range, const Cylinder& cyl, const CellGrid& grid,
+void NeighborList::build(double range, const Cylinder& cyl, const CellGrid& grid,
                          const CellList& cells, const Grains& g) {
-  kind_ = kind;
   const int n = int(g.size());
   const double r2max = range * range;
   const int nt = omp_get_max_threads();
@@ -104,8 +100,7 @@ void NeighborList::build(ListKind kind, double range, const Cylinder& cyl, const
       if (cell != gathered) cand.gather(grid, cells, g, gathered = cell);
       if (idx.size() < used + cand.j.size() + 8)
         idx.resize(std::max(2 * idx.size(), used + cand.j.size() + 8));
-      const int first = kind == ListKind::Half ? i + 1 : 0;
-      const int k = select_in_range(cand, cyl, r2max, i, first, x[i], y[i], z[i], idx.data() + used);
+      const int k = select_in_range(cand, cyl, r2max, i, 0, x[i], y[i], z[i], idx.data() + used);
       used += std::size_t(k);
       cnt[i - lo] = k;
     }
@@ -125,8 +120,7 @@ void NeighborList::build(ListKind kind, double range, const Cylinder& cyl, const
     std::vector<int>().swap(idx);
     std::vector<int>().swap(cnt);
   }
-  if (kind == ListKind::Half) build_transpose();
-  if (kind == ListKind::Full) build_blocks();
+  build_blocks();
 }
 
 void NeighborList::build_blocks() {
@@ -144,66 +138,30 @@ void NeighborList::build_blocks() {
   // rebuild is given back (rebuilds are rare, a copy is cheap against one).
   if (block_index_.capacity() > block_index_.size() + block_index_.size() / 8)
     block_index_.shrink_to_fit();
-  block_low_.resize(nb);
-  block_high_.resize(nb);
-  block_seam_.resize(nb);
-  int reach = 0, wrap_low = nb, wrap_high = -1;
-#pragma omp parallel for schedule(static) reduction(max : reach, wrap_high) reduction(min : wrap_low)
+  int reach = 0;
+#pragma omp parallel for schedule(static) reduction(max : reach)
   for (int b = 0; b < nb; ++b) {
-    int low = b, high = b;
-    signed char seam = 0;
     for (int k = 0; k < block_start_[b + 1] - block_start_[b]; ++k)
       for (int l = 0; l < kGrainBlock; ++l) {
         const int i = b * kGrainBlock + l;
         const bool has = i < n && k < start_[i + 1] - start_[i];
         const int j = has ? index_[start_[i] + k] : n;
         block_index_[std::size_t(kGrainBlock) * (block_start_[b] + k) + l] = j;
-        if (!has) continue;
         // Neighbours across the periodic seam sit at the far end: not ahead of the sweep.
         const int ahead = j - b * kGrainBlock;
-        if (ahead >= n / 2) {
-          seam = 1, wrap_low = std::min(wrap_low, j / kGrainBlock);
-        } else if (ahead <= -n / 2) {
-          seam = -1, wrap_high = std::max(wrap_high, j / kGrainBlock);
-        } else {
-          low = std::min(low, j / kGrainBlock);
-          high = std::max(high, j / kGrainBlock);
-          reach = std::max(reach, ahead);
-        }
+        if (has && ahead < n / 2 && ahead > -n / 2) reach = std::max(reach, ahead);
       }
-    block_low_[b] = low;
-    block_high_[b] = high;
-    block_seam_[b] = seam;
   }
-  wrap_low_ = wrap_low;
-  wrap_high_ = wrap_high;
   reach_ = reach;
   std::vector<int>().swap(index_);  // row() reads the blocked form
 }
 
 std::size_t NeighborList::bytes() const {
-  std::size_t b = heap_bytes(start_) + heap_bytes(index_) + heap_bytes(pair_row_) +
-                  heap_bytes(col_start_) + heap_bytes(col_pairs_) + heap_bytes(block_start_) +
-                  heap_bytes(block_index_) + heap_bytes(block_low_) + heap_bytes(block_high_) +
-                  heap_bytes(block_seam_);
+  std::size_t b = heap_bytes(start_) + heap_bytes(index_) + heap_bytes(block_start_) +
+                  heap_bytes(block_index_);
   for (const auto& v : part_index_) b += heap_bytes(v);
   for (const auto& v : part_count_) b += heap_bytes(v);
   return b;
-}
-
-void NeighborList::build_transpose() {
-  const int n = int(rows());
-  const int m = int(index_.size());
-  pair_row_.resize(m);
-#pragma omp parallel for schedule(static)
-  for (int i = 0; i < n; ++i)
-    for (int p = start_[i]; p < start_[i + 1]; ++p) pair_row_[p] = i;
-  col_start_.assign(n + 1, 0);
-  for (int p = 0; p < m; ++p) ++col_start_[index_[p] + 1];
-  for (int j = 0; j < n; ++j) col_start_[j + 1] += col_start_[j];
-  col_pairs_.resize(m);
-  std::vector<int> fill(col_start_.begin(), col_start_.end() - 1);
-  for (int p = 0; p < m; ++p) col_pairs_[fill[index_[p]]++] = p;
 }
 
 void build_intruder_list(const Intruder& in, double range, const Cylinder& cyl, const Grains& g,

@@ -13,11 +13,6 @@
 
 namespace gd {
 
-enum class ListKind {
-  Full,  // every pair twice (i's row holds j and j's row holds i)
-  Half,  // every pair once, in the row of the lower slot
-};
-
 // Grains per block of the full list's blocked form (pair_kernel.hpp's vector width).
 inline constexpr int kGrainBlock = 8;
 
@@ -31,65 +26,43 @@ inline int grain_share(int n, int t, int nt) {
 
 class NeighborList {
  public:
-  // Pairs of grains closer than `range`. grains must be in the order of `cells`.
-  void build(ListKind kind, double range, const Cylinder& cyl, const CellGrid& grid,
-             const CellList& cells, const Grains& g);
+  // Pairs of grains closer than `range`, each twice (i's row holds j and j's row holds
+  // i: every grain sums its own row, no pair force is shared). grains must be in the
+  // order of `cells`.
+  void build(double range, const Cylinder& cyl, const CellGrid& grid, const CellList& cells,
+             const Grains& g);
 
-  ListKind kind() const { return kind_; }
   std::size_t rows() const { return start_.empty() ? 0 : start_.size() - 1; }
   std::size_t pairs() const { return start_.empty() ? 0 : std::size_t(start_.back()); }
   std::span<const int> start() const { return start_; }
-  std::span<const int> index() const { return index_; }  // half lists only
-  // The neighbours of grain i in list order (for a full list read from the blocked form).
+  // The neighbours of grain i in list order (read from the blocked form).
   class Row;
   Row row(int i) const;
-  // Half lists only: the row of each stored pair, and the transpose (for each grain j,
-  // the pairs (i, j) with j in row i, in ascending pair order).
-  std::span<const int> pair_row() const { return pair_row_; }
-  std::span<const int> col_start() const { return col_start_; }
-  std::span<const int> col_pairs() const { return col_pairs_; }
-  // Full lists only, blocked (their CSR index is freed once this is built; start() stays):
+  // The blocked form (the CSR index is freed once it is built; start() stays):
   // grains 8b .. 8b+7 form block b; its slots
   // [block_start(b), block_start(b + 1)) each hold kGrainBlock indices, slot k the k-th
   // neighbour of each grain of the block in row order, or the sentinel index rows()
   // where a row is shorter (and for lanes beyond the last grain).
   std::span<const int> block_start() const { return block_start_; }
   std::span<const int> block_index() const { return block_index_; }
-  // Full lists only: the largest j - 8b over the neighbours j of block b's grains, leaving
+  // The largest j - 8b over the neighbours j of block b's grains, leaving
   // out those across the periodic seam. A sweep in slot order that has reached block b has
   // touched no grain beyond 8b + reach(): how far ahead its first touches run.
   int reach() const { return reach_; }
-  // Full lists only: which blocks hold the neighbours of block b's grains (what a second
-  // sweep trailing the first waits for, two_step.hpp; a list holds each pair twice, so
-  // these are also the blocks whose rows read b's grains). Those within half the slots
-  // of b lie in [block_low(b), block_high(b)] (b itself included); the others are across
-  // the periodic seam: block_seam(b) is +1 where b (near the start) has neighbours near
-  // the end, all in blocks >= wrap_low(), and -1 where b (near the end) has neighbours
-  // near the start, all in blocks <= wrap_high(); 0 where it has none.
-  std::span<const int> block_low() const { return block_low_; }
-  std::span<const int> block_high() const { return block_high_; }
-  std::span<const signed char> block_seam() const { return block_seam_; }
-  int wrap_low() const { return wrap_low_; }
-  int wrap_high() const { return wrap_high_; }
   std::size_t bytes() const;  // heap bytes, per-thread build pieces included
 
  private:
-  ListKind kind_ = ListKind::Full;
-  void build_transpose();
   void build_blocks();
 
   std::vector<int> start_, index_;
-  std::vector<int> pair_row_, col_start_, col_pairs_;
   std::vector<int> block_start_;
   Ints block_index_;
-  std::vector<int> block_low_, block_high_;
-  std::vector<signed char> block_seam_;
-  int reach_ = 0, wrap_low_ = 0, wrap_high_ = -1;
+  int reach_ = 0;
   std::vector<std::vector<int>> part_index_;  // per-thread pieces of a build, freed after it
   std::vector<std::vector<int>> part_count_;
 };
 
-// Indices `count` apart from `first` on: a row of the CSR (stride 1) or blocked form.
+// Indices `stride` apart from `first` on: a row of the blocked form.
 class NeighborList::Row {
  public:
   struct Iter {
@@ -114,7 +87,6 @@ class NeighborList::Row {
 
 inline NeighborList::Row NeighborList::row(int i) const {
   const int count = start_[i + 1] - start_[i];
-  if (kind_ == ListKind::Half) return {index_.data() + start_[i], 1, count};
   const int b = i / kGrainBlock;
   return {block_index_.data() + std::size_t(kGrainBlock) * block_start_[b] + i % kGrainBlock,
           kGrainBlock, count};

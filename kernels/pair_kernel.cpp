@@ -7,10 +7,6 @@
 
 namespace gd {
 
-namespace {
-constexpr double kGrainContact = 1.0;  // d_ij of two grains of diameter 1
-}
-
 void size_packed(Doubles& packed, std::size_t n) {
   if (packed.size() == packed_doubles(n)) return;
   packed.resize(packed_doubles(n));
@@ -87,13 +83,13 @@ inline double kick_kick_drift_row(const double* a, double fx, double fy, double 
 const char* pair_kernel_isa() { return "avx512"; }
 
 namespace {
-struct Lanes {
+struct Columns {
   __m512d x, y, z, vx, vy, vz;
 };
 
 // The states of grains ids[0..7]: eight rows of the packed array, transposed to columns.
 // Three shuffle stages; the two padding columns are never formed (20 shuffles).
-inline Lanes load_columns(const double* packed, const int* ids) {
+inline Columns load_columns(const double* packed, const int* ids) {
   const __m512d r0 = _mm512_load_pd(packed + kPackedWidth * ids[0]);
   const __m512d r1 = _mm512_load_pd(packed + kPackedWidth * ids[1]);
   const __m512d r2 = _mm512_load_pd(packed + kPackedWidth * ids[2]);
@@ -117,53 +113,20 @@ inline Lanes load_columns(const double* packed, const int* ids) {
           _mm512_shuffle_f64x2(u1, u5, 0xDD), _mm512_shuffle_f64x2(u2, u6, 0xDD)};
 }
 
-// contact_scale() of contact.hpp on eight pairs, with the same operations in the same
-// order; the contact test is a mask.
-inline void pair_lanes(const ContactLaw& law, const Cylinder& cyl, const Lanes& a, const Lanes& b,
-                       __m512d& fx, __m512d& fy, __m512d& fz) {
-  const __m512d length = _mm512_set1_pd(cyl.length);
-  const __m512d inv_length = _mm512_set1_pd(1.0 / cyl.length);
-  __m512d dx = _mm512_sub_pd(a.x, b.x);
-  const __m512d images = _mm512_roundscale_pd(_mm512_mul_pd(dx, inv_length),
-                                              _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
-  dx = _mm512_fnmadd_pd(length, images, dx);
-  const __m512d dy = _mm512_sub_pd(a.y, b.y);
-  const __m512d dz = _mm512_sub_pd(a.z, b.z);
-  const __m512d dvx = _mm512_sub_pd(a.vx, b.vx);
-  const __m512d dvy = _mm512_sub_pd(a.vy, b.vy);
-  const __m512d dvz = _mm512_sub_pd(a.vz, b.vz);
-  const __m512d r2 = _mm512_fmadd_pd(dz, dz, _mm512_fmadd_pd(dy, dy, _mm512_mul_pd(dx, dx)));
-  const __m512d inv_r = _mm512_div_pd(_mm512_set1_pd(1.0), _mm512_sqrt_pd(r2));
-  const __m512d delta = _mm512_fnmadd_pd(r2, inv_r, _mm512_set1_pd(kGrainContact));
-  const __m512d vn = _mm512_mul_pd(
-      _mm512_fmadd_pd(dz, dvz, _mm512_fmadd_pd(dy, dvy, _mm512_mul_pd(dx, dvx))), inv_r);
-  const __m512d f = _mm512_fmsub_pd(_mm512_set1_pd(law.k), delta,
-                                    _mm512_mul_pd(_mm512_set1_pd(law.zeta), vn));
-  const __mmask8 touching = _mm512_cmp_pd_mask(delta, _mm512_setzero_pd(), _CMP_GT_OQ);
-  const __m512d s = _mm512_maskz_mul_pd(touching, f, inv_r);
-  fx = _mm512_mul_pd(s, dx);
-  fy = _mm512_mul_pd(s, dy);
-  fz = _mm512_mul_pd(s, dz);
+// contact_scale() of contact.hpp on eight pairs: the law itself, in eight lanes.
+inline void pair_lanes(const ContactLaw& law, const Cylinder& cyl, const Columns& a,
+                       const Columns& b, __m512d& fx, __m512d& fy, __m512d& fz) {
+  using lanes::Lanes8;
+  const Lanes8 dx = cyl.min_image(Lanes8{_mm512_sub_pd(a.x, b.x)});
+  const Lanes8 dy{_mm512_sub_pd(a.y, b.y)}, dz{_mm512_sub_pd(a.z, b.z)};
+  const Lanes8 dvx{_mm512_sub_pd(a.vx, b.vx)}, dvy{_mm512_sub_pd(a.vy, b.vy)},
+      dvz{_mm512_sub_pd(a.vz, b.vz)};
+  const Lanes8 s = contact_scale(law, lanes::splat(kGrainDiameter, dx), dx, dy, dz, dvx, dvy, dvz);
+  fx = _mm512_mul_pd(s.v, dx.v);
+  fy = _mm512_mul_pd(s.v, dy.v);
+  fz = _mm512_mul_pd(s.v, dz.v);
 }
 
-inline void block(const ContactLaw& law, const Cylinder& cyl, const double* packed,
-                  const int* rows, const int* cols, __m512d& fx, __m512d& fy, __m512d& fz) {
-  pair_lanes(law, cyl, load_columns(packed, rows), load_columns(packed, cols), fx, fy, fz);
-}
-
-// Eight pairs' (fx, fy, fz) to eight (fx, fy, fz, 0) slots: twelve shuffles, four stores.
-inline void store_block(double* out, __m512d fx, __m512d fy, __m512d fz) {
-  const __m512d zero = _mm512_setzero_pd();
-  // a = (x0 y0 | x2 y2 | x4 y4 | x6 y6), b the odd pairs; c, d the same for (z, 0).
-  const __m512d a = _mm512_unpacklo_pd(fx, fy), b = _mm512_unpackhi_pd(fx, fy);
-  const __m512d c = _mm512_unpacklo_pd(fz, zero), d = _mm512_unpackhi_pd(fz, zero);
-  const __m512d lo_ac = _mm512_shuffle_f64x2(a, c, 0x44), lo_bd = _mm512_shuffle_f64x2(b, d, 0x44);
-  const __m512d hi_ac = _mm512_shuffle_f64x2(a, c, 0xEE), hi_bd = _mm512_shuffle_f64x2(b, d, 0xEE);
-  _mm512_store_pd(out, _mm512_shuffle_f64x2(lo_ac, lo_bd, 0x88));       // pairs 0, 1
-  _mm512_store_pd(out + 8, _mm512_shuffle_f64x2(lo_ac, lo_bd, 0xDD));   // pairs 2, 3
-  _mm512_store_pd(out + 16, _mm512_shuffle_f64x2(hi_ac, hi_bd, 0x88));  // pairs 4, 5
-  _mm512_store_pd(out + 24, _mm512_shuffle_f64x2(hi_ac, hi_bd, 0xDD));  // pairs 6, 7
-}
 }  // namespace
 
 namespace {
@@ -228,29 +191,6 @@ double kick_kick_drift_rows(const double* cur, const double* fx, const double* f
   return w;
 }
 
-void store_pair_forces(const ContactLaw& law, const Cylinder& cyl, const double* packed,
-                       const int* row, const int* idx, int m, int block_begin, int block_end,
-                       double* f) {
-  const int full = m / kPairBlock;
-  __m512d fx, fy, fz;
-  for (int b = block_begin; b < std::min(block_end, full); ++b) {
-    const int p = b * kPairBlock;
-    block(law, cyl, packed, row + p, idx + p, fx, fy, fz);
-    store_block(f + kForceWidth * p, fx, fy, fz);
-  }
-  if (block_end > full && block_begin <= full && m > full * kPairBlock) {
-    // The last, partial block: its lanes beyond m repeat the last pair.
-    const int p = full * kPairBlock, left = m - p;
-    int rows[kPairBlock], cols[kPairBlock];
-    for (int l = 0; l < kPairBlock; ++l) {
-      rows[l] = row[p + std::min(l, left - 1)];
-      cols[l] = idx[p + std::min(l, left - 1)];
-    }
-    block(law, cyl, packed, rows, cols, fx, fy, fz);
-    store_block(f + kForceWidth * p, fx, fy, fz);
-  }
-}
-
 static_assert(kGrainBlock == 8, "one grain per lane of a 512-bit vector");
 
 void full_block_forces(const ContactLaw& law, const Cylinder& cyl, const double* packed,
@@ -261,7 +201,7 @@ void full_block_forces(const ContactLaw& law, const Cylinder& cyl, const double*
     if (ahead > 0) prefetch_rows(packed, i0 + ahead, n);
     int ids[kGrainBlock];
     for (int l = 0; l < kGrainBlock; ++l) ids[l] = std::min(i0 + l, n);  // n: the sentinel
-    const Lanes a = load_columns(packed, ids);
+    const Columns a = load_columns(packed, ids);
     __m512d sx = _mm512_setzero_pd(), sy = _mm512_setzero_pd(), sz = _mm512_setzero_pd();
     for (int k = block_start[b]; k < block_start[b + 1]; ++k) {
       __m512d px, py, pz;
@@ -307,27 +247,12 @@ void full_block_forces(const ContactLaw& law, const Cylinder& cyl, const double*
         const double* o = packed + std::size_t(kPackedWidth) * block_index[kGrainBlock * k + l];
         const double dx = cyl.min_image(a[0] - o[0]), dy = a[1] - o[1], dz = a[2] - o[2];
         const double s =
-            contact_scale(law, kGrainContact, dx, dy, dz, a[4] - o[4], a[5] - o[5], a[6] - o[6]);
+            contact_scale(law, kGrainDiameter, dx, dy, dz, a[4] - o[4], a[5] - o[5], a[6] - o[6]);
         sx += s * dx, sy += s * dy, sz += s * dz;
       }
       const int o = i - block_begin * kGrainBlock;
       fx[o] = sx, fy[o] = sy, fz[o] = sz;
     }
-  }
-}
-
-void store_pair_forces(const ContactLaw& law, const Cylinder& cyl, const double* packed,
-                       const int* row, const int* idx, int m, int block_begin, int block_end,
-                       double* f) {
-  const int end = std::min(m, block_end * kPairBlock);
-  for (int p = block_begin * kPairBlock; p < end; ++p) {
-    const double* a = packed + std::size_t(kPackedWidth) * row[p];
-    const double* b = packed + std::size_t(kPackedWidth) * idx[p];
-    const double dx = cyl.min_image(a[0] - b[0]), dy = a[1] - b[1], dz = a[2] - b[2];
-    const double s =
-        contact_scale(law, kGrainContact, dx, dy, dz, a[4] - b[4], a[5] - b[5], a[6] - b[6]);
-    double* out = f + std::size_t(kForceWidth) * p;
-    out[0] = s * dx, out[1] = s * dy, out[2] = s * dz, out[3] = 0.0;
   }
 }
 

@@ -1,16 +1,13 @@
-// kernels/pair_kernel.hpp: the inner loop of the stored-pair strategy, f_p = s_p r_p for
-// a range of pairs of a half list, reading a packed copy of the grain state.
+// kernels/pair_kernel.hpp: the inner loops of the step's passes (step.hpp): the pair
+// forces of the full list, eight grains at a time, and the fused kicks and drift, reading
+// and writing a packed copy of the grain state.
 //
-// Why packed: the pairs of a Verlet list address grains at random, so reading them from
+// Why packed: the rows of a Verlet list address grains at random, so reading them from
 // the structure-of-arrays store takes six gathers per side. On the AMD cores measured
 // here a gather of eight doubles costs about as much as eight loads, and the gathers were
 // most of the kernel (bench/RESULTS.md). Packed, one grain's position and velocity are
 // one 64-byte line: eight vector loads and a transpose give eight pairs' inputs.
 #pragma once
-#if defined(__AVX__)
-#include <immintrin.h>
-#endif
-
 #include "aligned.hpp"
 #include "contact.hpp"
 #include "geometry.hpp"
@@ -31,52 +28,6 @@ inline std::size_t packed_doubles(std::size_t n) { return kPackedWidth * (n + 1)
 void size_packed(Doubles& packed, std::size_t n);
 // The positions and velocities of a packed state back into the grain arrays.
 void unpack_state(const Doubles& packed, Grains& g);
-
-// Pairs come in blocks of kPairBlock; a thread takes whole blocks, and every pair is
-// evaluated by the same instructions whichever block or thread it falls in, so the
-// stored forces do not depend on the thread count.
-inline constexpr int kPairBlock = 8;
-
-// Pair forces are stored four doubles per pair, (fx, fy, fz, 0), so that a grain sums
-// one vector per pair it takes part in. Storage for m pairs: pair_force_doubles(m).
-inline constexpr int kForceWidth = 4;
-inline std::size_t pair_force_doubles(int m) {
-  return std::size_t(kForceWidth) * kPairBlock * ((m + kPairBlock - 1) / kPairBlock);
-}
-
-// For the pairs p in blocks [block_begin, block_end) of the m pairs (row[p], idx[p]):
-// f[4p .. 4p+2] = contact_scale(...) * r_p, r_p = r_row - r_idx (minimum image). The
-// slots of a last, partial block beyond m are written with copies and never read.
-void store_pair_forces(const ContactLaw& law, const Cylinder& cyl, const double* packed,
-                       const int* row, const int* idx, int m, int block_begin, int block_end,
-                       double* f);
-
-// The pair force on grain i: its row's pairs added, then its column's subtracted, in
-// list order (a fixed order: the sum does not depend on the thread count).
-inline void sum_pair_forces(const double* __restrict f, const int* __restrict start,
-                            const int* __restrict cstart, const int* __restrict cpairs, int i,
-                            double& fx, double& fy, double& fz) {
-#if defined(__AVX__)
-  // One 256-bit vector per pair; the same additions, in the same order, as below.
-  __m256d s = _mm256_setzero_pd();
-  for (int p = start[i]; p < start[i + 1]; ++p)
-    s = _mm256_add_pd(s, _mm256_load_pd(f + kForceWidth * p));
-  for (int q = cstart[i]; q < cstart[i + 1]; ++q)
-    s = _mm256_sub_pd(s, _mm256_load_pd(f + kForceWidth * cpairs[q]));
-  alignas(32) double out[kForceWidth];
-  _mm256_store_pd(out, s);
-  fx = out[0], fy = out[1], fz = out[2];
-#else
-  double sx = 0, sy = 0, sz = 0;
-  for (int p = start[i]; p < start[i + 1]; ++p)
-    sx += f[kForceWidth * p], sy += f[kForceWidth * p + 1], sz += f[kForceWidth * p + 2];
-  for (int q = cstart[i]; q < cstart[i + 1]; ++q) {
-    const double* o = f + kForceWidth * cpairs[q];
-    sx -= o[0], sy -= o[1], sz -= o[2];
-  }
-  fx = sx, fy = sy, fz = sz;
-#endif
-}
 
 // The full-list kernel on the blocked list (NeighborList::block_start/block_index):
 // for the grains of blocks [block_begin, block_end), f_i = sum over its row, in row order,

@@ -38,7 +38,6 @@ TEST(Config, DefaultsOfDesignMd) {
   const EngineParams p = c.engine_params();
   EXPECT_EQ(p.cylinder.radius, 7.5);
   EXPECT_EQ(p.external_force, 0.1);
-  EXPECT_EQ(p.strategy, ForceStrategy::FullList);
   EXPECT_EQ(p.skin, 0.05);
 }
 
@@ -120,7 +119,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"sample_every_zero", kMinimal, {"output.sample_every=0"}, "output.sample_every"},
         BadCase{"skin_zero", kMinimal, {"engine.skin=0"}, "engine.skin"},
         BadCase{"strategy_unknown", kMinimal, {"engine.strategy=fastest"}, "engine.strategy"},
-        BadCase{"steps_per_sweep_three", kMinimal, {"engine.steps_per_sweep=3"},
+        BadCase{"strategy_retired", kMinimal, {"engine.strategy=half-stored"}, "retired"},
+        BadCase{"steps_per_sweep_two_retired", kMinimal, {"engine.steps_per_sweep=2"},
                 "engine.steps_per_sweep"},
         BadCase{"steps_per_sweep_negative", kMinimal, {"engine.steps_per_sweep=-1"},
                 "engine.steps_per_sweep"},

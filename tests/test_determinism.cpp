@@ -1,5 +1,5 @@
-// Bitwise reproducibility: same inputs and thread count give the same state hash; the
-// full-list and stored-pair strategies also give the same bits for 1 and 2 threads.
+// Bitwise reproducibility: same inputs and thread count give the same state hash, and so
+// do other thread counts and other ways of cutting a run into calls.
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -14,72 +14,41 @@
 namespace gd {
 namespace {
 
-System start(ForceStrategy st) {
+System start() {
   EngineParams p;
   p.cylinder = Cylinder{4.0, 16.0};
   p.external_force = 0.2;
-  p.strategy = st;
   return test::relaxed_system(p, 0.62, 3.0, 0.05, 21);
 }
 
-std::uint64_t run(ForceStrategy st, int threads) {
+std::uint64_t run(int threads) {
   omp_set_num_threads(threads);
-  System s = start(st);
+  System s = start();
   s.advance(3000);
   EXPECT_GT(s.rebuilds(), 2);
   return s.hash();
 }
 
-class Determinism : public ::testing::TestWithParam<ForceStrategy> {};
-
-TEST_P(Determinism, SameInputsSameThreadsSameHash) {
-  EXPECT_EQ(run(GetParam(), 2), run(GetParam(), 2));
-  EXPECT_EQ(run(GetParam(), 1), run(GetParam(), 1));
+TEST(Determinism, SameInputsSameThreadsSameHash) {
+  EXPECT_EQ(run(2), run(2));
+  EXPECT_EQ(run(1), run(1));
 }
 
-TEST_P(Determinism, OneAndTwoThreads) {
-  const std::uint64_t a = run(GetParam(), 1), b = run(GetParam(), 2);
-  std::printf("%s: 1 thread %s, 2 threads %s: %s\n", strategy_name(GetParam()),
-              hash_hex(a).c_str(), hash_hex(b).c_str(), a == b ? "identical" : "differ");
-  // The per-thread buffers sum in thread order, so only that strategy may differ: there
-  // the contract is the same trajectory up to rounding, checked below.
-  if (GetParam() != ForceStrategy::HalfListBuffers) {
-    EXPECT_EQ(a, b);
-  }
+// Every grain sums its own row and every sum across grains is in a fixed order, so the
+// thread count changes the speed, never the bits (3 threads: shares that are not halves).
+TEST(Determinism, OneTwoAndThreeThreads) {
+  const std::uint64_t a = run(1), b = run(2), c = run(3);
+  std::printf("1 thread %s, 2 threads %s, 3 threads %s\n", hash_hex(a).c_str(),
+              hash_hex(b).c_str(), hash_hex(c).c_str());
+  EXPECT_EQ(a, b);
+  EXPECT_EQ(a, c);
 }
 
-// half-buffers at 1 and 2 threads: not the same bits, but the same trajectory to rounding
-// over a short run (measured: 0 after one step, 1.1e-16 after 3000; the bound leaves room
-// for the amplification of rounding by a dense packing, and none for a wrong force).
-TEST(Determinism, HalfBuffersOneAndTwoThreadsAgreeToRounding) {
-  auto by_id = [](const System& s) {
-    std::vector<double> x(s.grains().size());
-    for (std::size_t i = 0; i < x.size(); ++i) x[std::size_t(s.grains().id[i] - 1)] = s.grains().x[i];
-    return x;
-  };
-  double worst[2] = {0, 0};
-  const long lengths[2] = {1, 3000};
-  for (int k = 0; k < 2; ++k) {
-    omp_set_num_threads(1);
-    System one = start(ForceStrategy::HalfListBuffers);
-    one.advance(lengths[k]);
-    omp_set_num_threads(2);
-    System two = start(ForceStrategy::HalfListBuffers);
-    two.advance(lengths[k]);
-    const std::vector<double> a = by_id(one), b = by_id(two);
-    for (std::size_t i = 0; i < a.size(); ++i) worst[k] = std::max(worst[k], std::abs(a[i] - b[i]));
-  }
-  std::printf("half-buffers, 1 vs 2 threads: largest |dx| %.2e after 1 step, %.2e after 3000\n", worst[0],
-              worst[1]);
-  EXPECT_LT(worst[0], 1e-15);
-  EXPECT_LT(worst[1], 1e-10);
-}
-
-// advance(k) runs its inner steps as one fused pass each (stored_step.hpp) and step() as
-// two: the trajectory must not depend on how a run is cut into calls.
-TEST_P(Determinism, OneCallOrManyCalls) {
+// advance(k) runs its inner steps as one fused pass each (step.hpp) and step() as two:
+// the trajectory must not depend on how a run is cut into calls.
+TEST(Determinism, OneCallOrManyCalls) {
   omp_set_num_threads(2);
-  System one = start(GetParam()), many = start(GetParam());
+  System one = start(), many = start();
   one.advance(3000);
   const long pieces[] = {1, 2, 1, 7, 500, 1, 0, 1288, 3, 197};
   long done = 0;
@@ -90,42 +59,8 @@ TEST_P(Determinism, OneCallOrManyCalls) {
   EXPECT_EQ(hash_hex(many.hash()), hash_hex(one.hash()));
 }
 
-INSTANTIATE_TEST_SUITE_P(Strategies, Determinism,
-                         ::testing::Values(ForceStrategy::FullList, ForceStrategy::HalfListBuffers,
-                                           ForceStrategy::HalfListStored));
-
-// Two steps per sweep (kernels/two_step.hpp) against one, at 1, 2 and 3 threads: the
-// same bits, with the intruder pulled hard enough that lists expire often, so that some
-// paired sweeps are cut short after their first step and fall back on it.
-TEST(TwoStepsPerSweep, SameTrajectoryAsOne) {
-  for (int threads : {1, 2, 3}) {
-    omp_set_num_threads(threads);
-    EngineParams p;
-    p.cylinder = Cylinder{4.0, 16.0};
-    p.external_force = 3.0;
-    std::uint64_t hash[2];
-    long rebuilds[2];
-    for (int per_sweep : {1, 2}) {
-      p.steps_per_sweep = per_sweep;
-      System s = test::relaxed_system(p, 0.62, 3.0, 0.05, 21);
-      s.advance(3000);
-      hash[per_sweep - 1] = s.hash();
-      rebuilds[per_sweep - 1] = s.rebuilds();
-      if (per_sweep == 1) {
-        EXPECT_EQ(s.paired_steps(), 0);
-      } else {
-        EXPECT_GT(s.paired_steps(), 2000) << threads;
-        EXPECT_GT(s.pairs_cut_short(), 0) << threads;
-      }
-    }
-    EXPECT_GT(rebuilds[0], 10);
-    EXPECT_EQ(rebuilds[1], rebuilds[0]) << threads;
-    EXPECT_EQ(hash_hex(hash[1]), hash_hex(hash[0])) << threads << " threads";
-  }
-}
-
-// Streamed stores of the next state (kick_kick_drift_rows()) against cached ones, one
-// and two steps per sweep, 1 and 2 threads: the same bits.
+// Streamed stores of the next state (kick_kick_drift_rows(), AVX-512 builds) against
+// cached ones, 1 and 2 threads: the same bits.
 TEST(StreamedStores, SameTrajectoryAsCached) {
   for (int threads : {1, 2}) {
     omp_set_num_threads(threads);
@@ -133,14 +68,13 @@ TEST(StreamedStores, SameTrajectoryAsCached) {
     p.cylinder = Cylinder{4.0, 16.0};
     p.external_force = 3.0;
     std::vector<std::string> hashes;
-    for (const auto stores : {EngineParams::Stores::Cached, EngineParams::Stores::Streamed})
-      for (int per_sweep : {1, 2}) {
-        p.stores = stores;
-        p.steps_per_sweep = per_sweep;
-        System s = test::relaxed_system(p, 0.62, 3.0, 0.05, 21);
-        s.advance(1500);
-        hashes.push_back(hash_hex(s.hash()));
-      }
+    for (const auto stores : {EngineParams::Stores::Cached, EngineParams::Stores::Streamed}) {
+      p.stores = stores;
+      System s = test::relaxed_system(p, 0.62, 3.0, 0.05, 21);
+      s.advance(1500);
+      EXPECT_EQ(s.streamed_steps() > 0, stores == EngineParams::Stores::Streamed);
+      hashes.push_back(hash_hex(s.hash()));
+    }
     for (const std::string& h : hashes) EXPECT_EQ(h, hashes[0]) << threads << " threads";
   }
 }

@@ -1,4 +1,4 @@
-// Every force strategy, with the wall and the intruder, against the plain O(N^2)
+// The engine's forces, with the wall and the intruder, against the plain O(N^2)
 // double-precision loops of tests/reference.hpp that write the law of SPEC.md out again.
 //
 // Tolerance: each force component is a sum of terms of both signs, so its rounding
@@ -41,19 +41,16 @@ int expect_reference_forces(const System& s) {
   return touched;
 }
 
-EngineParams random_case_params(ForceStrategy strategy) {
+EngineParams random_case_params() {
   EngineParams p;
   p.cylinder = Cylinder{4.0, 10.0};
   p.law = ContactLaw{1.0, 0.3};
   p.external_force = 0.25;
-  p.strategy = strategy;
   return p;
 }
 
-class ForcesVsReference : public ::testing::TestWithParam<ForceStrategy> {};
-
-TEST_P(ForcesVsReference, EveryGrainAndTheIntruder) {
-  const EngineParams p = random_case_params(GetParam());
+TEST(ForcesVsReference, EveryGrainAndTheIntruder) {
+  const EngineParams p = random_case_params();
   Grains g = test::random_grains(p.cylinder, 650, 0.5, 11);
   // Grains pressed into the wall, one with its centre beyond the wall.
   for (int i = 0; i < 4; ++i) g.y[i] = p.cylinder.radius - 0.3 + 0.2 * i, g.z[i] = 0.1 * i;
@@ -64,10 +61,10 @@ TEST_P(ForcesVsReference, EveryGrainAndTheIntruder) {
   EXPECT_GT(s.intruder_near().size(), 20u);
 }
 
-TEST_P(ForcesVsReference, IntruderPressedIntoTheWall) {
+TEST(ForcesVsReference, IntruderPressedIntoTheWall) {
   // The intruder overlaps the wall by 0.15 at an angle, moving outward and along the axis,
   // among grains (its wall force, spring and dashpot, adds to the grains' push).
-  EngineParams p = random_case_params(GetParam());
+  EngineParams p = random_case_params();
   p.counterforce = true;
   Grains g = test::random_grains(p.cylinder, 500, 0.5, 12);
   const double D = 3.0, rho = p.cylinder.radius - 0.5 * D + 0.15, angle = 2.2;
@@ -89,15 +86,6 @@ TEST_P(ForcesVsReference, IntruderPressedIntoTheWall) {
   EXPECT_EQ(wall_only.intruder().fx, 0.0);
   EXPECT_GT(std::abs(s.intruder().fy - wall_only.intruder().fy), 0.01);  // the grains push too
 }
-
-INSTANTIATE_TEST_SUITE_P(Strategies, ForcesVsReference,
-                         ::testing::Values(ForceStrategy::FullList, ForceStrategy::HalfListBuffers,
-                                           ForceStrategy::HalfListStored),
-                         [](const ::testing::TestParamInfo<ForceStrategy>& param) {
-                           std::string n = strategy_name(param.param);
-                           for (char& c : n) c = c == '-' ? '_' : c;
-                           return n;
-                         });
 
 TEST(WallForce, SpringDashpotAgainstAnInfiniteMass) {
   // One grain overlapping the wall by delta, moving outward at speed u along the normal.

@@ -9,7 +9,7 @@
 #include "cell_list.hpp"
 #include "grain_shares.hpp"
 #include "pair_kernel.hpp"
-#include "stored_step.hpp"
+#include "step.hpp"
 #include "support.hpp"
 
 namespace gd {
@@ -77,36 +77,35 @@ TEST(GrainShares, FusedPassIsTheSameForAnyDivision) {
   g.permute(cells.order(), sc, isc);
   std::vector<int> wall;
   build_wall_list(cyl.radius - 0.5 - 0.1, g, wall);
-  for (ListKind kind : {ListKind::Full, ListKind::Half}) {
-    NeighborList nl;
-    nl.build(kind, range, cyl, grid, cells, g);
-    const int n = int(g.size());
-    auto run = [&](GrainShares& shares) {
-      PairForces pf;
-      IntruderPush none;
-      pack_state(g, pf.packed);
-      const double w = forces_kick_drift(law, cyl, nl, wall, {}, none, nullptr, 5e-4, 1e-3, g.x,
-                                         g.y, g.z, n, shares, pf);
-      pf.packed.push_back(w);
-      return pf.packed;
-    };
-    GrainShares equal, skewed;
-    equal.reset(n, 2);
-    skewed.reset(n, 2);
-    skewed.record(0, 1.0);
-    skewed.record(1, 9.0);
-    skewed.rebalance({});
-    ASSERT_GT(skewed.hi(0), 1300);
-    const Doubles a = run(equal), b = run(skewed);
-    ASSERT_EQ(a.size(), b.size());
-    EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(double)), 0);
-    GrainShares one;
-    one.reset(n, 1);
-    omp_set_num_threads(1);
-    const Doubles c = run(one);
-    omp_set_num_threads(2);
-    EXPECT_EQ(std::memcmp(a.data(), c.data(), a.size() * sizeof(double)), 0);
-  }
+  NeighborList nl;
+  nl.build(range, cyl, grid, cells, g);
+  const int n = int(g.size());
+  const Intruder none_near;  // its list is empty: no pushes
+  const StepContext ctx{law, cyl, nl, wall, {}, g.x, g.y, g.z, none_near, 1e-3};
+  auto run = [&](GrainShares& shares) {
+    StepBuffers buf;
+    IntruderPush push;
+    pack_state(g, buf.packed);
+    const double w = close_open_pass(ctx, push, n, shares, buf, false);
+    buf.packed.push_back(w);
+    return buf.packed;
+  };
+  GrainShares equal, skewed;
+  equal.reset(n, 2);
+  skewed.reset(n, 2);
+  skewed.record(0, 1.0);
+  skewed.record(1, 9.0);
+  skewed.rebalance({});
+  ASSERT_GT(skewed.hi(0), 1300);
+  const Doubles a = run(equal), b = run(skewed);
+  ASSERT_EQ(a.size(), b.size());
+  EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(double)), 0);
+  GrainShares one;
+  one.reset(n, 1);
+  omp_set_num_threads(1);
+  const Doubles c = run(one);
+  omp_set_num_threads(2);
+  EXPECT_EQ(std::memcmp(a.data(), c.data(), a.size() * sizeof(double)), 0);
 }
 
 }  // namespace

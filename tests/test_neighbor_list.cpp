@@ -55,13 +55,12 @@ PairSet listed(const NeighborList& nl, const Grains& g, bool ordered) {
 
 class ListVsBruteForce : public ::testing::TestWithParam<std::uint64_t> {};
 
-TEST_P(ListVsBruteForce, FullAndHalfListsHoldExactlyThePairsInRange) {
+TEST_P(ListVsBruteForce, TheListHoldsExactlyThePairsInRangeTwice) {
   const Cylinder cyl{4.0, 9.0};  // short in x: many pairs cross the periodic boundary
   const double range = 1.25;
   Sorted s = sorted_random(cyl, 700, range, GetParam());
-  NeighborList full, half;
-  full.build(ListKind::Full, range, cyl, s.grid, s.cells, s.g);
-  half.build(ListKind::Half, range, cyl, s.grid, s.cells, s.g);
+  NeighborList full;
+  full.build(range, cyl, s.grid, s.cells, s.g);
 
   const PairSet ref_once = brute_force(cyl, s.g, range, false);
   const PairSet ref_twice = brute_force(cyl, s.g, range, true);
@@ -71,29 +70,7 @@ TEST_P(ListVsBruteForce, FullAndHalfListsHoldExactlyThePairsInRange) {
   ASSERT_GT(ref_once.size(), 1000u);
 
   EXPECT_EQ(listed(full, s.g, true), ref_twice);
-  EXPECT_EQ(listed(half, s.g, false), ref_once);
-  EXPECT_EQ(half.pairs() * 2, full.pairs());
-}
-
-TEST_P(ListVsBruteForce, HalfListTransposeMatchesTheRows) {
-  const Cylinder cyl{3.5, 8.0};
-  Sorted s = sorted_random(cyl, 400, 1.1, GetParam());
-  NeighborList half;
-  half.build(ListKind::Half, 1.1, cyl, s.grid, s.cells, s.g);
-  std::multiset<std::pair<int, int>> rows, cols;  // (pair index, slot)
-  for (std::size_t i = 0; i < half.rows(); ++i)
-    for (int p = half.start()[i]; p < half.start()[i + 1]; ++p) {
-      EXPECT_EQ(half.pair_row()[p], int(i));
-      rows.insert({p, half.index()[p]});
-    }
-  for (std::size_t j = 0; j < half.rows(); ++j)
-    for (int q = half.col_start()[j]; q < half.col_start()[j + 1]; ++q) {
-      cols.insert({half.col_pairs()[q], int(j)});
-      if (q > half.col_start()[j]) {
-        EXPECT_LT(half.col_pairs()[q - 1], half.col_pairs()[q]);
-      }
-    }
-  EXPECT_EQ(rows, cols);
+  EXPECT_EQ(ref_once.size() * 2, full.pairs());
 }
 
 // reach() against its definition, and the bound the slab numbering gives it: a grain's
@@ -105,7 +82,7 @@ TEST_P(ListVsBruteForce, ReachIsTheFurthestNeighbourAheadAndAtMostTwoSlabs) {
   Sorted s = sorted_random(cyl, 2400, range, GetParam());
   ASSERT_TRUE(s.grid.slabs());
   NeighborList nl;
-  nl.build(ListKind::Full, range, cyl, s.grid, s.cells, s.g);
+  nl.build(range, cyl, s.grid, s.cells, s.g);
   const int n = int(s.g.size());
   int reach = 0;
   for (int i = 0; i < n; ++i)
@@ -120,49 +97,6 @@ TEST_P(ListVsBruteForce, ReachIsTheFurthestNeighbourAheadAndAtMostTwoSlabs) {
   for (int ix = 0; ix + 1 < s.grid.nx(); ++ix)
     widest = std::max(widest, s.cells.cell_start((ix + 2) * per_slab) - s.cells.cell_start(ix * per_slab));
   EXPECT_LE(reach, widest + kGrainBlock);
-}
-
-// What the second sweep of two_step.hpp waits for, against its definition: every
-// neighbour block of b lies in [block_low(b), block_high(b)] or, across the seam, in the
-// wrap range that block_seam(b) names; the bounds are attained; and the neighbourhood is
-// symmetric (c holds a neighbour of b exactly when b holds one of c), which makes these
-// also the blocks that read b.
-TEST_P(ListVsBruteForce, BlockNeighbourhoodsMatchTheRows) {
-  const Cylinder cyl{4.0, 30.0};
-  const double range = 1.05;
-  Sorted s = sorted_random(cyl, 2400, range, GetParam());
-  NeighborList nl;
-  nl.build(ListKind::Full, range, cyl, s.grid, s.cells, s.g);
-  const int n = int(s.g.size()), nb = (n + kGrainBlock - 1) / kGrainBlock;
-  ASSERT_EQ(int(nl.block_low().size()), nb);
-  std::vector<std::set<int>> near(nb);
-  int wrap_low = nb, wrap_high = -1, seams = 0;
-  for (int b = 0; b < nb; ++b) {
-    int low = b, high = b, seam = 0;
-    for (int i = b * kGrainBlock; i < std::min(n, (b + 1) * kGrainBlock); ++i)
-      for (int j : nl.row(i)) {
-        near[b].insert(j / kGrainBlock);
-        const int ahead = j - b * kGrainBlock;
-        if (ahead >= n / 2) {
-          seam = 1, wrap_low = std::min(wrap_low, j / kGrainBlock);
-        } else if (ahead <= -n / 2) {
-          seam = -1, wrap_high = std::max(wrap_high, j / kGrainBlock);
-        } else {
-          low = std::min(low, j / kGrainBlock), high = std::max(high, j / kGrainBlock);
-        }
-      }
-    EXPECT_EQ(nl.block_low()[b], low) << b;
-    EXPECT_EQ(nl.block_high()[b], high) << b;
-    EXPECT_EQ(nl.block_seam()[b], seam) << b;
-    seams += seam != 0;
-  }
-  EXPECT_EQ(nl.wrap_low(), wrap_low);
-  EXPECT_EQ(nl.wrap_high(), wrap_high);
-  EXPECT_GT(seams, 0);  // the periodic cylinder has pairs across its seam
-  EXPECT_LT(wrap_high, nb / 2);
-  EXPECT_GE(wrap_low, nb / 2);
-  for (int b = 0; b < nb; ++b)
-    for (int c : near[b]) EXPECT_TRUE(near[c].count(b)) << b << " " << c;
 }
 
 TEST_P(ListVsBruteForce, IntruderAndWallListsMatchBruteForce) {

@@ -1,5 +1,5 @@
 // A System rebuilt from its restart state continues bit for bit: the final state hash
-// equals that of an uninterrupted run, for every force strategy.
+// equals that of an uninterrupted run.
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -9,18 +9,15 @@
 namespace gd {
 namespace {
 
-EngineParams small_params(ForceStrategy s) {
+EngineParams small_params() {
   EngineParams p;
   p.cylinder = Cylinder{3.5, 12};
   p.external_force = 0.3;
-  p.strategy = s;
   return p;
 }
 
-class Restart : public ::testing::TestWithParam<ForceStrategy> {};
-
-TEST_P(Restart, ContinuesBitForBit) {
-  const EngineParams p = small_params(GetParam());
+TEST(Restart, ContinuesBitForBit) {
+  const EngineParams p = small_params();
   System whole = test::relaxed_system(p, 0.6, 2.0, 0.05, 11);
   System first = whole;
   const long at_start = whole.rebuilds();  // the build at construction
@@ -42,21 +39,12 @@ TEST_P(Restart, ContinuesBitForBit) {
   EXPECT_EQ(grains_centre_of_mass(resumed).position, grains_centre_of_mass(whole).position);
 }
 
-INSTANTIATE_TEST_SUITE_P(AllStrategies, Restart,
-                         ::testing::Values(ForceStrategy::FullList, ForceStrategy::HalfListBuffers,
-                                           ForceStrategy::HalfListStored),
-                         [](const auto& param) {
-                           std::string n = strategy_name(param.param);
-                           for (char& c : n)
-                             if (c == '-') c = '_';
-                           return n;
-                         });
 
 // The README's promise for the default path: a run stopped at one thread count and resumed
 // at another ends on the same bits as the run made in one go at either.
 TEST(Restart, AtAnotherThreadCountTheDefaultPathContinuesBitForBit) {
-  for (ForceStrategy st : {ForceStrategy::FullList, ForceStrategy::HalfListStored}) {
-    const EngineParams p = small_params(st);
+  {
+    const EngineParams p = small_params();
     omp_set_num_threads(1);
     System whole = test::relaxed_system(p, 0.6, 2.0, 0.05, 11);
     System first = whole;
@@ -65,17 +53,17 @@ TEST(Restart, AtAnotherThreadCountTheDefaultPathContinuesBitForBit) {
     omp_set_num_threads(2);
     System resumed(p, first.restart_state());
     resumed.advance(3000 - 1234);
-    EXPECT_EQ(resumed.hash(), whole.hash()) << strategy_name(st) << ": 1 thread, then 2";
+    EXPECT_EQ(resumed.hash(), whole.hash()) << "1 thread, then 2";
     System back(p, resumed.restart_state());  // and the other way: from 2 threads to 1
     omp_set_num_threads(1);
     back.advance(500);
     whole.advance(500);
-    EXPECT_EQ(back.hash(), whole.hash()) << strategy_name(st) << ": 2 threads, then 1";
+    EXPECT_EQ(back.hash(), whole.hash()) << "2 threads, then 1";
   }
 }
 
 TEST(Restart, RejectsAStateWhoseReferencePositionsDoNotMatch) {
-  const EngineParams p = small_params(ForceStrategy::HalfListStored);
+  const EngineParams p = small_params();
   System s = test::relaxed_system(p, 0.6, 2.0, 0.05, 3);
   RestartState r = s.restart_state();
   r.ref_x.pop_back();

@@ -143,10 +143,10 @@ void check(const Config& c, const std::vector<std::string>& overridden) {
           "engine.max_overlap", "must be in (0, 5] (grain diameters)");
   require(finite(c.engine.skin) && c.engine.skin > 0 && c.engine.skin <= 1.0, "engine.skin",
           "must lie in (0, 1]");
-  require(c.engine.steps_per_sweep >= 0 && c.engine.steps_per_sweep <= 2, "engine.steps_per_sweep",
-          "must be 1, 2 or 0 (whichever is measured faster)");
+  require(c.engine.steps_per_sweep >= 0 && c.engine.steps_per_sweep <= 1, "engine.steps_per_sweep",
+          "must be 1 or 0 (the same: two steps per sweep were retired, bench/RESULTS.md)");
   try {
-    strategy_from_name(c.engine.strategy);
+    check_force_path(c.engine.strategy);
   } catch (const std::invalid_argument& e) {
     require(false, "engine.strategy", e.what());
   }
@@ -225,8 +225,6 @@ EngineParams Config::engine_params() const {
   p.skin = engine.skin;
   p.external_force = drive.force;
   p.counterforce = drive.counterforce;
-  p.strategy = strategy_from_name(engine.strategy);
-  p.steps_per_sweep = int(engine.steps_per_sweep);
   return p;
 }
 

@@ -56,8 +56,8 @@ struct Config {
     double skin = 0.05;
     std::string strategy = "full";
     double max_overlap = 1.0;  // a larger overlap stops a run (health.hpp): a grain swallowed
-    // Steps per sweep over the grains (`full` only; 0: whichever is measured faster; the
-    // same trajectory in every case).
+    // Retired: one step per sweep is the only one left (0 or 1, kept so that the configs
+    // stored in older run files still read).
     long steps_per_sweep = 0;
   } engine;
 

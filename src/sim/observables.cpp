@@ -14,7 +14,7 @@ std::array<double, 2> pair_terms(const System& s) {
   const NeighborList& nl = s.neighbors();
   const Cylinder& cyl = s.params().cylinder;
   const double k = s.params().law.k;
-  const double w = nl.kind() == ListKind::Full ? 0.5 : 1.0;
+  const double w = 0.5;  // the full list holds each pair twice
   return ordered_sum<2>(int(g.size()), [&](int i) {
     std::array<double, 2> t{};
     for (int j : nl.row(i)) {
@@ -106,14 +106,13 @@ std::vector<NormalForce> contact_network(const System& s) {
   const Intruder& in = s.intruder();
   const Cylinder& cyl = s.params().cylinder;
   const double k = s.params().law.k;
-  const bool full = s.neighbors().kind() == ListKind::Full;
   std::vector<NormalForce> out;
   auto add = [&](int a, int b, double d) {
     if (d > 0) out.push_back({std::min(a, b), std::max(a, b), k * d});
   };
   for (std::size_t i = 0; i < g.size(); ++i)
     for (int j : s.neighbors().row(int(i)))
-      if (!full || g.id[i] < g.id[j])
+      if (g.id[i] < g.id[j])  // each pair once
         add(g.id[i], g.id[j],
             overlap(1.0, cyl.min_image(g.x[i] - g.x[j]), g.y[i] - g.y[j], g.z[i] - g.z[j]));
   const double dij = 0.5 * (in.diameter + 1.0);

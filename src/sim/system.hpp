@@ -13,16 +13,19 @@
 #include "contact.hpp"
 #include "forces.hpp"
 #include "geometry.hpp"
+#include "grain_shares.hpp"
 #include "neighbor_list.hpp"
 #include "particles.hpp"
-#include "stored_step.hpp"
-#include "sweep_choice.hpp"
+#include "step.hpp"
 
 namespace gd {
 
-// Names used on the command line and in config files: "full", "half-buffers", "half-stored".
-ForceStrategy strategy_from_name(std::string_view name);  // throws std::invalid_argument
-const char* strategy_name(ForceStrategy s);
+// The force path, as run files record it (/run force_path). One is left: `full`, the
+// full neighbour list with each grain summing its own row (bitwise the same at any thread
+// count). The half-list paths were retired at 0.70x its speed (bench/RESULTS.md).
+inline constexpr const char* kForcePath = "full";
+// engine.strategy names: throws std::invalid_argument unless `name` is kForcePath.
+void check_force_path(std::string_view name);
 
 struct EngineParams {
   Cylinder cylinder;
@@ -34,23 +37,17 @@ struct EngineParams {
   // so the total force is zero and the system's centre of mass stays at rest.
   bool counterforce = false;
   bool hold_intruder = false;   // intruder fixed in place (packing preparation)
-  ForceStrategy strategy = ForceStrategy::FullList;  // see ARCHITECTURE.md
-  // `full` only: inner steps of advance() two per sweep over the grains
-  // (kernels/two_step.hpp), one, or 0: whichever is measured faster (sweep_choice.hpp).
-  // The trajectory is the same in every case.
-  int steps_per_sweep = 0;
-  // `full` only: where the inner steps write the next state. Auto: through the caches,
-  // and where the system's arrays outgrow kStreamFloor also past them, whichever is
-  // measured faster (sweep_choice.hpp); Cached or Streamed fix it. The trajectory is the
-  // same in every case.
+  // Where the fused passes write the next state: Auto streams it to memory past the
+  // caches once the arrays a step reads (System::memory_bytes()) outgrow kStreamFloor;
+  // Cached or Streamed fix it. The trajectory is the same in every case.
   enum class Stores { Auto, Cached, Streamed } stores = Stores::Auto;
 };
 
-// Below this size of the arrays a step reads (System::memory_bytes()) streamed stores are
-// not tried: the state then stays in the caches of any recent machine, and streaming it
-// to memory costs 11-13% (12,478 grains, 3.6 MB); at 99,820 grains (29 MB) they were
-// already 5-9% faster on the test machine, whose last-level cache is 32 MB per cluster of
-// cores (bench/RESULTS.md, fifth round). In between, the choice is measured.
+// Below this size of the arrays a step reads streamed stores are not used: the state
+// then stays in the caches of any recent machine, and streaming it to memory cost 11-13%
+// (12,478 grains, 3.6 MB); at 99,820 grains (29 MB) they were 5-9% faster on an AVX-512
+// machine whose last-level cache is 32 MB per cluster of cores (bench/RESULTS.md). Only
+// AVX-512 builds stream; the others ignore it.
 inline constexpr std::size_t kStreamFloor = std::size_t(8) << 20;
 
 // Everything a System needs to continue bit for bit: the arrays in memory order, the
@@ -75,7 +72,7 @@ class System {
 
   // `steps` steps; the same trajectory however a run is divided into calls, but a longer
   // call is faster: between its first and last step the grain arrays are not updated
-  // (stored_step.hpp), so read the state at the ends of calls.
+  // (step.hpp: the fused pass), so read the state at the ends of calls.
   void advance(long steps);
   void step() { advance(1); }
   // Multiply all velocities by `factor`.
@@ -97,10 +94,6 @@ class System {
   std::int64_t grain_images() const { return grain_images_; }
   double time() const { return double(steps_) * p_.dt; }
   long rebuilds() const { return rebuilds_; }
-  // Steps done two per sweep (kernels/two_step.hpp), and such sweeps cut short after one
-  // step because the list had expired.
-  long paired_steps() const { return paired_steps_; }
-  long pairs_cut_short() const { return pairs_cut_short_; }
   // Steps whose state went to memory past the caches (EngineParams::stores).
   long streamed_steps() const { return streamed_steps_; }
   std::uint64_t hash() const;
@@ -112,27 +105,23 @@ class System {
   std::span<const int> wall_near() const { return wall_near_; }
 
  private:
-  void rebuild();
+  StepContext context() const;
   // Whether the grains' largest squared displacement worst2 (or the intruder's) since the
   // last build has used up the skin.
   bool needs_rebuild(double worst2) const;
-  void drive_and_wall();  // the intruder's force from F_ex and the wall
-  // That, and the grains' push on the intruder read from a packed state; the grains'
-  // share of the push goes to push_.
-  void intruder_contacts(const Doubles& packed);
-  void move_intruder();  // the intruder's closing kick, then the next opening kick and drift
-  // After a fused pass that renewed push_: the intruder's force from it, then its move.
-  void close_step();
-  // Fused inner steps of advance(), `remaining` of them still to go: two in one sweep
-  // where two remain (cut short to one if the list expires after the first), else one.
-  // Returns the steps taken; worst2 is the largest squared displacement after them.
-  long inner_steps(long remaining, const SweepVariant& how, double& worst2);
-  // The ways of running the inner steps that EngineParams leaves open.
-  std::vector<SweepVariant> sweep_variants();
+  void rebuild();
+  // The grain arrays' positions and velocities from the packed state, if they lag it.
+  void sync_grains();
+  // The intruder's force: F_ex, the wall, then the grains' pushes of the last pass.
+  void intruder_force();
+  // The intruder's halves of a step (nothing while it is held).
+  void open_intruder();   // v += h f / m0, x += dt v
+  void close_intruder();  // v += h f / m0
+  // The forces of the packed state, the grains' closing kick with `kick`.
+  void compute_forces(bool kick);
+  bool stream() const;
   void check_params() const;
   void set_counterforce();  // EngineParams::counterforce as the grains' uniform push
-  // Forces on everything; the stored strategy can end with the grains' half kick.
-  void compute_forces(bool kick_grains);
 
   EngineParams p_;
   Grains g_;
@@ -140,18 +129,18 @@ class System {
   CellGrid grid_;
   CellList cells_;
   NeighborList nl_;
-  ForceWorkspace workspace_;
+  StepBuffers buf_;
   IntruderPush push_;
   GrainShares shares_;  // the threads' grains in the passes of a step
-  SweepChoice sweep_choice_;
   std::vector<int> intruder_near_, wall_near_;
   Doubles ref_x_, ref_y_, ref_z_;  // positions at the last rebuild
   double ref_in_[3] = {0, 0, 0};
   Doubles scratch_;
   Ints iscratch_;
+  bool stale_ = false;  // the grain arrays' x and v lag buf_.packed
   long steps_ = 0, rebuilds_ = 0;
   std::int64_t grain_images_ = 0;
-  long paired_steps_ = 0, pairs_cut_short_ = 0, streamed_steps_ = 0;
+  long streamed_steps_ = 0;
   int outgrows_caches_ = -1;  // memory_bytes() > kStreamFloor; -1: not yet known
 };
 
