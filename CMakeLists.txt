@@ -46,10 +46,11 @@ add_library(granudrag_core STATIC
 target_include_directories(granudrag_core PUBLIC src/sim src/setup)
 target_link_libraries(granudrag_core PUBLIC granudrag_kernels PRIVATE fmt::fmt granudrag_warnings)
 
-# The run configuration: TOML file + --set overrides, validated.
-add_library(granudrag_config STATIC src/config/config.cpp)
+# The run configuration: the table of keys (defaults, ranges, roles), TOML file + --set
+# overrides, validated.
+add_library(granudrag_config STATIC src/config/keys.cpp src/config/config.cpp)
 target_include_directories(granudrag_config PUBLIC src/config)
-target_link_libraries(granudrag_config PUBLIC granudrag_core PRIVATE tomlplusplus::tomlplusplus granudrag_warnings)
+target_link_libraries(granudrag_config PUBLIC granudrag_core PRIVATE tomlplusplus::tomlplusplus fmt::fmt granudrag_warnings)
 
 # Files: HDF5 layouts (packings, runs), atomic writes, provenance, LAMMPS data files.
 string(TOUPPER "${CMAKE_BUILD_TYPE}" _bt)

@@ -3,7 +3,7 @@ include(GoogleTest)
 
 set(GRANUDRAG_TEST_SOURCES
   test_cell_list.cpp test_neighbor_list.cpp test_forces.cpp test_collisions.cpp
-  test_conservation.cpp test_determinism.cpp test_packing.cpp test_config.cpp
+  test_conservation.cpp test_determinism.cpp test_packing.cpp test_config.cpp test_config_keys.cpp
   test_restart.cpp test_lammps_data.cpp test_run_file.cpp test_analysis.cpp
   test_statistics.cpp test_spectrum.cpp test_segments.cpp test_xdmf.cpp
   test_drag_table.cpp test_drag_fit.cpp test_health.cpp test_grain_shares.cpp test_sweep_choice.cpp

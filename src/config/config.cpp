@@ -1,5 +1,6 @@
 #include "config.hpp"
 
+#include "keys.hpp"
 #include "models.hpp"
 
 #include <algorithm>
@@ -14,62 +15,19 @@ namespace gd {
 
 namespace {
 
-using Slot = std::variant<double*, long*, bool*, std::string*>;
-
-struct Field {
-  std::string_view section, name;
-  bool required;
-  Slot (*bind)(Config&);
-  std::string key() const { return std::string(section) + "." + std::string(name); }
-};
-
-// Every key the file may hold; the order is the order of to_toml().
-const Field kFields[] = {
-    {"system", "phi", true, [](Config& c) -> Slot { return &c.system.phi; }},
-    {"system", "intruder_diameter", false, [](Config& c) -> Slot { return &c.system.intruder_diameter; }},
-    {"system", "radius", false, [](Config& c) -> Slot { return &c.system.radius; }},
-    {"system", "length", false, [](Config& c) -> Slot { return &c.system.length; }},
-    {"system", "wall", false, [](Config& c) -> Slot { return &c.system.wall; }},
-    {"contact", "k", false, [](Config& c) -> Slot { return &c.contact.k; }},
-    {"contact", "zeta", false, [](Config& c) -> Slot { return &c.contact.zeta; }},
-    {"drive", "force", true, [](Config& c) -> Slot { return &c.drive.force; }},
-    {"drive", "counterforce", false, [](Config& c) -> Slot { return &c.drive.counterforce; }},
-    {"run", "dt", false, [](Config& c) -> Slot { return &c.run.dt; }},
-    {"run", "steps", false, [](Config& c) -> Slot { return &c.run.steps; }},
-    {"run", "duration", false, [](Config& c) -> Slot { return &c.run.duration; }},
-    {"run", "seed", false, [](Config& c) -> Slot { return &c.run.seed; }},
-    {"run", "threads", false, [](Config& c) -> Slot { return &c.run.threads; }},
-    {"output", "sample_every", false, [](Config& c) -> Slot { return &c.output.sample_every; }},
-    {"output", "snapshot_every", false, [](Config& c) -> Slot { return &c.output.snapshot_every; }},
-    {"output", "checkpoint_every", false, [](Config& c) -> Slot { return &c.output.checkpoint_every; }},
-    {"packing", "tolerance", false, [](Config& c) -> Slot { return &c.packing.tolerance; }},
-    {"packing", "max_iterations", false, [](Config& c) -> Slot { return &c.packing.max_iterations; }},
-    {"packing", "from", false, [](Config& c) -> Slot { return &c.packing.from; }},
-    {"engine", "skin", false, [](Config& c) -> Slot { return &c.engine.skin; }},
-    {"engine", "strategy", false, [](Config& c) -> Slot { return &c.engine.strategy; }},
-    {"engine", "max_overlap", false, [](Config& c) -> Slot { return &c.engine.max_overlap; }},
-    {"engine", "steps_per_sweep", false, [](Config& c) -> Slot { return &c.engine.steps_per_sweep; }},
-};
-
 [[noreturn]] void fail(const std::string& source, std::string_view key, const std::string& what) {
   throw ConfigError(source + ": " + (key.empty() ? "" : "key '" + std::string(key) + "': ") + what);
 }
 
-const Field* find_field(std::string_view section, std::string_view name) {
-  for (const Field& f : kFields)
-    if (f.section == section && f.name == name) return &f;
-  return nullptr;
-}
-
 bool known_section(std::string_view section) {
-  for (const Field& f : kFields)
-    if (f.section == section) return true;
+  for (const ConfigKey& k : config_keys())
+    if (k.section == section) return true;
   return false;
 }
 
 // Store a TOML value into its slot, checking the type. Integers are accepted where a
 // real is expected; reals are never truncated into integers.
-void assign(const Field& f, Config& c, const toml::node& v, const std::string& where) {
+void assign(const ConfigKey& f, Config& c, const toml::node& v, const std::string& where) {
   auto expect = [&](bool ok, const char* wanted) {
     if (ok) return;
     std::ostringstream got;
@@ -105,23 +63,18 @@ void check(const Config& c, const std::vector<std::string>& overridden) {
         std::find(overridden.begin(), overridden.end(), std::string(key)) != overridden.end();
     fail(from_set ? "--set" : s, key, what);
   };
-  auto finite = [](double v) { return std::isfinite(v); };
+  // Each key on its own: its range or allowed values (keys.cpp).
+  Config copy = c;
+  for (const ConfigKey& k : config_keys()) {
+    const std::string why = k.refusal(k.bind(copy));
+    require(why.empty(), k.key(), why);
+  }
+  // Conditions between keys (each key's `relation` in keys.cpp).
   const auto& sy = c.system;
-  require(finite(sy.phi) && sy.phi > 0 && sy.phi < 0.74, "system.phi",
-          "must lie in (0, 0.74), got " + std::to_string(sy.phi));
-  require(finite(sy.intruder_diameter) && sy.intruder_diameter > 0, "system.intruder_diameter",
-          "must be positive");
-  require(finite(sy.radius) && sy.radius >= 0.5 * sy.intruder_diameter + 1.0, "system.radius",
+  require(sy.radius >= 0.5 * sy.intruder_diameter + 1.0, "system.radius",
           "must be at least intruder_diameter / 2 + 1 (the intruder and a grain beside it)");
-  require(finite(sy.length) && sy.length >= 3.0 * (1.0 + c.engine.skin) &&
-              sy.length >= sy.intruder_diameter + 1.0,
+  require(sy.length >= 3.0 * (1.0 + c.engine.skin) && sy.length >= sy.intruder_diameter + 1.0,
           "system.length", "must be at least 3 (1 + skin) and intruder_diameter + 1");
-  require(sy.wall == "smooth", "system.wall",
-          "only \"smooth\" is available (a bumpy wall is planned), got \"" + sy.wall + "\"");
-  require(finite(c.contact.k) && c.contact.k > 0, "contact.k", "must be positive");
-  require(finite(c.contact.zeta) && c.contact.zeta >= 0, "contact.zeta", "must be >= 0");
-  require(finite(c.drive.force), "drive.force", "must be a finite number");
-  require(finite(c.run.dt) && c.run.dt > 0, "run.dt", "must be positive");
   // The shortest contact is an undamped grain pair (mu = 1/2): damping only lengthens it.
   const double t_contact = contact_time(ContactLaw{c.contact.k, 0.0}, 0.5);
   require(t_contact / c.run.dt >= 20, "run.dt",
@@ -129,27 +82,6 @@ void check(const Config& c, const std::vector<std::string>& overridden) {
               std::to_string(t_contact / c.run.dt) + " steps, fewer than 20");
   require((c.run.steps > 0) != (c.run.duration > 0), "run.steps",
           "give exactly one of run.steps and run.duration, positive");
-  require(c.run.steps >= 0, "run.steps", "must be >= 0");
-  require(finite(c.run.duration) && c.run.duration >= 0, "run.duration", "must be >= 0");
-  require(c.run.seed >= 0, "run.seed", "must be >= 0");
-  require(c.run.threads >= 0 && c.run.threads <= 4096, "run.threads", "must be in [0, 4096]");
-  require(c.output.sample_every >= 1, "output.sample_every", "must be >= 1");
-  require(c.output.snapshot_every >= 0, "output.snapshot_every", "must be >= 0 (0: none)");
-  require(c.output.checkpoint_every >= 0, "output.checkpoint_every", "must be >= 0 (0: every 10 minutes of wall time)");
-  require(finite(c.packing.tolerance) && c.packing.tolerance > 0, "packing.tolerance",
-          "must be positive");
-  require(c.packing.max_iterations > 0, "packing.max_iterations", "must be positive");
-  require(finite(c.engine.max_overlap) && c.engine.max_overlap > 0 && c.engine.max_overlap <= 5.0,
-          "engine.max_overlap", "must be in (0, 5] (grain diameters)");
-  require(finite(c.engine.skin) && c.engine.skin > 0 && c.engine.skin <= 1.0, "engine.skin",
-          "must lie in (0, 1]");
-  require(c.engine.steps_per_sweep >= 0 && c.engine.steps_per_sweep <= 2, "engine.steps_per_sweep",
-          "must be 1, 2 or 0 (whichever is measured faster)");
-  try {
-    strategy_from_name(c.engine.strategy);
-  } catch (const std::invalid_argument& e) {
-    require(false, "engine.strategy", e.what());
-  }
 }
 
 }  // namespace
@@ -172,7 +104,7 @@ Config parse_config(std::string_view text, const std::string& source,
     const toml::table* t = snode.as_table();
     if (!t) fail(source, sec, "expected a [" + sec + "] table");
     for (auto&& [kname, knode] : *t) {
-      const Field* f = find_field(sec, kname.str());
+      const ConfigKey* f = find_config_key(sec, kname.str());
       if (!f) fail(source, sec + "." + std::string(kname.str()), "unknown key");
       assign(*f, c, knode, source);
     }
@@ -183,7 +115,7 @@ Config parse_config(std::string_view text, const std::string& source,
     if (eq == std::string::npos || dot == std::string::npos || dot > eq)
       throw ConfigError("--set " + o + ": expected section.key=value");
     const std::string sec = o.substr(0, dot), key = o.substr(dot + 1, eq - dot - 1);
-    const Field* f = find_field(sec, key);
+    const ConfigKey* f = find_config_key(sec, key);
     if (!f) fail("--set", sec + "." + key, "unknown key");
     const std::string value = o.substr(eq + 1);
     toml::table one;
@@ -195,7 +127,7 @@ Config parse_config(std::string_view text, const std::string& source,
     assign(*f, c, *one.get("v"), "--set");
     given.push_back(f->key());
   }
-  for (const Field& f : kFields) {
+  for (const ConfigKey& f : config_keys()) {
     if (!f.required) continue;
     const bool in_file = doc.at_path(f.key()).node() != nullptr;
     if (!in_file && std::find(given.begin(), given.end(), f.key()) == given.end())
@@ -233,7 +165,7 @@ EngineParams Config::engine_params() const {
 std::vector<std::string> differing_keys(const Config& a, const Config& b) {
   std::vector<std::string> keys;
   Config ca = a, cb = b;
-  for (const Field& f : kFields) {
+  for (const ConfigKey& f : config_keys()) {
     const bool same = std::visit(
         [&](auto* pa) {
           using T = std::remove_pointer_t<decltype(pa)>;
@@ -248,7 +180,7 @@ std::vector<std::string> differing_keys(const Config& a, const Config& b) {
 std::string Config::to_toml() const {
   toml::table root;
   Config copy = *this;
-  for (const Field& f : kFields) {
+  for (const ConfigKey& f : config_keys()) {
     const std::string sec(f.section);
     if (!root.contains(sec)) root.insert(sec, toml::table{});
     toml::table& t = *root[sec].as_table();

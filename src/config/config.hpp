@@ -17,49 +17,53 @@ struct ConfigError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The values; their defaults, ranges and roles are in keys.cpp (one entry per key, listed by
+// `granudrag config --keys`), and Config() sets every member to its key's default.
 struct Config {
   struct System {
-    double phi = 0;  // required
-    double intruder_diameter = 5.0;
-    double radius = 7.5;
-    double length = 60.0;
-    std::string wall = "smooth";
+    double phi{};  // required
+    double intruder_diameter{};
+    double radius{};
+    double length{};
+    std::string wall;
   } system;
   struct Contact {
-    double k = 1.0;
-    double zeta = 0.1;
+    double k{};
+    double zeta{};
   } contact;
   struct Drive {
-    double force = 0;  // required
+    double force{};  // required
     // -force / N on every grain as well: the total momentum stays zero, so the system's
     // centre of mass stays at rest (the grains' drifts back at -m0 V / N, 1% of V at D 5).
-    bool counterforce = false;
+    bool counterforce{};
   } drive;
   struct Run {
-    double dt = 1e-3;
-    long steps = 0;       // steps or duration, exactly one
-    double duration = 0;
-    long seed = 1;
-    long threads = 0;     // 0: OMP_NUM_THREADS or all cores
+    double dt{};
+    long steps{};  // steps or duration, exactly one
+    double duration{};
+    long seed{};
+    long threads{};  // 0: OMP_NUM_THREADS or all cores
   } run;
   struct Output {
-    long sample_every = 100;
-    long snapshot_every = 0;    // 0: no snapshots
-    long checkpoint_every = 0;  // 0: every 10 minutes of wall-clock time
+    long sample_every{};
+    long snapshot_every{};    // 0: no snapshots
+    long checkpoint_every{};  // 0: every 10 minutes of wall-clock time
   } output;
   struct Packing {
-    double tolerance = 1e-9;  // largest residual force on a grain
-    long max_iterations = 200000;
-    std::string from;         // a packing HDF5 file or a LAMMPS data file
+    double tolerance{};  // largest residual force on a grain
+    long max_iterations{};
+    std::string from;  // a packing HDF5 file or a LAMMPS data file
   } packing;
   struct Engine {
-    double skin = 0.05;
-    std::string strategy = "full";
-    double max_overlap = 1.0;  // a larger overlap stops a run (health.hpp): a grain swallowed
+    double skin{};
+    std::string strategy;
+    double max_overlap{};  // a larger overlap stops a run (health.hpp): a grain swallowed
     // Steps per sweep over the grains (`full` only; 0: whichever is measured faster; the
     // same trajectory in every case).
-    long steps_per_sweep = 0;
+    long steps_per_sweep{};
   } engine;
+
+  Config();  // every key at its default (keys.cpp)
 
   std::string source;  // where it was read from, for messages
 
@@ -74,7 +78,8 @@ Config parse_config(std::string_view text, const std::string& source,
                     const std::vector<std::string>& overrides = {});
 Config load_config(const std::string& path, const std::vector<std::string>& overrides = {});
 
-// The keys ("section.key") whose values differ between two configs.
+// The keys ("section.key") whose values differ between two configs, in table order
+// (keys.hpp says which of them a resumed run or a drag table may differ in).
 std::vector<std::string> differing_keys(const Config& a, const Config& b);
 
 }  // namespace gd
