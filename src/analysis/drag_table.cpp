@@ -12,6 +12,7 @@
 #include <tuple>
 
 #include "h5.hpp"
+#include "keys.hpp"
 #include "models.hpp"
 #include "run_file.hpp"
 #include "summary.hpp"
@@ -47,19 +48,6 @@ double normalised_drag(double F, double D, double phi) {
 }
 
 namespace {
-
-bool ignored_key(const std::string& key) {
-  static const char* const exact[] = {"system.phi",   "system.intruder_diameter",
-                                      "drive.force",  "run.steps",
-                                      "run.duration", "run.seed",
-                                      "run.threads"};
-  static const char* const prefixes[] = {"output.", "packing.", "engine."};
-  for (const char* k : exact)
-    if (key == k) return true;
-  for (const char* p : prefixes)
-    if (key.rfind(p, 0) == 0) return true;
-  return false;
-}
 
 // The value of a physics key, for messages ("" for a key not listed here).
 std::string value_of(const Config& c, const std::string& key) {
@@ -104,10 +92,11 @@ std::string g10(double v) { return fmt::format("{:.10g}", v); }
 
 }  // namespace
 
+// The physics is what the keys of role `model` (keys.cpp) set.
 std::vector<std::string> model_differences(const Config& a, const Config& b) {
   std::vector<std::string> keys;
   for (const std::string& k : differing_keys(a, b))
-    if (!ignored_key(k)) keys.push_back(k);
+    if (key_has_role(k, role::model)) keys.push_back(k);
   return keys;
 }
 

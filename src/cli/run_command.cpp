@@ -10,6 +10,7 @@
 #include "common.hpp"
 #include "h5.hpp"
 #include "health.hpp"
+#include "keys.hpp"
 #include "observables.hpp"
 #include "pack_file.hpp"
 #include "progress.hpp"
@@ -76,13 +77,12 @@ Snapshot snapshot_of(const System& s) {
   return f;
 }
 
-// A resumed run must be the same run: only its length, thread count and checkpoint
-// interval may change (and where its packing came from, which no longer matters).
+// A resumed run must be the same run: only the keys of role `resume` may change (keys.cpp:
+// its length, thread count and checkpoint interval, and the packing's keys, which no
+// longer matter).
 void check_same_run(const Config& stored, const Config& c, const std::string& path) {
   for (const std::string& key : differing_keys(stored, c)) {
-    if (key == "run.steps" || key == "run.duration" || key == "run.threads" ||
-        key == "output.checkpoint_every" || key.rfind("packing.", 0) == 0)
-      continue;
+    if (key_has_role(key, role::resume)) continue;
     throw ConfigError(fmt::format("{}: key '{}': differs from the run being resumed ({}); "
                                   "a resumed run must keep its physics and output settings",
                                   c.source, key, path));
