@@ -21,6 +21,7 @@ pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(tomlplusplus REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 
 add_library(granudrag_warnings INTERFACE)
 target_compile_options(granudrag_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow)
@@ -78,9 +79,10 @@ target_link_libraries(granudrag_analysis PUBLIC granudrag_config PRIVATE Eigen3:
 
 add_executable(granudrag src/cli/main.cpp src/cli/progress.cpp src/cli/common.cpp
   src/cli/pack_command.cpp src/cli/run_command.cpp src/cli/analyze_command.cpp src/cli/export_lammps.cpp
-  src/cli/drag_table_command.cpp src/cli/verify_command.cpp)
+  src/cli/drag_table_command.cpp src/cli/verify_command.cpp src/cli/config_command.cpp)
 target_include_directories(granudrag PRIVATE src/cli)
-target_link_libraries(granudrag PRIVATE granudrag_config granudrag_io granudrag_analysis CLI11::CLI11 fmt::fmt granudrag_warnings)
+target_link_libraries(granudrag PRIVATE granudrag_config granudrag_io granudrag_analysis CLI11::CLI11 fmt::fmt
+  nlohmann_json::nlohmann_json granudrag_warnings)
 target_compile_definitions(granudrag PRIVATE GRANUDRAG_VERSION="${PROJECT_VERSION}")
 
 if(GRANUDRAG_TESTS)

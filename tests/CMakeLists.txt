@@ -33,6 +33,8 @@ granudrag_cli_test(verify ${small})
 granudrag_cli_test(thread_env ${small})
 granudrag_cli_test(analysis_reference ${small})
 set_tests_properties(cli.analysis_reference PROPERTIES SKIP_RETURN_CODE 77)
+# `granudrag config --keys --json` against the resolved demo config.
+granudrag_cli_test(config_keys ${PROJECT_SOURCE_DIR}/runs/demo.toml)
 # Every committed run config is valid.
 file(GLOB GRANUDRAG_RUN_CONFIGS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/runs/*.toml
      ${PROJECT_SOURCE_DIR}/runs/table/*.toml)

@@ -5,6 +5,7 @@
 
 #include "config.hpp"
 #include "analyze_command.hpp"
+#include "config_command.hpp"
 #include "drag_table_command.hpp"
 #include "export_lammps.hpp"
 #include "h5.hpp"
@@ -60,9 +61,8 @@ int main(int argc, char** argv) {
   gd::VerifyArgs verify_args;
   auto* verify = gd::add_verify_subcommand(app, verify_args);
 
-  auto* config = app.add_subcommand("config", "check a config file and print it resolved, with every default");
-  config->add_option("CONFIG", config_path, "TOML config file")->required();
-  config->add_option("--set", overrides, "override a key: section.key=value (repeatable)");
+  gd::ConfigArgs config_args;
+  auto* config = gd::add_config_subcommand(app, config_args);
 
   try {
     app.parse(argc, argv);
@@ -76,10 +76,7 @@ int main(int argc, char** argv) {
     if (*analyze) return gd::analyze_command(analyze_args);
     if (*drag_table) return gd::drag_table_command(drag_args, argc, argv);
     if (*verify) return gd::verify_command(verify_args, argc, argv);
-    if (*config) {
-      std::fputs(gd::load_config(config_path, overrides).to_toml().c_str(), stdout);
-      return 0;
-    }
+    if (*config) return gd::config_command(config_args);
   } catch (const std::exception& e) {
     // What was printed goes first: in a log that holds both streams the error then stands
     // at the end, after the report it belongs to (stdout is buffered when redirected).
