@@ -41,9 +41,11 @@ A sweep file (YAML; every key but the lists of forces optional):
                                         # merge: the sweep's, SMALL_DEFAULTS', small's
 
 Every run gets --set system.phi, system.intruder_diameter, drive.force, run.seed,
-packing.from; packings get the same overrides less those of the drive, the run length,
-the output and contact.zeta (FIRE runs with zeta = 0), so the runs of one (case, seed)
-that differ only in force or zeta share one packing.
+packing.from; packings get the same overrides, but only of the keys the packing is made
+from and the tuning keys (roles `packing` and `tuning` of `granudrag config --keys`), so
+the runs of one (case, seed) that differ only in force, zeta or length share one packing.
+The roles of the keys (which ones a packing, a model or a resumed run depends on) come
+from the granudrag binary (src/config/keys.cpp), read once.
 """
 from __future__ import annotations
 
@@ -117,9 +119,6 @@ SMALL_DEFAULTS = {
     },
     "force_overrides": [],
 }
-
-# Keys that do not change the packing (granudrag pack ignores them).
-_NOT_FOR_PACKING = ("drive.", "run.duration", "run.steps", "output.", "contact.zeta", "run.dt")
 
 PLOTS = {  # plot kind -> what it reads
     "drag_law": "table",
@@ -248,24 +247,49 @@ def load(path: str, scale: str = "full") -> dict:
 
 
 class Resolver:
-    """Resolved configs from `granudrag config` (it validates every key), cached."""
+    """Resolved configs from `granudrag config` (it validates every key), cached; and the
+    keys' roles from `granudrag config --keys --json` (src/config/keys.cpp), read once."""
 
     def __init__(self, granudrag: str):
         self.granudrag = granudrag
         self.cache: dict[tuple, dict] = {}
+        self._roles: dict[str, set[str]] | None = None
+
+    def _granudrag(self, *args: str) -> str:
+        if not (os.path.isfile(self.granudrag) and os.access(self.granudrag, os.X_OK)):
+            raise SweepError(f"granudrag binary '{self.granudrag}' not found: build it "
+                             "(cmake --preset release && cmake --build --preset release) "
+                             "or pass --config granudrag=PATH")
+        try:
+            p = subprocess.run([self.granudrag, *args], capture_output=True, text=True)
+        except OSError as e:
+            raise SweepError(f"cannot run the granudrag binary '{self.granudrag}': {e}") from None
+        if p.returncode != 0:
+            raise SweepError(f"granudrag {' '.join(args)} (binary {self.granudrag}) exited "
+                             f"{p.returncode}:\n{p.stderr.strip() or '(no message)'}")
+        return p.stdout
 
     def __call__(self, base: str, sets: list[str]) -> dict:
         key = (base, tuple(sets))
         if key not in self.cache:
-            if not (os.path.isfile(self.granudrag) and os.access(self.granudrag, os.X_OK)):
-                raise SweepError(f"granudrag binary '{self.granudrag}' not found: build it "
-                                 "(cmake --preset release && cmake --build --preset release) "
-                                 "or pass --config granudrag=PATH")
-            p = subprocess.run([self.granudrag, "config", base, *sets], capture_output=True, text=True)
-            if p.returncode != 0:
-                raise SweepError(f"granudrag config {base} {' '.join(sets)}:\n{p.stderr.strip()}")
-            self.cache[key] = tomllib.loads(p.stdout)
+            self.cache[key] = tomllib.loads(self._granudrag("config", base, *sets))
         return self.cache[key]
+
+    def roles(self) -> dict[str, set[str]]:
+        """Each key ("section.name") and its roles: model, packing, tuning, resume, ..."""
+        if self._roles is None:
+            out = self._granudrag("config", "--keys", "--json")
+            try:
+                self._roles = {k["key"]: set(k["roles"]) for k in json.loads(out)}
+            except (ValueError, TypeError, KeyError) as e:
+                raise SweepError(f"granudrag config --keys --json (binary {self.granudrag}): "
+                                 f"not a list of keys with roles ({e}); is the binary older than "
+                                 "this workflow?") from None
+        return self._roles
+
+    def with_role(self, *roles: str) -> frozenset[str]:
+        """The keys that have any of `roles`."""
+        return frozenset(k for k, r in self.roles().items() if r & set(roles))
 
 
 def expand(sw: dict, repo: str, resolve: Resolver, threads_override: int | None = None) -> dict:
@@ -317,6 +341,10 @@ def expand(sw: dict, repo: str, resolve: Resolver, threads_override: int | None 
         if "segment_scale" in analysis:
             analyze_args += ["--scale", str(analysis["segment_scale"])]
 
+    # A packing is made with the keys it is made from and the tuning keys (the thread
+    # count, engine.*): it is shared by the runs that agree on those.
+    for_packing = resolve.with_role("packing", "tuning")
+    resumable = resolve.with_role("resume")
     packs, runs = {}, {}
     for phi, D in cases:
         phi, D = float(phi), float(D)
@@ -342,9 +370,9 @@ def expand(sw: dict, repo: str, resolve: Resolver, threads_override: int | None 
                 steps = cfg["run"]["steps"] or int(round(cfg["run"]["duration"] / cfg["run"]["dt"]))
                 N = grain_count(phi, D, R, Lx)
                 for seed in seeds:
-                    pack_sets = {k: v for k, v in common.items() if not k.startswith(_NOT_FOR_PACKING)}
+                    pack_sets = {k: v for k, v in common.items() if k in for_packing}
                     pack_tag = "".join(f"_{k.split('.')[-1]}{fmt_num(v)}" for k, v in zip(vary_keys, vals)
-                                       if not k.startswith(_NOT_FOR_PACKING))
+                                       if k in for_packing)
                     pack_id = f"phi{fmt_phi(phi)}_D{D:g}{pack_tag}_s{seed}"
                     pack_args = set_args(sorted(pack_sets.items())) + set_args([("run.seed", int(seed))])
                     if pack_id in packs and packs[pack_id]["args"] != pack_args:
@@ -356,15 +384,13 @@ def expand(sw: dict, repo: str, resolve: Resolver, threads_override: int | None 
                         raise SweepError(f"{path}: run {run_id} appears twice")
                     run_sets = sorted(common.items()) + [("drive.force", F), ("run.seed", int(seed))]
                     runs[run_id] = {"id": run_id, "pack": pack_id, "base": base,
-                                    "args": set_args(run_sets), "work_tag": work_tag(cfg, F, seed),
+                                    "args": set_args(run_sets), "work_tag": work_tag(cfg, F, seed, resumable),
                                     "phi": phi, "D": D, "F_ex": F,
                                     "F_norm": Fn, "seed": int(seed), "N": N, "steps": steps,
                                     "threads": threads, "vary": dict(zip(vary_keys, vals))}
-    # drag-table refuses runs of different models (src/analysis/drag_table.hpp): a `vary`
-    # key other than these changes the model.
-    same_model = ("system.phi", "system.intruder_diameter", "drive.", "run.", "output.",
-                  "packing.", "engine.")
-    changes_model = any(not k.startswith(same_model) for k in vary_keys)
+    # drag-table refuses runs of different models: those that differ in a key of role model.
+    model_keys = resolve.with_role("model")
+    changes_model = any(k in model_keys for k in vary_keys)
     allow_mixed = bool(sw.get("allow_mixed", changes_model))
     figures = {}
     for fig in sw.get("figures") or []:
@@ -384,17 +410,14 @@ def expand(sw: dict, repo: str, resolve: Resolver, threads_override: int | None 
             "figures": figures, "analyze_args": analyze_args, "allow_mixed": allow_mixed}
 
 
-# The keys a resumed run may change (src/cli/run_command.cpp: check_same_run): its length,
-# threads, checkpoint interval and where its packing came from.
-_RESUMABLE_CHANGES = ("run.steps", "run.duration", "run.threads", "output.checkpoint_every")
-
-
-def work_tag(cfg: dict, F: float, seed: int) -> str:
+def work_tag(cfg: dict, F: float, seed: int, resumable) -> str:
     """8 hex digits naming a run's settings (its resolved config, force and seed) less the
-    keys a resumed run may change: a run whose physics or output settings changed gets a
-    new working file, one that only got longer keeps its file and is extended."""
+    keys a resumed run may change (`resumable`: those of role resume, which
+    src/cli/run_command.cpp's check_same_run lets through): a run whose physics or output
+    settings changed gets a new working file, one that only got longer keeps its file and
+    is extended."""
     flat = {f"{sec}.{k}": v for sec, tab in cfg.items() if isinstance(tab, dict) for k, v in tab.items()}
-    keep = {k: v for k, v in flat.items() if k not in _RESUMABLE_CHANGES and not k.startswith("packing.")}
+    keep = {k: v for k, v in flat.items() if k not in resumable}
     keep["drive.force"], keep["run.seed"] = F, int(seed)
     return hashlib.sha1(json.dumps(keep, sort_keys=True, default=str).encode()).hexdigest()[:8]
 
