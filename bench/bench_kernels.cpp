@@ -167,7 +167,7 @@ void BM_Step(benchmark::State& st, Stores stores) {
   // The same force per unit of the intruder's cross-section at every size (0.5 at D = 5):
   // the million grains' D = 1 intruder pulled with 0.5 runs through the packing, and the
   // grains it pushes had the lists rebuilt every ~100 steps where the D = 5 one's last
-  // ~1,500 (bench/RESULTS.md).
+  // ~1,500 (bench/LOG.md).
   const double d = p.intruder.diameter / 5.0;
   ep.external_force = 0.5 * d * d;
   ep.stores = stores;
@@ -207,7 +207,7 @@ GD_STEP_VARIANTS(->Args({2, 1})->Args({2, 2})->ArgNames({"large", "threads"})
 BENCHMARK(BM_ForcePass)->Args({2, 1})->Args({2, 2})->ArgNames({"large", "threads"})
     ->Unit(benchmark::kMicrosecond)->UseRealTime();
 
-// The core's rates, for the limit estimate in bench/RESULTS.md.
+// The core's rates, for the limit estimate in bench/LOG.md.
 // 1 / sqrt(x) by a sqrt and a division (the pair law's), in full vectors from L1.
 void BM_RateSqrtDiv(benchmark::State& st) {
   Doubles a(4096, 1.5);

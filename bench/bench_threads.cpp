@@ -1,5 +1,5 @@
 // bench/bench_threads.cpp: what the machine charges for threads working together, for
-// the 2-thread analysis in bench/RESULTS.md (fifth round):
+// the 2-thread analysis in bench/LOG.md (fifth round):
 //
 //   BM_LineRoundTrip  one cache line handed from one thread to the other and back
 //   BM_ForkJoin       an empty `#pragma omp parallel`

@@ -10,6 +10,10 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 CONFIG = ROOT / "runs/table/phi0.620_D5.toml"
+# The systems a benchmark may run: config, and the force on the intruder (the same per unit
+# of its cross-section: 0.5 at D = 5).
+SYSTEMS = {"small": (CONFIG, 0.5),  # 12,478 grains
+           "large": (ROOT / "bench/large.toml", 2.0)}  # 99,820 grains, D = 10
 IN_SPEED = ROOT / "bench/lammps/in.speed"
 IN_SPEED_LIGGGHTS = ROOT / "bench/liggghts/in.speed"
 FORCE = 0.5
@@ -38,16 +42,17 @@ def ensure_granudrag(path):
                    check=True, cwd=ROOT)
 
 
-def make_packing(gd, work):
-    pack = work / "pack.h5"
+def make_packing(gd, work, system="small"):
+    tag = "" if system == "small" else "_" + system
+    pack = work / f"pack{tag}.h5"
     if not pack.exists():
-        print("making the packing (FIRE, about 10 s) ...", flush=True)
-        sh([str(gd), "pack", str(CONFIG), "-o", str(pack), "--set", "packing.tolerance=1e-6",
+        print(f"making the {system} packing (FIRE; 10 s small, minutes large) ...", flush=True)
+        sh([str(gd), "pack", str(SYSTEMS[system][0]), "-o", str(pack), "--set", "packing.tolerance=1e-6",
             "--set", "packing.max_iterations=20000"])
-    data = work / "pack.data"
+    data = work / f"pack{tag}.data"
     if not data.exists():
         sh([str(gd), "export-lammps", str(pack), "-o", str(data)])
-    zcyl = work / "zcyl.data"
+    zcyl = work / f"zcyl{tag}.data"
     if not zcyl.exists():
         zcyl.write_text(turn_to_z(data.read_text()))
     return pack, zcyl
@@ -76,17 +81,17 @@ def turn_to_z(text):
     return "\n".join(out)
 
 
-def run_granudrag(gd, pack, threads, steps, work, force=FORCE, sets=(), cpu=None):
+def run_granudrag(gd, pack, threads, steps, work, force=FORCE, sets=(), cpu=None, config=CONFIG):
     """steps/s of one run's time loop (on processor `cpu` alone if given)."""
-    return timed_run(gd, pack, threads, steps, work, force, sets, cpu)[0]
+    return timed_run(gd, pack, threads, steps, work, force, sets, cpu, config)[0]
 
 
-def timed_run(gd, pack, threads, steps, work, force=FORCE, sets=(), cpu=None):
+def timed_run(gd, pack, threads, steps, work, force=FORCE, sets=(), cpu=None, config=CONFIG):
     """(steps/s of the time loop, list rebuilds) of one `granudrag run` from `pack`,
     pinned to processor `cpu` with taskset if given."""
     extra = [a for kv in sets for a in ("--set", kv)]
     pin = [] if cpu is None else ["taskset", "-c", str(cpu)]
-    r = sh(pin + [str(gd), "run", str(CONFIG), "-o", str(work / "gd_run.h5"), "--force",
+    r = sh(pin + [str(gd), "run", str(config), "-o", str(work / "gd_run.h5"), "--force",
             "--set", f"packing.from={pack}", "--set", f"run.threads={threads}",
             "--set", f"run.steps={steps}", "--set", "run.duration=0",
             "--set", f"drive.force={force}", "--set", "output.checkpoint_every=0",

@@ -11,7 +11,7 @@
 // order of a long cylinder, neighbours are up to a 32-cell cube apart (2 MB at R = 15), the
 // first touches jump about inside it, and once the state outgrows the last-level cache each
 // is a memory round trip: the pair kernel cost 2.8x more per grain at a million grains than
-// at 100,000 (bench/RESULTS.md). Fatter cross-sections keep 3-D Morton order.
+// at 100,000 (bench/LOG.md). Fatter cross-sections keep 3-D Morton order.
 #pragma once
 #include <cstdint>
 #include <span>

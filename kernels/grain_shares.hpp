@@ -6,7 +6,7 @@
 // bits. They start equal; after each timed pass, rebalance() moves the boundaries so that
 // each thread's share of the work is proportional to the speed it showed. Cores of one
 // machine need not be equally fast: hybrid desktop CPUs have fast and slow cores, and on
-// shared machines a core's speed changes with its neighbours' load (bench/RESULTS.md).
+// shared machines a core's speed changes with its neighbours' load (bench/LOG.md).
 // Boundaries move a little at a time, so a grain stays with the core whose cache has it.
 #pragma once
 #include <span>

@@ -5,7 +5,7 @@
 // Why packed: the rows of a Verlet list address grains at random, so reading them from
 // the structure-of-arrays store takes six gathers per side. On the AMD cores measured
 // here a gather of eight doubles costs about as much as eight loads, and the gathers were
-// most of the kernel (bench/RESULTS.md). Packed, one grain's position and velocity are
+// most of the kernel (bench/LOG.md). Packed, one grain's position and velocity are
 // one 64-byte line: eight vector loads and a transpose give eight pairs' inputs.
 #pragma once
 #include "aligned.hpp"

@@ -12,7 +12,7 @@
 //   fused pass    close_open_pass(): the closing pass of one step and the opening pass
 //                 of the next in one sweep, packed state in, packed state out. The grain
 //                 arrays are not touched: between two steps nobody reads them, and one
-//                 sweep moves half the bytes of two (bench/RESULTS.md).
+//                 sweep moves half the bytes of two (bench/LOG.md).
 //
 // Each chunk of grains gets its forces in the same order from the same inputs whichever
 // pass or thread computes it, so the trajectory does not depend on which passes ran, and

@@ -61,7 +61,7 @@ import tomllib
 import yaml
 
 # The cost of the time loop where no finished run says better (measured_ns): ~40 ns per
-# particle-step per core (13 ns on one core of the Zen 5 machine of bench/RESULTS.md,
+# particle-step per core (13 ns on one core of the Zen 5 machine of bench/LOG.md,
 # 63 ns on a 2.0 GHz Xeon; docs/validation/VALIDATION.md).
 NS_PER_PARTICLE_STEP = 40.0
 
@@ -494,7 +494,7 @@ def sweep_files(selection, sweeps_dir: str) -> list[str]:
 
 def estimate_text(expanded: list[dict], cores: int | None, ns=NS_PER_PARTICLE_STEP, scale: str = "full") -> str:
     lines = [f"granudrag sweep: ESTIMATED cost (an estimate: grains x steps x {ns:g} ns per "
-             "particle-step per core, the time loop's measured cost in bench/RESULTS.md; "
+             "particle-step per core, the time loop's measured cost in bench/LOG.md; "
              "packings bounded by packing.max_iterations FIRE iterations ~ steps)"]
     tot_r = tot_p = 0.0
     for e in expanded:

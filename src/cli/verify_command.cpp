@@ -107,7 +107,7 @@ std::vector<std::string> build_differences(const Provenance& run, const Provenan
   return d;
 }
 
-// Whether a force path gives the same bits at every thread count (bench/RESULTS.md,
+// Whether a force path gives the same bits at every thread count (bench/LOG.md,
 // tests/test_determinism.cpp).
 bool same_bits_any_threads(const std::string& path) { return path != "half-buffers"; }
 

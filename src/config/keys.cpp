@@ -137,7 +137,7 @@ const std::vector<ConfigKey>& table() {
        .choices = {"full"},
        .roles = tuning,
        .description = "the force path: full (the half-list paths half-buffers and half-stored "
-                      "were retired at 0.70x its speed, bench/RESULTS.md)",
+                      "were retired at 0.70x its speed, bench/LOG.md)",
        .bind = member<&Config::engine, &Config::Engine::strategy>},
       {.section = "engine", .name = "max_overlap", .def = 1.0,
        .min = 0.0, .max = 5.0, .min_open = true,
@@ -148,7 +148,7 @@ const std::vector<ConfigKey>& table() {
        .min = 0.0, .max = 1.0,
        .roles = tuning,
        .description = "retired (one step per sweep is the only one left; two were slower at "
-                      "the study's sizes, bench/RESULTS.md): 0 or 1, kept so that older run "
+                      "the study's sizes, bench/LOG.md): 0 or 1, kept so that older run "
                       "files' configs read",
        .bind = member<&Config::engine, &Config::Engine::steps_per_sweep>},
   };

@@ -17,7 +17,7 @@ void check_force_path(std::string_view name) {
   if (name == kForcePath) return;
   if (name == "half-buffers" || name == "half-stored")
     throw std::invalid_argument("force strategy '" + std::string(name) +
-                                "' was retired (0.70x the speed of 'full', bench/RESULTS.md); "
+                                "' was retired (0.70x the speed of 'full', bench/LOG.md); "
                                 "the one force path is 'full'");
   throw std::invalid_argument("unknown force strategy '" + std::string(name) + "' (full)");
 }

@@ -22,7 +22,7 @@ namespace gd {
 
 // The force path, as run files record it (/run force_path). One is left: `full`, the
 // full neighbour list with each grain summing its own row (bitwise the same at any thread
-// count). The half-list paths were retired at 0.70x its speed (bench/RESULTS.md).
+// count). The half-list paths were retired at 0.70x its speed (bench/LOG.md).
 inline constexpr const char* kForcePath = "full";
 // engine.strategy names: throws std::invalid_argument unless `name` is kForcePath.
 void check_force_path(std::string_view name);
@@ -46,7 +46,7 @@ struct EngineParams {
 // Below this size of the arrays a step reads streamed stores are not used: the state
 // then stays in the caches of any recent machine, and streaming it to memory cost 11-13%
 // (12,478 grains, 3.6 MB); at 99,820 grains (29 MB) they were 5-9% faster on an AVX-512
-// machine whose last-level cache is 32 MB per cluster of cores (bench/RESULTS.md). Only
+// machine whose last-level cache is 32 MB per cluster of cores (bench/LOG.md). Only
 // AVX-512 builds stream; the others ignore it.
 inline constexpr std::size_t kStreamFloor = std::size_t(8) << 20;
 
