@@ -15,6 +15,7 @@
 #include "geometry.hpp"
 #include "neighbor_list.hpp"
 #include "particles.hpp"
+#include "restart_state.hpp"
 #include "stored_step.hpp"
 #include "sweep_choice.hpp"
 
@@ -52,19 +53,6 @@ struct EngineParams {
 // already 5-9% faster on the test machine, whose last-level cache is 32 MB per cluster of
 // cores (bench/RESULTS.md, fifth round). In between, the choice is measured.
 inline constexpr std::size_t kStreamFloor = std::size_t(8) << 20;
-
-// Everything a System needs to continue bit for bit: the arrays in memory order, the
-// positions at the last list build (the lists are rebuilt from them, which reproduces
-// them exactly), the forces of the last step (the dashpot saw half-step velocities, so
-// they cannot be recomputed from the stored ones) and the counters.
-struct RestartState {
-  Grains grains;
-  Doubles ref_x, ref_y, ref_z;
-  Intruder intruder;
-  std::array<double, 3> ref_intruder{};
-  long steps = 0, rebuilds = 0;
-  std::int64_t grain_images = 0;   // System::grain_images()
-};
 
 class System {
  public:
