@@ -40,11 +40,22 @@ add_library(granudrag_kernels STATIC
 target_include_directories(granudrag_kernels PUBLIC kernels)
 target_link_libraries(granudrag_kernels PUBLIC OpenMP::OpenMP_CXX PRIVATE granudrag_warnings)
 
+# The plain data the engine, the files and the analysis share, headers only:
+# kernels/particles.hpp (Grains, Intruder), kernels/contact.hpp (ContactLaw),
+# src/sim/restart_state.hpp. Its include folders hold engine headers too; what links
+# against it alone must not call them (the analysis tests link no engine library).
+add_library(granudrag_data INTERFACE)
+target_include_directories(granudrag_data INTERFACE kernels src/sim)
+
+# The closed-form results of SPEC.md (contact time, restitution, the drag models).
+add_library(granudrag_models STATIC src/sim/models.cpp)
+target_link_libraries(granudrag_models PUBLIC granudrag_data PRIVATE granudrag_warnings)
+
 # Everything the time loop stands on: state, observables, initial states.
 add_library(granudrag_core STATIC
-  src/sim/system.cpp src/sim/sweep_choice.cpp src/sim/observables.cpp src/sim/models.cpp src/sim/health.cpp src/setup/packing.cpp src/setup/fire.cpp)
+  src/sim/system.cpp src/sim/sweep_choice.cpp src/sim/observables.cpp src/sim/health.cpp src/setup/packing.cpp src/setup/fire.cpp)
 target_include_directories(granudrag_core PUBLIC src/sim src/setup)
-target_link_libraries(granudrag_core PUBLIC granudrag_kernels PRIVATE fmt::fmt granudrag_warnings)
+target_link_libraries(granudrag_core PUBLIC granudrag_kernels granudrag_models PRIVATE fmt::fmt granudrag_warnings)
 
 # The run configuration: TOML file + --set overrides, validated.
 add_library(granudrag_config STATIC src/config/config.cpp)
@@ -59,27 +70,43 @@ if(GRANUDRAG_NATIVE)
 endif()
 string(STRIP "${GRANUDRAG_FLAGS}" GRANUDRAG_FLAGS)
 configure_file(src/io/build_info.hpp.in ${CMAKE_BINARY_DIR}/generated/build_info.hpp @ONLY)
-add_library(granudrag_io STATIC
-  src/io/h5.cpp src/io/atomic_file.cpp src/io/provenance.cpp src/io/pack_file.cpp src/io/run_file.cpp src/io/lammps_data.cpp
-  src/io/xdmf.cpp)
-target_include_directories(granudrag_io PUBLIC src/io PRIVATE ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(granudrag_io PUBLIC granudrag_core HDF5::HDF5 PRIVATE fmt::fmt granudrag_warnings)
+# Files without the engine (HDF5 and the plain data only): the HDF5 layer, atomic writes,
+# provenance, the run file's records and reader, XDMF.
+add_library(granudrag_files STATIC
+  src/io/h5.cpp src/io/atomic_file.cpp src/io/provenance.cpp src/io/run_file.cpp src/io/xdmf.cpp)
+target_include_directories(granudrag_files PUBLIC src/io PRIVATE ${CMAKE_BINARY_DIR}/generated)
+target_link_libraries(granudrag_files PUBLIC granudrag_data HDF5::HDF5 PRIVATE fmt::fmt granudrag_warnings)
 
-# The analysis of stored runs; reads files, never linked into the time loop's libraries.
+# Files written from the engine's state: the run file's writer, packings, LAMMPS data files.
+add_library(granudrag_io STATIC
+  src/io/run_writer.cpp src/io/pack_file.cpp src/io/lammps_data.cpp)
+target_include_directories(granudrag_io PUBLIC src/io PRIVATE ${CMAKE_BINARY_DIR}/generated)
+target_link_libraries(granudrag_io PUBLIC granudrag_files granudrag_core PRIVATE fmt::fmt granudrag_warnings)
+
+# The analysis of one stored run: reads run files without the engine (links no
+# granudrag_core / granudrag_kernels / granudrag_config).
 add_library(granudrag_analysis STATIC
   src/analysis/blocking.cpp src/analysis/steady_state.cpp src/analysis/summary.cpp
   src/analysis/displacement.cpp src/analysis/spectrum.cpp src/analysis/segments.cpp
-  src/analysis/drag_table.cpp src/analysis/drag_fit.cpp src/analysis/frame.cpp)
+  src/analysis/frame.cpp)
 target_include_directories(granudrag_analysis PUBLIC src/analysis)
-target_link_libraries(granudrag_analysis PUBLIC granudrag_io PRIVATE PkgConfig::FFTW3 fmt::fmt granudrag_warnings)
-# The drag table reads the runs' configs; its fits use Eigen.
-target_link_libraries(granudrag_analysis PUBLIC granudrag_config PRIVATE Eigen3::Eigen)
+target_link_libraries(granudrag_analysis PUBLIC granudrag_files granudrag_models
+                      PRIVATE PkgConfig::FFTW3 fmt::fmt granudrag_warnings)
+
+# The analysis that reads the runs' stored configs: the drag table across runs (it
+# compares configs) and its fits (Eigen). It links
+# granudrag_config, which still pulls in the engine (config.hpp includes system.hpp).
+add_library(granudrag_analysis_config STATIC
+  src/analysis/drag_table.cpp src/analysis/drag_fit.cpp)
+target_link_libraries(granudrag_analysis_config PUBLIC granudrag_analysis granudrag_config
+                      PRIVATE Eigen3::Eigen fmt::fmt granudrag_warnings)
 
 add_executable(granudrag src/cli/main.cpp src/cli/progress.cpp src/cli/common.cpp
   src/cli/pack_command.cpp src/cli/run_command.cpp src/cli/analyze_command.cpp src/cli/export_lammps.cpp
   src/cli/drag_table_command.cpp src/cli/verify_command.cpp)
 target_include_directories(granudrag PRIVATE src/cli)
-target_link_libraries(granudrag PRIVATE granudrag_config granudrag_io granudrag_analysis CLI11::CLI11 fmt::fmt granudrag_warnings)
+target_link_libraries(granudrag PRIVATE granudrag_config granudrag_io granudrag_analysis_config
+                      CLI11::CLI11 fmt::fmt granudrag_warnings)
 target_compile_definitions(granudrag PRIVATE GRANUDRAG_VERSION="${PROJECT_VERSION}")
 
 if(GRANUDRAG_TESTS)

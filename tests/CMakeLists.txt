@@ -4,15 +4,29 @@ include(GoogleTest)
 set(GRANUDRAG_TEST_SOURCES
   test_cell_list.cpp test_neighbor_list.cpp test_forces.cpp test_collisions.cpp
   test_conservation.cpp test_determinism.cpp test_packing.cpp test_config.cpp
-  test_restart.cpp test_lammps_data.cpp test_run_file.cpp test_analysis.cpp
-  test_statistics.cpp test_spectrum.cpp test_segments.cpp test_xdmf.cpp
+  test_restart.cpp test_lammps_data.cpp test_run_file.cpp test_xdmf.cpp
   test_drag_table.cpp test_drag_fit.cpp test_health.cpp test_grain_shares.cpp test_sweep_choice.cpp
   test_team.cpp test_frame.cpp test_observables.cpp)
 foreach(src IN LISTS GRANUDRAG_TEST_SOURCES)
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(${name} PRIVATE granudrag_config granudrag_analysis GTest::gtest_main granudrag_warnings)
+  target_link_libraries(${name} PRIVATE granudrag_config granudrag_io granudrag_analysis_config GTest::gtest_main
+                        granudrag_warnings)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endforeach()
+
+# The analysis of one run without the engine: these link granudrag_analysis alone (no
+# granudrag_core, granudrag_kernels or granudrag_config), so a call from it into the
+# engine fails their link. (src/setup for the header-only rng.hpp; support.hpp's engine
+# headers want OpenMP to compile, not to link.)
+set(GRANUDRAG_ENGINE_FREE_TEST_SOURCES
+  test_analysis.cpp test_statistics.cpp test_spectrum.cpp test_segments.cpp)
+foreach(src IN LISTS GRANUDRAG_ENGINE_FREE_TEST_SOURCES)
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src/setup)
+  target_link_libraries(${name} PRIVATE granudrag_analysis OpenMP::OpenMP_CXX GTest::gtest_main granudrag_warnings)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
 

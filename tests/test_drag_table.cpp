@@ -19,6 +19,7 @@
 #include "models.hpp"
 #include "rng.hpp"
 #include "run_file.hpp"
+#include "run_writer.hpp"
 #include "summary.hpp"
 #include "state_hash.hpp"
 #include "support.hpp"

@@ -12,6 +12,7 @@
 #include "observables.hpp"
 #include "pack_file.hpp"
 #include "run_file.hpp"
+#include "run_writer.hpp"
 #include "support.hpp"
 
 namespace gd {
@@ -62,7 +63,7 @@ TEST(RunFile, RecordsOfSeveralCheckpointsReadBackInTheLayout) {
     f.step = s.steps();
     f.position.assign(3 * std::size_t(n), double(c));
     f.velocity.assign(3 * std::size_t(n), -double(c));
-    f.contacts = contact_network(s);
+    for (const NormalForce& nf : contact_network(s)) f.contacts.push_back({nf.i, nf.j, nf.force});
     w.add(f);
     st.steps_done = s.steps();
     w.commit(st, s.restart_state(), "[system]\nphi = 0.6\n", current_provenance(1));

@@ -14,6 +14,7 @@
 #include "pack_file.hpp"
 #include "progress.hpp"
 #include "run_file.hpp"
+#include "run_writer.hpp"
 #include "state_hash.hpp"
 #include "xdmf.hpp"
 
@@ -72,7 +73,7 @@ Snapshot snapshot_of(const System& s) {
   const double ip[3] = {s.intruder_unwrapped_x(), in.y, in.z}, iv[3] = {in.vx, in.vy, in.vz};
   std::copy(ip, ip + 3, f.intruder_position);
   std::copy(iv, iv + 3, f.intruder_velocity);
-  f.contacts = contact_network(s);
+  for (const NormalForce& c : contact_network(s)) f.contacts.push_back({c.i, c.j, c.force});
   return f;
 }
 

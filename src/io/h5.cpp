@@ -216,6 +216,33 @@ std::vector<T> read(hid_t loc, const std::string& name, std::vector<hsize_t>* di
   return v;
 }
 
+template <class T>
+std::vector<T> read_rows(hid_t loc, const std::string& name, hsize_t first, hsize_t count,
+                         std::vector<hsize_t>* dims) {
+  Handle d = open_dataset(loc, name);
+  Handle t(H5Dget_type(d), H5Tclose);
+  if (H5Tget_class(t) != type_class<T>())
+    fail(loc, "dataset '" + name + "' has the wrong type (expected " +
+                  (type_class<T>() == H5T_FLOAT ? "floating point" : "integer") + ")");
+  std::vector<hsize_t> s = shape(d);
+  if (s.empty() || first + count > s[0])
+    fail(loc, "dataset '" + name + "' has no rows " + std::to_string(first) + ".." +
+                  std::to_string(first + count) + " (it has " + std::to_string(s.empty() ? 0 : s[0]) + ")");
+  s[0] = count;
+  std::vector<T> v(std::size_t(product(s)));
+  if (!v.empty()) {
+    Handle file_space(H5Dget_space(d), H5Sclose);
+    std::vector<hsize_t> start(s.size(), 0);
+    start[0] = first;
+    Handle mem_space(H5Screate_simple(int(s.size()), s.data(), nullptr), H5Sclose);
+    if (H5Sselect_hyperslab(file_space, H5S_SELECT_SET, start.data(), nullptr, s.data(), nullptr) < 0 ||
+        H5Dread(d, mem_type<T>(), mem_space, file_space, H5P_DEFAULT, v.data()) < 0)
+      fail(loc, "cannot read rows of dataset '" + name + "' (corrupt file?)");
+  }
+  if (dims) *dims = s;
+  return v;
+}
+
 std::string read_string(hid_t loc, const std::string& name) {
   Handle d = open_dataset(loc, name);
   Handle t(H5Dget_type(d), H5Tclose);
@@ -345,6 +372,7 @@ bool has_attr(hid_t loc, const std::string& name) { return H5Aexists(loc, name.c
 #define GD_H5_INSTANTIATE(T)                                                                    \
   template void write<T>(hid_t, const std::string&, const T*, const std::vector<hsize_t>&, bool); \
   template std::vector<T> read<T>(hid_t, const std::string&, std::vector<hsize_t>*);              \
+  template std::vector<T> read_rows<T>(hid_t, const std::string&, hsize_t, hsize_t, std::vector<hsize_t>*); \
   template void create_growing<T>(hid_t, const std::string&, const std::vector<hsize_t>&, hsize_t); \
   template void append<T>(hid_t, const std::string&, const T*, hsize_t);                          \
   template void overwrite<T>(hid_t, const std::string&, const T*);

@@ -62,6 +62,10 @@ void write_string(hid_t loc, const std::string& name, const std::string& text);
 
 template <class T>
 std::vector<T> read(hid_t loc, const std::string& name, std::vector<hsize_t>* dims = nullptr);
+// Rows [first, first + count) along axis 0 (dims: the shape read, count x inner...).
+template <class T>
+std::vector<T> read_rows(hid_t loc, const std::string& name, hsize_t first, hsize_t count,
+                         std::vector<hsize_t>* dims = nullptr);
 std::string read_string(hid_t loc, const std::string& name);
 
 // A chunked, compressed dataset of shape (0, inner...) that grows along axis 0.

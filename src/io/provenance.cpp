@@ -3,12 +3,12 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
 #include <ctime>
 #include <fstream>
 
 #include "build_info.hpp"
 #include "h5.hpp"
-#include "state_hash.hpp"
 
 namespace gd {
 
@@ -51,7 +51,9 @@ std::string file_hash(const std::string& path) {
     }
     if (!in) break;
   }
-  return hash_hex(h);
+  char hex[17];  // 16 hex digits, as hash_hex (kernels/state_hash.hpp) writes state hashes
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  return hex;
 }
 
 void write_provenance(hid_t file, const Provenance& p) {

@@ -1,4 +1,6 @@
-// src/io/run_file.hpp: the record of a run, one HDF5 file in an H5MD-style layout:
+// src/io/run_file.hpp: the record of a run, one HDF5 file in an H5MD-style layout, its
+// records as plain data and the reader (no engine: HDF5 and the data types only; the writer
+// is run_writer.hpp):
 //
 //   /h5md                                 version, creator
 //   /parameters/config                    the resolved config (TOML)
@@ -21,7 +23,7 @@
 //                                         effect; /run's initial_hash is the hash of the
 //                                         state the run started from, force_path its path
 //
-// The file is the checkpoint: it is rewritten atomically (copy, append, rename) at each
+// The file is the checkpoint (run_writer.hpp): it is rewritten atomically (copy, append, rename) at each
 // checkpoint and at the end, so after a crash it holds every record up to the last
 // checkpoint exactly once and the state to resume from.
 #pragma once
@@ -29,11 +31,9 @@
 #include <string>
 #include <vector>
 
-#include "atomic_file.hpp"
-#include "observables.hpp"
 #include "particles.hpp"
 #include "provenance.hpp"
-#include "system.hpp"
+#include "restart_state.hpp"
 
 namespace gd {
 
@@ -48,12 +48,18 @@ struct Sample {
   double com_vel[3] = {0, 0, 0};
 };
 
+// A contact of a snapshot: the ids of the two bodies (0 = the intruder) and k delta.
+struct ContactRecord {
+  std::int32_t i = 0, j = 0;
+  double force = 0;
+};
+
 struct Snapshot {
   long step = 0;
   double time = 0;
   std::vector<double> position, velocity;  // N x 3, grains in id order
   double intruder_position[3] = {0, 0, 0}, intruder_velocity[3] = {0, 0, 0};
-  std::vector<NormalForce> contacts;  // observables.hpp
+  std::vector<ContactRecord> contacts;
 };
 
 struct RunStatus {
@@ -75,27 +81,6 @@ struct CheckpointRecord {
   int threads = 0;
 };
 
-class RunWriter {
- public:
-  // `path` is the run file. A new run refuses an existing file unless `policy` allows;
-  // a resumed run appends to it.
-  RunWriter(std::string path, Overwrite policy, bool resume);
-  void add(const Sample& s) { samples_.push_back(s); }
-  void add(Snapshot s) { snapshots_.push_back(std::move(s)); }
-  // Writes the buffered records, the state and the status: a checkpoint. Atomic.
-  void commit(const RunStatus& status, const RestartState& state, const std::string& config_toml,
-              const Provenance& prov);
-  const std::string& path() const { return path_; }
-
- private:
-  std::string path_;
-  Overwrite policy_;
-  bool exists_;  // the file holds earlier records
-  bool com_ = true;  // the file records the grains' centre of mass
-  std::vector<Sample> samples_;
-  std::vector<Snapshot> snapshots_;
-};
-
 // Reading, for --resume and for the analysis.
 struct RunRecord {
   RunStatus status;
@@ -112,7 +97,12 @@ struct RunRecord {
   // Empty where the file predates the record of checkpoints.
   std::vector<CheckpointRecord> checkpoints;
 };
+// Every reader throws h5::IoError naming the file when it is not a run file or is damaged.
 RunRecord read_run(const std::string& path);
 RestartState read_restart(const std::string& path);
+// The snapshots (/particles, /contacts): how many, and frame f (0-based) whole, with its
+// contacts, read without the other frames.
+long snapshot_count(const std::string& path);
+Snapshot read_snapshot(const std::string& path, long frame);
 
 }  // namespace gd
