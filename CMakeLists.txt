@@ -21,6 +21,7 @@ pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(tomlplusplus REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 
 add_library(granudrag_warnings INTERFACE)
 target_compile_options(granudrag_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow)
@@ -84,20 +85,20 @@ target_include_directories(granudrag_io PUBLIC src/io PRIVATE ${CMAKE_BINARY_DIR
 target_link_libraries(granudrag_io PUBLIC granudrag_files granudrag_core PRIVATE fmt::fmt granudrag_warnings)
 
 # The analysis of one stored run: reads run files without the engine (links no
-# granudrag_core / granudrag_kernels / granudrag_config).
+# granudrag_core / granudrag_kernels / granudrag_config), writes analysis files and JSON.
 add_library(granudrag_analysis STATIC
   src/analysis/blocking.cpp src/analysis/steady_state.cpp src/analysis/summary.cpp
   src/analysis/displacement.cpp src/analysis/spectrum.cpp src/analysis/segments.cpp
-  src/analysis/frame.cpp)
+  src/analysis/frame.cpp src/analysis/analysis_file.cpp)
 target_include_directories(granudrag_analysis PUBLIC src/analysis)
-target_link_libraries(granudrag_analysis PUBLIC granudrag_files granudrag_models
-                      PRIVATE PkgConfig::FFTW3 fmt::fmt granudrag_warnings)
+target_link_libraries(granudrag_analysis PUBLIC granudrag_files granudrag_models nlohmann_json::nlohmann_json
+                      PRIVATE PkgConfig::FFTW3 OpenMP::OpenMP_CXX fmt::fmt granudrag_warnings)
 
-# The analysis that reads the runs' stored configs: the drag table across runs (it
-# compares configs) and its fits (Eigen). It links
+# The analysis that reads the runs' stored configs: a run's settings (run_settings.hpp), the
+# drag table across runs (it compares configs) and its fits (Eigen). It links
 # granudrag_config, which still pulls in the engine (config.hpp includes system.hpp).
 add_library(granudrag_analysis_config STATIC
-  src/analysis/drag_table.cpp src/analysis/drag_fit.cpp)
+  src/analysis/run_settings.cpp src/analysis/drag_table.cpp src/analysis/drag_fit.cpp)
 target_link_libraries(granudrag_analysis_config PUBLIC granudrag_analysis granudrag_config
                       PRIVATE Eigen3::Eigen fmt::fmt granudrag_warnings)
 

@@ -2,6 +2,8 @@
 
 #include <fmt/core.h>
 
+#include <nlohmann/json.hpp>
+
 #include <cmath>
 #include <vector>
 
@@ -45,57 +47,50 @@ RunSummary summarize(const RunRecord& r, const Frames& f, long sample_every, dou
   return s;
 }
 
-namespace {
-std::string num(double v) { return std::isfinite(v) ? fmt::format("{:.10g}", v) : "null"; }
-}  // namespace
-
-std::string to_json(const RunSummary& s) {
+nlohmann::ordered_json summary_json(const RunSummary& s) {
   const RunStatus& t = s.status;
-  std::string j = "{\n";
-  auto add = [&](const char* key, const std::string& value, bool last = false) {
-    j += fmt::format("  \"{}\": {}{}\n", key, value, last ? "" : ",");
-  };
-  add("phi", num(t.phi));
-  add("D", num(t.diameter));
-  add("N", std::to_string(t.n));
-  add("F_ex", num(t.force));
-  add("V", num(s.V.mean));
-  add("V_err", num(s.V.error));
-  add("V_err_converged", s.V.converged ? "true" : "false");
-  add("V_lab", num(s.V_lab.mean));
-  add("V_lab_err", num(s.V_lab.error));
-  add("frame", "\"packing\"");
-  add("frame_definition", "\"V and V_err: the intruder relative to the grains' centre of mass; V_lab "
-                          "and V_lab_err: the lab frame, same window\"");
-  add("com_source", "\"" + s.com_source + "\"");
-  add("F_c", num(s.Fc.mean));
-  add("F_c_err", num(s.Fc.error));
-  add("steps", std::to_string(t.steps_done));
-  add("steps_total", std::to_string(t.steps_total));
-  add("complete", t.complete ? "true" : "false");
-  add("threads", std::to_string(t.threads));
-  add("wall_seconds", num(t.wall_seconds));
-  add("steps_per_second", num(t.wall_seconds > 0 ? double(t.steps_done) / t.wall_seconds : 0.0));
-  add("state_hash", "\"" + t.state_hash + "\"");
-  add("samples", std::to_string(s.samples));
-  add("record_ok", s.record_ok ? "true" : "false");
-  add("steady_from_step", std::to_string(s.steady_from_step));
-  add("steady_from_time", num(s.steady_from_time));
-  add("steady_from_travel", num(s.steady_from_travel));
-  add("steady_samples", std::to_string(s.steady_samples));
-  add("zeta", num(s.zeta));
-  add("restitution", num(s.models.restitution));
-  add("collision_model_F", num(s.models.collision));
-  add("linear_law_F", num(s.models.linear));
-  add("restitution_intruder", num(s.models.restitution_intruder));
-  add("collision_model_F_intruder_e", num(s.models.collision_intruder));
-  add("linear_law_F_intruder_e", num(s.models.linear_intruder));
-  add("models", "\"at V: collision model (1 + e) m_r (D + 1)^2 phi V^2 and linear law zeta / (1 - e) m_r "
+  nlohmann::ordered_json j;
+  j["phi"] = t.phi;
+  j["D"] = t.diameter;
+  j["N"] = t.n;
+  j["F_ex"] = t.force;
+  j["V"] = s.V.mean;
+  j["V_err"] = s.V.error;
+  j["V_err_converged"] = s.V.converged;
+  j["V_lab"] = s.V_lab.mean;
+  j["V_lab_err"] = s.V_lab.error;
+  j["frame"] = "packing";
+  j["frame_definition"] = "V and V_err: the intruder relative to the grains' centre of mass; V_lab "
+                          "and V_lab_err: the lab frame, same window";
+  j["com_source"] = s.com_source;
+  j["F_c"] = s.Fc.mean;
+  j["F_c_err"] = s.Fc.error;
+  j["steps"] = t.steps_done;
+  j["steps_total"] = t.steps_total;
+  j["complete"] = t.complete;
+  j["threads"] = t.threads;
+  j["wall_seconds"] = t.wall_seconds;
+  j["steps_per_second"] = t.wall_seconds > 0 ? double(t.steps_done) / t.wall_seconds : 0.0;
+  j["state_hash"] = t.state_hash;
+  j["samples"] = s.samples;
+  j["record_ok"] = s.record_ok;
+  j["steady_from_step"] = s.steady_from_step;
+  j["steady_from_time"] = s.steady_from_time;
+  j["steady_from_travel"] = s.steady_from_travel;
+  j["steady_samples"] = s.steady_samples;
+  j["zeta"] = s.zeta;
+  j["restitution"] = s.models.restitution;
+  j["collision_model_F"] = s.models.collision;
+  j["linear_law_F"] = s.models.linear;
+  j["restitution_intruder"] = s.models.restitution_intruder;
+  j["collision_model_F_intruder_e"] = s.models.collision_intruder;
+  j["linear_law_F_intruder_e"] = s.models.linear_intruder;
+  j["models"] = "at V: collision model (1 + e) m_r (D + 1)^2 phi V^2 and linear law zeta / (1 - e) m_r "
                 "(D + 1)^2 phi V with e of a grain pair (the paper's); *_intruder_e with e of the "
-                "intruder-grain pair\"");
-  add("method", "\"steady state by MSER-5 on the interval velocities; errors by block averaging "
-                "(Flyvbjerg-Petersen plateau)\"", true);
-  return j + "}\n";
+                "intruder-grain pair";
+  j["method"] = "steady state by MSER-5 on the interval velocities; errors by block averaging "
+                "(Flyvbjerg-Petersen plateau)";
+  return j;
 }
 
 std::string to_text(const RunSummary& s) {

@@ -2,6 +2,8 @@
 // the run's identity and speed, and the two models' drag at the measured V. This is
 // what `granudrag analyze RUN.h5 --json` prints (fields of DESIGN.md and more).
 #pragma once
+#include <nlohmann/json_fwd.hpp>
+
 #include <string>
 
 #include "models.hpp"
@@ -33,7 +35,9 @@ struct RunSummary {
 // x is the intruder's position relative to the grains' centre of mass (f.packing);
 // V_lab is the same average over the same window of the lab track.
 RunSummary summarize(const RunRecord& r, const Frames& f, long sample_every, double k, double zeta);
-std::string to_json(const RunSummary& s);
+// The summary as the JSON object that `granudrag analyze --json` prints (its keys in order;
+// non-finite numbers are null).
+nlohmann::ordered_json summary_json(const RunSummary& s);
 std::string to_text(const RunSummary& s);
 
 }  // namespace gd

@@ -4,18 +4,7 @@
 // request, the displacement statistics, the velocity spectrum and autocorrelation, the
 // stick-slip segments, the XDMF description of the snapshots, and an analysis file.
 //
-// ANALYSIS.h5 (the plot scripts in runs/plots read exactly these names):
-//   /summary            attributes: every field of the JSON summary
-//   /series/{time,x,vx} the intruder's steady-state series
-//   /pdf/{bin_edges,density,gaussian}   attrs lag, mean, variance, skewness, skewness_err,
-//                       excess_kurtosis, excess_kurtosis_err (+ mean_err, variance_err,
-//                       bins rule, error method, definitions, blocks)
-//   /spectrum/{frequency,psd}           attrs window, segment_length, variance (+ ...)
-//   /autocorrelation/{lag,value}        lag in time units; attrs integrated_time (+ ...)
-//   /segments/{start,end,displacement,duration}  attrs of the rule, count, active_fraction,
-//                       mean_duration, mean_displacement; {duration,displacement}_histogram/
-//                       {bin_edges,density}
-// Attributes are scalars (strings, doubles, int64; booleans as 0/1).
+// The analysis itself and the layout of ANALYSIS.h5 are in src/analysis/analysis_file.hpp;
 // -o alone (none of --pdf, --spectrum, --segments) computes and writes all three.
 #pragma once
 #include <CLI/CLI.hpp>

@@ -1,0 +1,82 @@
+// src/analysis/analysis_file.hpp: the analysis of one run as `granudrag analyze` does it:
+// the steady-state summary (summary.hpp) and, on request, the displacement statistics, the
+// velocity spectrum and autocorrelation and the stick-slip segments of the steady state;
+// their analysis file (HDF5), JSON object and text.
+//
+// ANALYSIS.h5 (the plot scripts in runs/plots read exactly these names):
+//   /summary            attributes: every field of the JSON summary
+//   /series/{time,x,vx} the intruder's steady-state series
+//   /pdf/{bin_edges,density,gaussian}   attrs lag, mean, variance, skewness, skewness_err,
+//                       excess_kurtosis, excess_kurtosis_err (+ mean_err, variance_err,
+//                       bins rule, error method, definitions, blocks)
+//   /spectrum/{frequency,psd}           attrs window, segment_length, variance (+ ...)
+//   /autocorrelation/{lag,value}        lag in time units; attrs integrated_time (+ ...)
+//   /segments/{start,end,displacement,duration}  attrs of the rule, count, active_fraction,
+//                       mean_duration, mean_displacement; {duration,displacement}_histogram/
+//                       {bin_edges,density}
+// Attributes are scalars (strings, doubles, int64; booleans as 0/1).
+#pragma once
+#include <nlohmann/json_fwd.hpp>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "atomic_file.hpp"
+#include "displacement.hpp"
+#include "run_file.hpp"
+#include "run_settings.hpp"
+#include "segments.hpp"
+#include "spectrum.hpp"
+#include "summary.hpp"
+
+namespace gd {
+
+struct AnalysisRequest {
+  bool pdf = false;
+  double lag = 0.1;          // time units (the paper's)
+  std::size_t bins = 0;      // 0: Freedman-Diaconis
+  bool spectrum = false;
+  double segment_length = 0;  // time units; 0: the largest power of two <= n/8 samples
+  Window window = Window::Hann;
+  bool segments = false;
+  SegmentRule rule;           // its scale included
+  std::string frame = "packing";  // of P(dx), the spectrum and the segments: "packing" or "lab"
+};
+
+struct SpectrumResult {
+  Psd psd;
+  std::vector<double> acf;  // rho(k), k = 0..segment
+  double dt = 0;
+  double tau_samples = 0;
+  double peak_frequency = 0;
+};
+
+struct RunAnalysis {
+  std::string source;  // the run file
+  RunSummary summary;
+  std::string frame;
+  std::vector<double> time, x, vx;  // the intruder's steady-state samples, in `frame`
+  std::optional<DisplacementStats> pdf;
+  std::optional<SpectrumResult> spectrum;
+  std::optional<Segmentation> segments;
+  SegmentRule rule;
+  std::vector<std::string> warnings;  // for the user (stderr)
+};
+
+// Throws std::invalid_argument where the request does not fit the run (too few steady
+// samples, a lag or segment length off the sampling grid) and FrameError (frame.hpp).
+RunAnalysis analyze_run(const RunRecord& r, const RunSettings& settings, const AnalysisRequest& q,
+                        const std::string& source);
+
+// Fills `out`'s temporary file with the layout above and commits it.
+void write_analysis_file(const RunAnalysis& a, AtomicFile& out);
+
+// The summary's JSON object with "pdf", "spectrum", "segments" appended where computed.
+nlohmann::ordered_json analysis_json(const RunAnalysis& a);
+// `analysis_json` as printed: two-space indent, a final newline.
+std::string analysis_json_text(const RunAnalysis& a);
+// The summary and what was computed, as lines of text.
+std::string analysis_text(const RunAnalysis& a);
+
+}  // namespace gd
