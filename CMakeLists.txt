@@ -84,6 +84,12 @@ add_library(granudrag_io STATIC
 target_include_directories(granudrag_io PUBLIC src/io PRIVATE ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(granudrag_io PUBLIC granudrag_files granudrag_core PRIVATE fmt::fmt granudrag_warnings)
 
+# The run driver: the time loop of `granudrag run` (samples, snapshots, checkpoints,
+# health, the stop request) over a System and a RunWriter.
+add_library(granudrag_run STATIC src/run/driver.cpp)
+target_include_directories(granudrag_run PUBLIC src/run)
+target_link_libraries(granudrag_run PUBLIC granudrag_io granudrag_core PRIVATE fmt::fmt granudrag_warnings)
+
 # The analysis of one stored run: reads run files without the engine (links no
 # granudrag_core / granudrag_kernels / granudrag_config), writes analysis files and JSON.
 add_library(granudrag_analysis STATIC
@@ -106,7 +112,7 @@ add_executable(granudrag src/cli/main.cpp src/cli/progress.cpp src/cli/common.cp
   src/cli/pack_command.cpp src/cli/run_command.cpp src/cli/analyze_command.cpp src/cli/export_lammps.cpp
   src/cli/drag_table_command.cpp src/cli/verify_command.cpp)
 target_include_directories(granudrag PRIVATE src/cli)
-target_link_libraries(granudrag PRIVATE granudrag_config granudrag_io granudrag_analysis_config
+target_link_libraries(granudrag PRIVATE granudrag_config granudrag_io granudrag_run granudrag_analysis_config
                       CLI11::CLI11 fmt::fmt granudrag_warnings)
 target_compile_definitions(granudrag PRIVATE GRANUDRAG_VERSION="${PROJECT_VERSION}")
 

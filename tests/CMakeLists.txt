@@ -6,12 +6,12 @@ set(GRANUDRAG_TEST_SOURCES
   test_conservation.cpp test_determinism.cpp test_packing.cpp test_config.cpp
   test_restart.cpp test_lammps_data.cpp test_run_file.cpp test_xdmf.cpp
   test_drag_table.cpp test_drag_fit.cpp test_health.cpp test_grain_shares.cpp test_sweep_choice.cpp
-  test_team.cpp test_frame.cpp test_observables.cpp)
+  test_team.cpp test_frame.cpp test_observables.cpp test_driver.cpp)
 foreach(src IN LISTS GRANUDRAG_TEST_SOURCES)
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(${name} PRIVATE granudrag_config granudrag_io granudrag_analysis_config GTest::gtest_main
+  target_link_libraries(${name} PRIVATE granudrag_config granudrag_run granudrag_analysis_config GTest::gtest_main
                         granudrag_warnings)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
