@@ -10,36 +10,46 @@
 
 namespace gd {
 
-namespace {
-// The wall's and the intruder's forces on grains [first, last) of `state`, added to
-// (bx, by, bz)[i - first], with the intruder's push on each grain of its list renewed
-// for ctx.intruder, and the drive's uniform push.body_fx (0: no loop, so the default
-// keeps its bits). w and c point into the wall and intruder lists at their first entries
-// >= first and are left at the first >= last.
-void add_wall_and_push(const StepContext& ctx, const double* state, const int*& w,
-                       const int*& c, IntruderPush& push, int first, int last, double* bx,
-                       double* by, double* bz) {
+void chunk_forces(const StepContext& ctx, const double* state, int n, int ahead,
+                  const Intruder* renew, IntruderPush& push, int first, int last, double* bx,
+                  double* by, double* bz) {
+  const NeighborList& nl = ctx.nl;
+  full_block_forces(ctx.law, ctx.cyl, state, nl.block_start().data(), nl.block_index().data(), n,
+                    first / kGrainBlock, (last + kGrainBlock - 1) / kGrainBlock, ahead, bx, by, bz);
   const int* w_end = ctx.wall_near.data() + ctx.wall_near.size();
-  for (; w != w_end && *w < last; ++w) {
+  for (const int* w = std::lower_bound(ctx.wall_near.data(), w_end, first); w != w_end && *w < last; ++w) {
     const double* a = state + std::size_t(kPackedWidth) * *w;
     wall_contact(ctx.law, ctx.cyl.radius, kGrainRadius, a[1], a[2], a[5], a[6], by[*w - first],
                  bz[*w - first]);
   }
   const int* c0 = ctx.intruder_near.data();
   const int* c_end = c0 + ctx.intruder_near.size();
-  for (; c != c_end && *c < last; ++c) {
-    const double* a = state + std::size_t(kPackedWidth) * *c;
-    const double q[6] = {a[0], a[1], a[2], a[4], a[5], a[6]};
+  for (const int* c = std::lower_bound(c0, c_end, first); c != c_end && *c < last; ++c) {
     const std::size_t k = std::size_t(c - c0);
-    intruder_grain_force(ctx.law, ctx.cyl, ctx.intruder, q, push.fx[k], push.fy[k], push.fz[k]);
+    if (renew) {
+      const double* a = state + std::size_t(kPackedWidth) * *c;
+      const double q[6] = {a[0], a[1], a[2], a[4], a[5], a[6]};
+      intruder_grain_force(ctx.law, ctx.cyl, *renew, q, push.fx[k], push.fy[k], push.fz[k]);
+    }
     bx[*c - first] -= push.fx[k];
     by[*c - first] -= push.fy[k];
     bz[*c - first] -= push.fz[k];
   }
+  // 0: no loop, so the default keeps its bits.
   if (push.body_fx != 0.0)
     for (int i = first; i < last; ++i) bx[i - first] += push.body_fx;
 }
 
+void intruder_pushes(const StepContext& ctx, const double* state, IntruderPush& push) {
+  size_push(push, ctx.intruder_near.size());
+  for (std::size_t k = 0; k < ctx.intruder_near.size(); ++k) {
+    const double* a = state + std::size_t(kPackedWidth) * ctx.intruder_near[k];
+    const double q[6] = {a[0], a[1], a[2], a[4], a[5], a[6]};
+    intruder_grain_force(ctx.law, ctx.cyl, ctx.intruder, q, push.fx[k], push.fy[k], push.fz[k]);
+  }
+}
+
+namespace {
 // The force part of both passes: for each thread's share of the grains, chunk by chunk,
 // the forces of buf.packed go to buffers and finish(first, last, fx, fy, fz) takes the
 // chunk's grains [first, last) (fx[i - first] for grain i) and returns a squared
@@ -47,26 +57,19 @@ void add_wall_and_push(const StepContext& ctx, const double* state, const int*& 
 template <class Finish>
 double force_pass(const StepContext& ctx, IntruderPush& push, int n, GrainShares& shares,
                   const StepBuffers& buf, Finish finish) {
-  const NeighborList& nl = ctx.nl;
   const double* packed = buf.packed.data();
-  const int ahead = prefetch_ahead(nl.reach());
+  const int ahead = prefetch_ahead(ctx.nl.reach());
   size_push(push, ctx.intruder_near.size());
   const int nt = shares.threads();
   ThreadMax worst(nt);
   run_team(nt, [&](int t) {
     const double t0 = omp_get_wtime();
     const int lo = shares.lo(t), hi = shares.hi(t);
-    const int* w = std::lower_bound(ctx.wall_near.data(), ctx.wall_near.data() + ctx.wall_near.size(), lo);
-    const int* c = std::lower_bound(ctx.intruder_near.data(),
-                                    ctx.intruder_near.data() + ctx.intruder_near.size(), lo);
     alignas(64) double bx[kChunk], by[kChunk], bz[kChunk];
     for (int first = lo; first < hi; first += kChunk) {  // lo is a whole block
       const int last = std::min(first + kChunk, hi);
       // Each grain sums its own row: no pair forces to share, no barrier.
-      full_block_forces(ctx.law, ctx.cyl, packed, nl.block_start().data(), nl.block_index().data(),
-                        n, first / kGrainBlock, (last + kGrainBlock - 1) / kGrainBlock, ahead, bx,
-                        by, bz);
-      add_wall_and_push(ctx, packed, w, c, push, first, last, bx, by, bz);
+      chunk_forces(ctx, packed, n, ahead, &ctx.intruder, push, first, last, bx, by, bz);
       worst[t] = std::max(worst[t], finish(first, last, bx, by, bz));
     }
     shares.record(t, omp_get_wtime() - t0);

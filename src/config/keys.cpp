@@ -145,11 +145,10 @@ const std::vector<ConfigKey>& table() {
        .description = "a larger overlap (grain diameters) stops the run: a grain swallowed",
        .bind = member<&Config::engine, &Config::Engine::max_overlap>},
       {.section = "engine", .name = "steps_per_sweep", .def = 0L,
-       .min = 0.0, .max = 1.0,
+       .min = 0.0, .max = 2.0,
        .roles = tuning,
-       .description = "retired (one step per sweep is the only one left; two were slower at "
-                      "the study's sizes, bench/LOG.md): 0 or 1, kept so that older run "
-                      "files' configs read",
+       .description = "fused steps per sweep over the grains: 1, 2, or 0: whichever is "
+                      "measured faster; the same trajectory in every case",
        .bind = member<&Config::engine, &Config::Engine::steps_per_sweep>},
   };
   return keys;
