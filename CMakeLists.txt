@@ -36,7 +36,7 @@ endif()
 # The hot loops: no I/O, no allocation in a step.
 add_library(granudrag_kernels STATIC
   kernels/particles.cpp kernels/cell_list.cpp kernels/neighbor_list.cpp
-  kernels/forces.cpp kernels/pair_kernel.cpp kernels/step.cpp kernels/two_step.cpp kernels/integrate.cpp kernels/state_hash.cpp
+  kernels/forces.cpp kernels/pair_kernel.cpp kernels/step.cpp kernels/integrate.cpp kernels/state_hash.cpp
   kernels/grain_shares.cpp)
 target_include_directories(granudrag_kernels PUBLIC kernels)
 target_link_libraries(granudrag_kernels PUBLIC OpenMP::OpenMP_CXX PRIVATE granudrag_warnings)
@@ -54,7 +54,7 @@ target_link_libraries(granudrag_models PUBLIC granudrag_data PRIVATE granudrag_w
 
 # Everything the time loop stands on: state, observables, initial states.
 add_library(granudrag_core STATIC
-  src/sim/system.cpp src/sim/sweep_choice.cpp src/sim/observables.cpp src/sim/health.cpp src/setup/packing.cpp src/setup/fire.cpp)
+  src/sim/system.cpp src/sim/observables.cpp src/sim/health.cpp src/setup/packing.cpp src/setup/fire.cpp)
 target_include_directories(granudrag_core PUBLIC src/sim src/setup)
 target_link_libraries(granudrag_core PUBLIC granudrag_kernels granudrag_models PRIVATE fmt::fmt granudrag_warnings)
 

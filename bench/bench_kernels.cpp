@@ -155,10 +155,9 @@ void BM_ListBuild(benchmark::State& st) {
   per_particle(st, l.pk.grains.size());
 }
 
-// per_sweep, stores: EngineParams::steps_per_sweep and stores (0 and Auto: chosen by
-// measurement).
+// stores: EngineParams::stores (Auto: streamed where the state outgrows kStreamFloor).
 using Stores = EngineParams::Stores;
-void BM_Step(benchmark::State& st, int per_sweep, Stores stores) {
+void BM_Step(benchmark::State& st, Stores stores) {
   omp_set_num_threads(int(st.range(1)));
   const Packing& p = packing(int(st.range(0)));
   EngineParams ep;
@@ -171,7 +170,6 @@ void BM_Step(benchmark::State& st, int per_sweep, Stores stores) {
   // ~1,500 (bench/LOG.md).
   const double d = p.intruder.diameter / 5.0;
   ep.external_force = 0.5 * d * d;
-  ep.steps_per_sweep = per_sweep;
   ep.stores = stores;
   System s(ep, p.grains, p.intruder);
   // An iteration is the stretch between two samples of a run at output.sample_every's
@@ -185,7 +183,6 @@ void BM_Step(benchmark::State& st, int per_sweep, Stores stores) {
   st.counters["rebuild_every"] = double(s.steps()) / double(std::max(1L, s.rebuilds() - 1));
   st.counters["bytes_per_grain"] = double(s.memory_bytes()) / double(p.grains.size());
   st.counters["grains"] = double(p.grains.size());
-  st.counters["paired"] = double(s.paired_steps()) / double(std::max(1L, s.steps()));
   st.counters["streamed"] = double(s.streamed_steps()) / double(std::max(1L, s.steps()));
 }
 
@@ -198,13 +195,11 @@ void sizes_and_threads(benchmark::internal::Benchmark* b) {
 BENCHMARK(BM_ForcePass)->Apply(sizes_and_threads);
 BENCHMARK(BM_MortonSort)->Apply(sizes_and_threads);
 BENCHMARK(BM_ListBuild)->Apply(sizes_and_threads);
-// Steps: the default (chosen by measurement) and each variant fixed.
-#define GD_STEP_VARIANTS(APPLY)                                                        \
-  BENCHMARK_CAPTURE(BM_Step, full, 0, Stores::Auto) APPLY;                             \
-  BENCHMARK_CAPTURE(BM_Step, one_per_sweep, 1, Stores::Cached) APPLY;                  \
-  BENCHMARK_CAPTURE(BM_Step, two_per_sweep, 2, Stores::Cached) APPLY;                  \
-  BENCHMARK_CAPTURE(BM_Step, one_per_sweep_streamed, 1, Stores::Streamed) APPLY;       \
-  BENCHMARK_CAPTURE(BM_Step, two_per_sweep_streamed, 2, Stores::Streamed) APPLY
+// Steps: the default and each store fixed.
+#define GD_STEP_VARIANTS(APPLY)                                  \
+  BENCHMARK_CAPTURE(BM_Step, full, Stores::Auto) APPLY;          \
+  BENCHMARK_CAPTURE(BM_Step, cached, Stores::Cached) APPLY;      \
+  BENCHMARK_CAPTURE(BM_Step, streamed, Stores::Streamed) APPLY
 GD_STEP_VARIANTS(->Apply(sizes_and_threads));
 // A million grains.
 GD_STEP_VARIANTS(->Args({2, 1})->Args({2, 2})->ArgNames({"large", "threads"})

@@ -1,5 +1,5 @@
 // kernels/lanes.hpp: the arithmetic the pair law is written in, for one lane (double) and,
-// in AVX-512 builds, eight lanes (Lanes8). contact.hpp writes the law once in these
+// in AVX-512 builds, eight lanes (Lanes8), in AVX2 builds four (Lanes4). contact.hpp writes the law once in these
 // operations; every loop instantiates it for its lane type.
 //
 // Why spelled-out multiply-adds: with contraction (GCC's -ffp-contract=fast) the compiler
@@ -10,7 +10,7 @@
 // to fuse them with), as the compiler would.
 #pragma once
 #include <cmath>
-#if defined(__AVX512F__)
+#if defined(__AVX512F__) || (defined(__AVX2__) && defined(__FMA__))
 #include <immintrin.h>
 #endif
 
@@ -65,6 +65,28 @@ inline Lanes8 round_to_int(Lanes8 a) {
 inline Lanes8 mul_where_positive(Lanes8 test, Lanes8 a, Lanes8 b) {
   const __mmask8 m = _mm512_cmp_pd_mask(test.v, _mm512_setzero_pd(), _CMP_GT_OQ);
   return {_mm512_maskz_mul_pd(m, a.v, b.v)};
+}
+#endif
+
+#if !defined(__AVX512F__) && defined(__AVX2__) && defined(__FMA__)
+// Four lanes (AVX2 with FMA): each operation rounds as the scalar lane's.
+struct Lanes4 {
+  __m256d v;
+};
+inline Lanes4 splat(double a, Lanes4) { return {_mm256_set1_pd(a)}; }
+inline Lanes4 fmadd(Lanes4 a, Lanes4 b, Lanes4 c) { return {_mm256_fmadd_pd(a.v, b.v, c.v)}; }
+inline Lanes4 fnmadd(Lanes4 a, Lanes4 b, Lanes4 c) { return {_mm256_fnmadd_pd(a.v, b.v, c.v)}; }
+inline Lanes4 fmsub(Lanes4 a, Lanes4 b, Lanes4 c) { return {_mm256_fmsub_pd(a.v, b.v, c.v)}; }
+inline Lanes4 mul(Lanes4 a, Lanes4 b) { return {_mm256_mul_pd(a.v, b.v)}; }
+inline Lanes4 sub(Lanes4 a, Lanes4 b) { return {_mm256_sub_pd(a.v, b.v)}; }
+inline Lanes4 div(Lanes4 a, Lanes4 b) { return {_mm256_div_pd(a.v, b.v)}; }
+inline Lanes4 sqrt(Lanes4 a) { return {_mm256_sqrt_pd(a.v)}; }
+inline Lanes4 round_to_int(Lanes4 a) {
+  return {_mm256_round_pd(a.v, _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC)};
+}
+inline Lanes4 mul_where_positive(Lanes4 test, Lanes4 a, Lanes4 b) {
+  const __m256d m = _mm256_cmp_pd(test.v, _mm256_setzero_pd(), _CMP_GT_OQ);
+  return {_mm256_and_pd(m, _mm256_mul_pd(a.v, b.v))};
 }
 #endif
 

@@ -138,47 +138,27 @@ void NeighborList::build_blocks() {
   // rebuild is given back (rebuilds are rare, a copy is cheap against one).
   if (block_index_.capacity() > block_index_.size() + block_index_.size() / 8)
     block_index_.shrink_to_fit();
-  block_low_.resize(nb);
-  block_high_.resize(nb);
-  block_seam_.resize(nb);
-  int reach = 0, wrap_low = nb, wrap_high = -1;
-#pragma omp parallel for schedule(static) reduction(max : reach, wrap_high) reduction(min : wrap_low)
+  int reach = 0;
+#pragma omp parallel for schedule(static) reduction(max : reach)
   for (int b = 0; b < nb; ++b) {
-    int low = b, high = b;
-    signed char seam = 0;
     for (int k = 0; k < block_start_[b + 1] - block_start_[b]; ++k)
       for (int l = 0; l < kGrainBlock; ++l) {
         const int i = b * kGrainBlock + l;
         const bool has = i < n && k < start_[i + 1] - start_[i];
         const int j = has ? index_[start_[i] + k] : n;
         block_index_[std::size_t(kGrainBlock) * (block_start_[b] + k) + l] = j;
-        if (!has) continue;
         // Neighbours across the periodic seam sit at the far end: not ahead of the sweep.
         const int ahead = j - b * kGrainBlock;
-        if (ahead >= n / 2) {
-          seam = 1, wrap_low = std::min(wrap_low, j / kGrainBlock);
-        } else if (ahead <= -n / 2) {
-          seam = -1, wrap_high = std::max(wrap_high, j / kGrainBlock);
-        } else {
-          low = std::min(low, j / kGrainBlock);
-          high = std::max(high, j / kGrainBlock);
-          reach = std::max(reach, ahead);
-        }
+        if (has && ahead < n / 2 && ahead > -n / 2) reach = std::max(reach, ahead);
       }
-    block_low_[b] = low;
-    block_high_[b] = high;
-    block_seam_[b] = seam;
   }
-  wrap_low_ = wrap_low;
-  wrap_high_ = wrap_high;
   reach_ = reach;
   std::vector<int>().swap(index_);  // row() reads the blocked form
 }
 
 std::size_t NeighborList::bytes() const {
   std::size_t b = heap_bytes(start_) + heap_bytes(index_) + heap_bytes(block_start_) +
-                  heap_bytes(block_index_) + heap_bytes(block_low_) + heap_bytes(block_high_) +
-                  heap_bytes(block_seam_);
+                  heap_bytes(block_index_);
   for (const auto& v : part_index_) b += heap_bytes(v);
   for (const auto& v : part_count_) b += heap_bytes(v);
   return b;

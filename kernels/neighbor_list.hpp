@@ -49,18 +49,6 @@ class NeighborList {
   // out those across the periodic seam. A sweep in slot order that has reached block b has
   // touched no grain beyond 8b + reach(): how far ahead its first touches run.
   int reach() const { return reach_; }
-  // Which blocks hold the neighbours of block b's grains (what a second sweep trailing
-  // the first waits for, two_step.hpp; a list holds each pair twice, so these are also
-  // the blocks whose rows read b's grains). Those within half the slots of b lie in
-  // [block_low(b), block_high(b)] (b itself included); the others are across the periodic
-  // seam: block_seam(b) is +1 where b (near the start) has neighbours near the end, all in
-  // blocks >= wrap_low(), and -1 where b (near the end) has neighbours near the start, all
-  // in blocks <= wrap_high(); 0 where it has none.
-  std::span<const int> block_low() const { return block_low_; }
-  std::span<const int> block_high() const { return block_high_; }
-  std::span<const signed char> block_seam() const { return block_seam_; }
-  int wrap_low() const { return wrap_low_; }
-  int wrap_high() const { return wrap_high_; }
   std::size_t bytes() const;  // heap bytes, per-thread build pieces included
 
  private:
@@ -69,9 +57,7 @@ class NeighborList {
   std::vector<int> start_, index_;
   std::vector<int> block_start_;
   Ints block_index_;
-  std::vector<int> block_low_, block_high_;
-  std::vector<signed char> block_seam_;
-  int reach_ = 0, wrap_low_ = 0, wrap_high_ = -1;
+  int reach_ = 0;
   std::vector<std::vector<int>> part_index_;  // per-thread pieces of a build, freed after it
   std::vector<std::vector<int>> part_count_;
 };

@@ -113,18 +113,19 @@ inline Columns load_columns(const double* packed, const int* ids) {
           _mm512_shuffle_f64x2(u1, u5, 0xDD), _mm512_shuffle_f64x2(u2, u6, 0xDD)};
 }
 
-// contact_scale() of contact.hpp on eight pairs: the law itself, in eight lanes.
+// contact_scale() of contact.hpp on eight pairs, the law itself in eight lanes, added to
+// the rows' sums (sx, sy, sz) by fused multiply-adds, as the scalar and AVX2 loops add.
 inline void pair_lanes(const ContactLaw& law, const Cylinder& cyl, const Columns& a,
-                       const Columns& b, __m512d& fx, __m512d& fy, __m512d& fz) {
+                       const Columns& b, __m512d& sx, __m512d& sy, __m512d& sz) {
   using lanes::Lanes8;
   const Lanes8 dx = cyl.min_image(Lanes8{_mm512_sub_pd(a.x, b.x)});
   const Lanes8 dy{_mm512_sub_pd(a.y, b.y)}, dz{_mm512_sub_pd(a.z, b.z)};
   const Lanes8 dvx{_mm512_sub_pd(a.vx, b.vx)}, dvy{_mm512_sub_pd(a.vy, b.vy)},
       dvz{_mm512_sub_pd(a.vz, b.vz)};
   const Lanes8 s = contact_scale(law, lanes::splat(kGrainDiameter, dx), dx, dy, dz, dvx, dvy, dvz);
-  fx = _mm512_mul_pd(s.v, dx.v);
-  fy = _mm512_mul_pd(s.v, dy.v);
-  fz = _mm512_mul_pd(s.v, dz.v);
+  sx = _mm512_fmadd_pd(s.v, dx.v, sx);
+  sy = _mm512_fmadd_pd(s.v, dy.v, sy);
+  sz = _mm512_fmadd_pd(s.v, dz.v, sz);
 }
 
 }  // namespace
@@ -203,13 +204,8 @@ void full_block_forces(const ContactLaw& law, const Cylinder& cyl, const double*
     for (int l = 0; l < kGrainBlock; ++l) ids[l] = std::min(i0 + l, n);  // n: the sentinel
     const Columns a = load_columns(packed, ids);
     __m512d sx = _mm512_setzero_pd(), sy = _mm512_setzero_pd(), sz = _mm512_setzero_pd();
-    for (int k = block_start[b]; k < block_start[b + 1]; ++k) {
-      __m512d px, py, pz;
-      pair_lanes(law, cyl, a, load_columns(packed, block_index + kGrainBlock * k), px, py, pz);
-      sx = _mm512_add_pd(sx, px);
-      sy = _mm512_add_pd(sy, py);
-      sz = _mm512_add_pd(sz, pz);
-    }
+    for (int k = block_start[b]; k < block_start[b + 1]; ++k)
+      pair_lanes(law, cyl, a, load_columns(packed, block_index + kGrainBlock * k), sx, sy, sz);
     const __mmask8 keep = n - i0 >= kGrainBlock ? 0xFF : __mmask8((1u << (n - i0)) - 1);
     const int o = i0 - block_begin * kGrainBlock;
     _mm512_mask_storeu_pd(fx + o, keep, sx);
@@ -219,8 +215,6 @@ void full_block_forces(const ContactLaw& law, const Cylinder& cyl, const double*
 }
 
 #else
-
-const char* pair_kernel_isa() { return "portable"; }
 
 double kick_kick_drift_rows(const double* cur, const double* fx, const double* fy,
                             const double* fz, int first, int last, double h, double dt,
@@ -233,6 +227,80 @@ double kick_kick_drift_rows(const double* cur, const double* fx, const double* f
                                         next + std::size_t(kPackedWidth) * i));
   return w;
 }
+
+#if defined(__AVX2__) && defined(__FMA__)
+
+namespace {
+struct Columns4 {
+  lanes::Lanes4 x, y, z, vx, vy, vz;
+};
+
+// The states of grains ids[0..3]: the two halves of four packed rows, each a 4x4
+// transpose (x y z 0 -> columns x, y, z; vx vy vz 0 -> vx, vy, vz).
+inline Columns4 load_columns4(const double* packed, const int* ids) {
+  __m256d lo[4], hi[4];
+  for (int l = 0; l < 4; ++l) {
+    const double* r = packed + std::size_t(kPackedWidth) * ids[l];
+    lo[l] = _mm256_load_pd(r);
+    hi[l] = _mm256_load_pd(r + 4);
+  }
+  const auto transpose = [](const __m256d* r, __m256d& a, __m256d& b, __m256d& c) {
+    const __m256d t0 = _mm256_unpacklo_pd(r[0], r[1]), t1 = _mm256_unpackhi_pd(r[0], r[1]);
+    const __m256d t2 = _mm256_unpacklo_pd(r[2], r[3]), t3 = _mm256_unpackhi_pd(r[2], r[3]);
+    a = _mm256_permute2f128_pd(t0, t2, 0x20);  // r0[0] r1[0] r2[0] r3[0]
+    b = _mm256_permute2f128_pd(t1, t3, 0x20);  // column 1
+    c = _mm256_permute2f128_pd(t0, t2, 0x31);  // column 2
+  };
+  Columns4 c;
+  transpose(lo, c.x.v, c.y.v, c.z.v);
+  transpose(hi, c.vx.v, c.vy.v, c.vz.v);
+  return c;
+}
+}  // namespace
+
+const char* pair_kernel_isa() { return "avx2"; }
+
+// Four grains per vector, the two halves of a block in turn: per lane the same
+// operations in the same order as the scalar loop below (contact.hpp's law in lanes, the
+// row summed by fused multiply-adds in slot order), so the same bits.
+void full_block_forces(const ContactLaw& law, const Cylinder& cyl, const double* packed,
+                       const int* block_start, const int* block_index, int n, int block_begin,
+                       int block_end, int ahead, double* fx, double* fy, double* fz) {
+  using lanes::Lanes4;
+  const Lanes4 dij{_mm256_set1_pd(kGrainDiameter)};
+  for (int b = block_begin; b < block_end; ++b) {
+    const int i0 = b * kGrainBlock;
+    if (ahead > 0) prefetch_rows(packed, i0 + ahead, n);
+    for (int half = 0; half < kGrainBlock / 4 && i0 + 4 * half < n; ++half) {
+      int ids[4];
+      for (int l = 0; l < 4; ++l) ids[l] = std::min(i0 + 4 * half + l, n);  // n: the sentinel
+      const Columns4 a = load_columns4(packed, ids);
+      Lanes4 sx{_mm256_setzero_pd()}, sy = sx, sz = sx;
+      for (int k = block_start[b]; k < block_start[b + 1]; ++k) {
+        const Columns4 o = load_columns4(packed, block_index + kGrainBlock * k + 4 * half);
+        const Lanes4 dx = cyl.min_image(lanes::sub(a.x, o.x));
+        const Lanes4 dy = lanes::sub(a.y, o.y), dz = lanes::sub(a.z, o.z);
+        const Lanes4 s = contact_scale(law, dij, dx, dy, dz, lanes::sub(a.vx, o.vx),
+                                       lanes::sub(a.vy, o.vy), lanes::sub(a.vz, o.vz));
+        sx = lanes::fmadd(s, dx, sx);
+        sy = lanes::fmadd(s, dy, sy);
+        sz = lanes::fmadd(s, dz, sz);
+      }
+      alignas(32) double out[3][4];
+      _mm256_store_pd(out[0], sx.v);
+      _mm256_store_pd(out[1], sy.v);
+      _mm256_store_pd(out[2], sz.v);
+      for (int l = 0; l < 4 && i0 + 4 * half + l < n; ++l) {
+        const int o = i0 + 4 * half + l - block_begin * kGrainBlock;
+        fx[o] = out[0][l], fy[o] = out[1][l], fz[o] = out[2][l];
+      }
+    }
+  }
+}
+
+#else
+
+const char* pair_kernel_isa() { return "portable"; }
 
 void full_block_forces(const ContactLaw& law, const Cylinder& cyl, const double* packed,
                        const int* block_start, const int* block_index, int n, int block_begin,
@@ -248,13 +316,15 @@ void full_block_forces(const ContactLaw& law, const Cylinder& cyl, const double*
         const double dx = cyl.min_image(a[0] - o[0]), dy = a[1] - o[1], dz = a[2] - o[2];
         const double s =
             contact_scale(law, kGrainDiameter, dx, dy, dz, a[4] - o[4], a[5] - o[5], a[6] - o[6]);
-        sx += s * dx, sy += s * dy, sz += s * dz;
+        sx = lanes::fmadd(s, dx, sx), sy = lanes::fmadd(s, dy, sy), sz = lanes::fmadd(s, dz, sz);
       }
       const int o = i - block_begin * kGrainBlock;
       fx[o] = sx, fy[o] = sy, fz[o] = sz;
     }
   }
 }
+
+#endif  // AVX2
 
 #endif
 

@@ -11,8 +11,7 @@
 namespace gd {
 
 void chunk_forces(const StepContext& ctx, const double* state, int n, int ahead,
-                  const Intruder* renew, IntruderPush& push, int first, int last, double* bx,
-                  double* by, double* bz) {
+                  IntruderPush& push, int first, int last, double* bx, double* by, double* bz) {
   const NeighborList& nl = ctx.nl;
   full_block_forces(ctx.law, ctx.cyl, state, nl.block_start().data(), nl.block_index().data(), n,
                     first / kGrainBlock, (last + kGrainBlock - 1) / kGrainBlock, ahead, bx, by, bz);
@@ -26,11 +25,9 @@ void chunk_forces(const StepContext& ctx, const double* state, int n, int ahead,
   const int* c_end = c0 + ctx.intruder_near.size();
   for (const int* c = std::lower_bound(c0, c_end, first); c != c_end && *c < last; ++c) {
     const std::size_t k = std::size_t(c - c0);
-    if (renew) {
-      const double* a = state + std::size_t(kPackedWidth) * *c;
-      const double q[6] = {a[0], a[1], a[2], a[4], a[5], a[6]};
-      intruder_grain_force(ctx.law, ctx.cyl, *renew, q, push.fx[k], push.fy[k], push.fz[k]);
-    }
+    const double* a = state + std::size_t(kPackedWidth) * *c;
+    const double q[6] = {a[0], a[1], a[2], a[4], a[5], a[6]};
+    intruder_grain_force(ctx.law, ctx.cyl, ctx.intruder, q, push.fx[k], push.fy[k], push.fz[k]);
     bx[*c - first] -= push.fx[k];
     by[*c - first] -= push.fy[k];
     bz[*c - first] -= push.fz[k];
@@ -38,15 +35,6 @@ void chunk_forces(const StepContext& ctx, const double* state, int n, int ahead,
   // 0: no loop, so the default keeps its bits.
   if (push.body_fx != 0.0)
     for (int i = first; i < last; ++i) bx[i - first] += push.body_fx;
-}
-
-void intruder_pushes(const StepContext& ctx, const double* state, IntruderPush& push) {
-  size_push(push, ctx.intruder_near.size());
-  for (std::size_t k = 0; k < ctx.intruder_near.size(); ++k) {
-    const double* a = state + std::size_t(kPackedWidth) * ctx.intruder_near[k];
-    const double q[6] = {a[0], a[1], a[2], a[4], a[5], a[6]};
-    intruder_grain_force(ctx.law, ctx.cyl, ctx.intruder, q, push.fx[k], push.fy[k], push.fz[k]);
-  }
 }
 
 namespace {
@@ -69,7 +57,7 @@ double force_pass(const StepContext& ctx, IntruderPush& push, int n, GrainShares
     for (int first = lo; first < hi; first += kChunk) {  // lo is a whole block
       const int last = std::min(first + kChunk, hi);
       // Each grain sums its own row: no pair forces to share, no barrier.
-      chunk_forces(ctx, packed, n, ahead, &ctx.intruder, push, first, last, bx, by, bz);
+      chunk_forces(ctx, packed, n, ahead, push, first, last, bx, by, bz);
       worst[t] = std::max(worst[t], finish(first, last, bx, by, bz));
     }
     shares.record(t, omp_get_wtime() - t0);

@@ -54,16 +54,10 @@ inline constexpr int kChunk = 8 * kGrainBlock;
 
 // The forces on grains [first, last) (first a whole block) of the packed `state` of n
 // grains, to (bx, by, bz)[i - first]: pairs (full list), then the wall, then the
-// intruder's push, then the counterforce. With `renew`, the pushes of the chunk's grains
-// are computed for that intruder (into push); without, push is read as it is. `ahead`:
-// prefetch_ahead() of the list.
+// intruder's push (each computed for ctx.intruder and kept in push), then the
+// counterforce. `ahead`: prefetch_ahead() of the list.
 void chunk_forces(const StepContext& ctx, const double* state, int n, int ahead,
-                  const Intruder* renew, IntruderPush& push, int first, int last, double* bx,
-                  double* by, double* bz);
-
-// The pushes of every grain of the intruder's list on ctx.intruder, from the packed
-// `state`, serially in list order (what the passes compute chunk by chunk).
-void intruder_pushes(const StepContext& ctx, const double* state, IntruderPush& push);
+                  IntruderPush& push, int first, int last, double* bx, double* by, double* bz);
 
 // The forces on the grains of buf.packed, stored in g.f; with `kick`, then v += h f on
 // g.v (which must hold the packed state's velocities). The intruder's contact forces on

@@ -120,7 +120,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"skin_zero", kMinimal, {"engine.skin=0"}, "engine.skin"},
         BadCase{"strategy_unknown", kMinimal, {"engine.strategy=fastest"}, "engine.strategy"},
         BadCase{"strategy_retired", kMinimal, {"engine.strategy=half-stored"}, "engine.strategy"},
-        BadCase{"steps_per_sweep_three", kMinimal, {"engine.steps_per_sweep=3"},
+        BadCase{"steps_per_sweep_two_retired", kMinimal, {"engine.steps_per_sweep=2"},
                 "engine.steps_per_sweep"},
         BadCase{"steps_per_sweep_negative", kMinimal, {"engine.steps_per_sweep=-1"},
                 "engine.steps_per_sweep"},

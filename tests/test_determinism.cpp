@@ -59,38 +59,8 @@ TEST(Determinism, OneCallOrManyCalls) {
   EXPECT_EQ(hash_hex(many.hash()), hash_hex(one.hash()));
 }
 
-// Two steps per sweep (kernels/two_step.hpp) against one, at 1, 2 and 3 threads: the
-// same bits, with the intruder pulled hard enough that lists expire often, so that some
-// paired sweeps are cut short after their first step and fall back on it.
-TEST(TwoStepsPerSweep, SameTrajectoryAsOne) {
-  for (int threads : {1, 2, 3}) {
-    omp_set_num_threads(threads);
-    EngineParams p;
-    p.cylinder = Cylinder{4.0, 16.0};
-    p.external_force = 3.0;
-    std::uint64_t hash[2];
-    long rebuilds[2];
-    for (int per_sweep : {1, 2}) {
-      p.steps_per_sweep = per_sweep;
-      System s = test::relaxed_system(p, 0.62, 3.0, 0.05, 21);
-      s.advance(3000);
-      hash[per_sweep - 1] = s.hash();
-      rebuilds[per_sweep - 1] = s.rebuilds();
-      if (per_sweep == 1) {
-        EXPECT_EQ(s.paired_steps(), 0);
-      } else {
-        EXPECT_GT(s.paired_steps(), 2000) << threads;
-        EXPECT_GT(s.pairs_cut_short(), 0) << threads;
-      }
-    }
-    EXPECT_GT(rebuilds[0], 10);
-    EXPECT_EQ(rebuilds[1], rebuilds[0]) << threads;
-    EXPECT_EQ(hash_hex(hash[1]), hash_hex(hash[0])) << threads << " threads";
-  }
-}
-
-// Streamed stores of the next state (kick_kick_drift_rows()) against cached ones, one
-// and two steps per sweep, 1 and 2 threads: the same bits.
+// Streamed stores of the next state (kick_kick_drift_rows(), AVX-512 builds) against
+// cached ones, 1 and 2 threads: the same bits.
 TEST(StreamedStores, SameTrajectoryAsCached) {
   for (int threads : {1, 2}) {
     omp_set_num_threads(threads);
@@ -98,14 +68,13 @@ TEST(StreamedStores, SameTrajectoryAsCached) {
     p.cylinder = Cylinder{4.0, 16.0};
     p.external_force = 3.0;
     std::vector<std::string> hashes;
-    for (const auto stores : {EngineParams::Stores::Cached, EngineParams::Stores::Streamed})
-      for (int per_sweep : {1, 2}) {
-        p.stores = stores;
-        p.steps_per_sweep = per_sweep;
-        System s = test::relaxed_system(p, 0.62, 3.0, 0.05, 21);
-        s.advance(1500);
-        hashes.push_back(hash_hex(s.hash()));
-      }
+    for (const auto stores : {EngineParams::Stores::Cached, EngineParams::Stores::Streamed}) {
+      p.stores = stores;
+      System s = test::relaxed_system(p, 0.62, 3.0, 0.05, 21);
+      s.advance(1500);
+      EXPECT_EQ(s.streamed_steps() > 0, stores == EngineParams::Stores::Streamed);
+      hashes.push_back(hash_hex(s.hash()));
+    }
     for (const std::string& h : hashes) EXPECT_EQ(h, hashes[0]) << threads << " threads";
   }
 }

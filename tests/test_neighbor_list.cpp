@@ -99,49 +99,6 @@ TEST_P(ListVsBruteForce, ReachIsTheFurthestNeighbourAheadAndAtMostTwoSlabs) {
   EXPECT_LE(reach, widest + kGrainBlock);
 }
 
-// What the second sweep of two_step.hpp waits for, against its definition: every
-// neighbour block of b lies in [block_low(b), block_high(b)] or, across the seam, in the
-// wrap range that block_seam(b) names; the bounds are attained; and the neighbourhood is
-// symmetric (c holds a neighbour of b exactly when b holds one of c), which makes these
-// also the blocks that read b.
-TEST_P(ListVsBruteForce, BlockNeighbourhoodsMatchTheRows) {
-  const Cylinder cyl{4.0, 30.0};
-  const double range = 1.05;
-  Sorted s = sorted_random(cyl, 2400, range, GetParam());
-  NeighborList nl;
-  nl.build(range, cyl, s.grid, s.cells, s.g);
-  const int n = int(s.g.size()), nb = (n + kGrainBlock - 1) / kGrainBlock;
-  ASSERT_EQ(int(nl.block_low().size()), nb);
-  std::vector<std::set<int>> near(nb);
-  int wrap_low = nb, wrap_high = -1, seams = 0;
-  for (int b = 0; b < nb; ++b) {
-    int low = b, high = b, seam = 0;
-    for (int i = b * kGrainBlock; i < std::min(n, (b + 1) * kGrainBlock); ++i)
-      for (int j : nl.row(i)) {
-        near[b].insert(j / kGrainBlock);
-        const int ahead = j - b * kGrainBlock;
-        if (ahead >= n / 2) {
-          seam = 1, wrap_low = std::min(wrap_low, j / kGrainBlock);
-        } else if (ahead <= -n / 2) {
-          seam = -1, wrap_high = std::max(wrap_high, j / kGrainBlock);
-        } else {
-          low = std::min(low, j / kGrainBlock), high = std::max(high, j / kGrainBlock);
-        }
-      }
-    EXPECT_EQ(nl.block_low()[b], low) << b;
-    EXPECT_EQ(nl.block_high()[b], high) << b;
-    EXPECT_EQ(nl.block_seam()[b], seam) << b;
-    seams += seam != 0;
-  }
-  EXPECT_EQ(nl.wrap_low(), wrap_low);
-  EXPECT_EQ(nl.wrap_high(), wrap_high);
-  EXPECT_GT(seams, 0);  // the periodic cylinder has pairs across its seam
-  EXPECT_LT(wrap_high, nb / 2);
-  EXPECT_GE(wrap_low, nb / 2);
-  for (int b = 0; b < nb; ++b)
-    for (int c : near[b]) EXPECT_TRUE(near[c].count(b)) << b << " " << c;
-}
-
 TEST_P(ListVsBruteForce, IntruderAndWallListsMatchBruteForce) {
   const Cylinder cyl{6.0, 12.0};
   Sorted s = sorted_random(cyl, 1500, 1.1, GetParam());

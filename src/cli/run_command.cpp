@@ -153,11 +153,9 @@ int run_command(const Config& c, const RunOptions& o, int argc, char** argv) {
   // The snapshots for ParaView / VisIt: RUN.xdmf points into the run file.
   if (c.output.snapshot_every > 0) write_xdmf(o.output, Overwrite::Allow);
   const double run_steps = double(std::max(1L, total - first_step));
-  fmt::print("time loop: {:.2f} s, {:.0f} steps/s, {} list rebuilds, {:.0f}% of the steps two per "
-             "sweep, {:.0f}% with streamed stores\n",
+  fmt::print("time loop: {:.2f} s, {:.0f} steps/s, {} list rebuilds, {:.0f}% with streamed stores\n",
              st.wall_seconds, st.wall_seconds > 0 ? double(total) / st.wall_seconds : 0.0,
-             sys->rebuilds(), 100.0 * double(sys->paired_steps()) / run_steps,
-             100.0 * double(sys->streamed_steps()) / run_steps);
+             sys->rebuilds(), 100.0 * double(sys->streamed_steps()) / run_steps);
   fmt::print("memory: {:.1f} MB for the state and its lists ({:.0f} bytes per grain)\n",
              double(sys->memory_bytes()) / 1e6,
              double(sys->memory_bytes()) / double(std::max<std::size_t>(1, sys->grains().size())));

@@ -157,7 +157,6 @@ EngineParams Config::engine_params() const {
   p.skin = engine.skin;
   p.external_force = drive.force;
   p.counterforce = drive.counterforce;
-  p.steps_per_sweep = int(engine.steps_per_sweep);
   return p;
 }
 

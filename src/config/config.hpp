@@ -58,8 +58,8 @@ struct Config {
     double skin{};
     std::string strategy;
     double max_overlap{};  // a larger overlap stops a run (health.hpp): a grain swallowed
-    // Fused steps per sweep over the grains (0: whichever is measured faster; the same
-    // trajectory in every case).
+    // Retired: one fused step per sweep is the only one left (0 or 1, kept so that the
+    // configs stored in older run files still read).
     long steps_per_sweep{};
   } engine;
 

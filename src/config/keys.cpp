@@ -145,10 +145,11 @@ const std::vector<ConfigKey>& table() {
        .description = "a larger overlap (grain diameters) stops the run: a grain swallowed",
        .bind = member<&Config::engine, &Config::Engine::max_overlap>},
       {.section = "engine", .name = "steps_per_sweep", .def = 0L,
-       .min = 0.0, .max = 2.0,
+       .min = 0.0, .max = 1.0,
        .roles = tuning,
-       .description = "fused steps per sweep over the grains: 1, 2, or 0: whichever is "
-                      "measured faster; the same trajectory in every case",
+       .description = "retired (one fused step per sweep is the only one left; two were "
+                      "0.92-0.95x its speed, bench/LOG.md): 0 or 1, kept so that older run "
+                      "files' configs read",
        .bind = member<&Config::engine, &Config::Engine::steps_per_sweep>},
   };
   return keys;

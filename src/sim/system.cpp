@@ -11,8 +11,6 @@
 #include "state_hash.hpp"
 #include "team.hpp"
 
-#include <omp.h>
-
 namespace gd {
 
 void check_force_path(std::string_view name) {
@@ -83,87 +81,36 @@ void System::set_counterforce() {
 }
 
 // Velocity Verlet, in data-flow order. The grains' closing kick of one step and the
-// opening kick and drift of the next run as one fused pass (step.hpp), or two such steps
-// as one sweep (two_step.hpp), so the opening pass runs once per call and the grain
-// arrays are brought up to date at its end.
+// opening kick and drift of the next run as one fused pass (step.hpp), so the opening
+// pass runs once per call and the grain arrays are brought up to date at its end.
 void System::advance(long steps) {
   if (steps <= 0) return;
   settle_team();
   shares_.fit(int(g_.size()));
-  sweep_choice_.offer(sweep_variants());
-  const bool choose = sweep_choice_.choices() > 1;
+  // Sized once, so that a list growing past the floor mid-run does not switch the stores.
+  if (outgrows_caches_ < 0) outgrows_caches_ = memory_bytes() > kStreamFloor;
   const double h = 0.5 * p_.dt;
   // Opening half of the first step: v += h f, x += dt v (grains into the packed state too).
   double worst2 = kick_drift(g_, h, p_.dt, ref_x_, ref_y_, ref_z_, shares_, &buf_.packed);
   open_intruder();
-  for (long s = 1;;) {
+  for (long s = 1;; ++s) {
     if (needs_rebuild(worst2)) rebuild();
     if (s == steps) break;
-    // Forces at t + dt, the closing kick, the next step's opening kick and drift.
-    const SweepVariant how = sweep_choice_.current();
-    const double t0 = choose ? omp_get_wtime() : 0.0;
-    const long taken = how.per_sweep == 2 && steps - s >= 2 ? two_steps(how.stream, worst2)
-                                                            : one_step(how.stream, worst2);
-    if (choose) sweep_choice_.record(taken, omp_get_wtime() - t0);
-    if (how.stream) streamed_steps_ += taken;
-    s += taken;
+    // Forces at t + dt, the closing kick, and the next step's opening kick and drift.
+    worst2 = close_open_pass(context(), push_, int(g_.size()), shares_, buf_, stream());
+    stale_ = true;
+    if (stream()) ++streamed_steps_;
+    shares_.rebalance(nl_.block_start());
+    intruder_force();
+    close_intruder();
+    open_intruder();
+    ++steps_;
   }
   // The last step's forces and closing kick, into the grain arrays.
   sync_grains();
   compute_forces(true);
   close_intruder();
   ++steps_;
-}
-
-long System::one_step(bool stream, double& worst2) {
-  worst2 = close_open_pass(context(), push_, int(g_.size()), shares_, buf_, stream);
-  stale_ = true;
-  shares_.rebalance(nl_.block_start());
-  intruder_force();
-  close_intruder();
-  open_intruder();
-  ++steps_;
-  return 1;
-}
-
-long System::two_steps(bool stream, double& worst2) {
-  // The intruder's force at t, before it moves to t + 1: the first step's pushes are known.
-  intruder_pushes(context(), buf_.packed.data(), push_);
-  intruder_force();
-  close_intruder();
-  open_intruder();
-  ++steps_;
-  double worst1 = 0.0;
-  close_open_pass_twice(context(), push_, in_, int(g_.size()), shares_, buf_, marks_, worst1,
-                        worst2, stream);
-  stale_ = true;
-  shares_.rebalance(nl_.block_start());
-  if (needs_rebuild(worst1)) {  // the list expired after the first step: keep only that
-    std::swap(buf_.packed, buf_.next);
-    worst2 = worst1;
-    ++pairs_cut_short_;
-    return 1;
-  }
-  intruder_force();
-  close_intruder();
-  open_intruder();
-  ++steps_;
-  paired_steps_ += 2;
-  return 2;
-}
-
-std::vector<SweepVariant> System::sweep_variants() {
-  std::vector<int> per_sweep{2, 1};
-  if (p_.steps_per_sweep != 0) per_sweep = {p_.steps_per_sweep};
-  std::vector<bool> stream{false};
-  if (p_.stores == EngineParams::Stores::Streamed) stream = {true};
-  // Sized once, so that a list growing past the floor mid-run does not restart the timings.
-  if (outgrows_caches_ < 0) outgrows_caches_ = memory_bytes() > kStreamFloor;
-  if (p_.stores == EngineParams::Stores::Auto && outgrows_caches_) stream = {false, true};
-  std::vector<SweepVariant> v;
-  for (const bool st : stream)
-    for (const int k : per_sweep) v.push_back({k, st});
-  return v;
 }
 
 StepContext System::context() const {
@@ -190,6 +137,11 @@ void System::open_intruder() {
 
 void System::close_intruder() {
   if (!p_.hold_intruder) kick(in_, 0.5 * p_.dt);
+}
+
+bool System::stream() const {
+  if (p_.stores != EngineParams::Stores::Auto) return p_.stores == EngineParams::Stores::Streamed;
+  return outgrows_caches_ > 0;
 }
 
 bool System::needs_rebuild(double worst2) const {

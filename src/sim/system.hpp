@@ -18,14 +18,13 @@
 #include "particles.hpp"
 #include "restart_state.hpp"
 #include "step.hpp"
-#include "sweep_choice.hpp"
-#include "two_step.hpp"
 
 namespace gd {
 
 // The force path, as run files record it (/run force_path). One is left: `full`, the
 // full neighbour list with each grain summing its own row (bitwise the same at any thread
-// count). The half-list paths were retired at 0.70x its speed (bench/LOG.md).
+// count). The half-list paths were retired: 0.70x its speed with AVX-512 lanes, 0.43-0.47x
+// with AVX2 lanes (bench/LOG.md, 2026-12-17).
 inline constexpr const char* kForcePath = "full";
 // engine.strategy names: throws std::invalid_argument unless `name` is kForcePath.
 void check_force_path(std::string_view name);
@@ -40,20 +39,17 @@ struct EngineParams {
   // so the total force is zero and the system's centre of mass stays at rest.
   bool counterforce = false;
   bool hold_intruder = false;   // intruder fixed in place (packing preparation)
-  // Fused passes one or two per sweep over the grains (kernels/two_step.hpp), or 0:
-  // whichever is measured faster (sweep_choice.hpp). The trajectory is the same.
-  int steps_per_sweep = 0;
-  // Where the fused passes write the next state: through the caches, and where the
-  // arrays a step reads (System::memory_bytes()) outgrow kStreamFloor also past them,
-  // whichever is measured faster (Auto); Cached or Streamed fix it. The same trajectory.
+  // Where the fused passes write the next state: Auto streams it to memory past the
+  // caches once the arrays a step reads (System::memory_bytes()) outgrow kStreamFloor;
+  // Cached or Streamed fix it. The trajectory is the same in every case.
   enum class Stores { Auto, Cached, Streamed } stores = Stores::Auto;
 };
 
-// Below this size of the arrays a step reads streamed stores are not tried: the state
+// Below this size of the arrays a step reads streamed stores are not used: the state
 // then stays in the caches of any recent machine, and streaming it to memory cost 11-13%
 // (12,478 grains, 3.6 MB); at 99,820 grains (29 MB) they were 5-9% faster on an AVX-512
-// machine whose last-level cache is 32 MB per cluster of cores (bench/LOG.md). In
-// between, the choice is measured. Only AVX-512 builds stream; the others ignore it.
+// machine whose last-level cache is 32 MB per cluster of cores (bench/LOG.md). Only
+// AVX-512 builds stream; the others ignore it.
 inline constexpr std::size_t kStreamFloor = std::size_t(8) << 20;
 
 class System {
@@ -87,10 +83,6 @@ class System {
   std::int64_t grain_images() const { return grain_images_; }
   double time() const { return double(steps_) * p_.dt; }
   long rebuilds() const { return rebuilds_; }
-  // Steps done two per sweep (kernels/two_step.hpp), and such sweeps cut short after one
-  // step because the list had expired.
-  long paired_steps() const { return paired_steps_; }
-  long pairs_cut_short() const { return pairs_cut_short_; }
   // Steps whose state went to memory past the caches (EngineParams::stores).
   long streamed_steps() const { return streamed_steps_; }
   std::uint64_t hash() const;
@@ -116,13 +108,7 @@ class System {
   void close_intruder();  // v += h f / m0
   // The forces of the packed state, the grains' closing kick with `kick`.
   void compute_forces(bool kick);
-  // Fused steps inside advance(), as `how` says: one (returns 1), or two in one sweep
-  // (returns 2, or 1 where the list expired after the first); worst2 becomes the largest
-  // squared displacement after them.
-  long one_step(bool stream, double& worst2);
-  long two_steps(bool stream, double& worst2);
-  // The ways of running the fused steps that EngineParams leaves open.
-  std::vector<SweepVariant> sweep_variants();
+  bool stream() const;
   void check_params() const;
   void set_counterforce();  // EngineParams::counterforce as the grains' uniform push
 
@@ -133,8 +119,6 @@ class System {
   CellList cells_;
   NeighborList nl_;
   StepBuffers buf_;
-  SweepMarks marks_;
-  SweepChoice sweep_choice_;
   IntruderPush push_;
   GrainShares shares_;  // the threads' grains in the passes of a step
   std::vector<int> intruder_near_, wall_near_;
@@ -145,7 +129,7 @@ class System {
   bool stale_ = false;  // the grain arrays' x and v lag buf_.packed
   long steps_ = 0, rebuilds_ = 0;
   std::int64_t grain_images_ = 0;
-  long paired_steps_ = 0, pairs_cut_short_ = 0, streamed_steps_ = 0;
+  long streamed_steps_ = 0;
   int outgrows_caches_ = -1;  // memory_bytes() > kStreamFloor; -1: not yet known
 };
 
