@@ -49,7 +49,7 @@ void full_block_forces(const ContactLaw& law, const Cylinder& cyl, const double*
 inline constexpr int kMaxAhead = 16384;
 inline int prefetch_ahead(int reach) { return reach <= kMaxAhead ? reach + 64 : 0; }
 
-// The end of a fused step (stored_step.hpp) for grains [first, last): with the forces
+// The end of a fused pass (step.hpp) for grains [first, last): with the forces
 // fx[i - first] (fy, fz) and the rows of `cur`, v' = (v + h f) + h f and x' = x + dt v'
 // go to the rows of `next`. Returns the largest squared() displacement of x' from
 // (x0, y0, z0)[i]. Eight grains per vector where the rows allow. With `stream`, whole

@@ -1,6 +1,6 @@
 // The threads' shares of the grains: rebalance() gives faster threads more work, keeps
 // the shares whole blocks that cover every grain once, and no division of the grains
-// changes a bit of the fused pass (stored_step.hpp).
+// changes a bit of the fused pass (step.hpp).
 #include <gtest/gtest.h>
 #include <omp.h>
 
