@@ -1,9 +1,6 @@
 #include "state_hash.hpp"
 
 #include <bit>
-#include <charconv>
-#include <cstdio>
-#include <stdexcept>
 #include <vector>
 
 namespace gd {
@@ -33,21 +30,6 @@ std::uint64_t state_hash(const Cylinder& cyl, const Grains& g, const Intruder& i
     for (double v : {cyl.wrap(g.x[s]), g.y[s], g.z[s], g.vx[s], g.vy[s], g.vz[s]}) f.add(v);
   }
   return f.h;
-}
-
-std::string hash_hex(std::uint64_t h) {
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
-}
-
-std::uint64_t parse_hash_hex(const std::string& hex) {
-  std::uint64_t h = 0;
-  const char* end = hex.data() + hex.size();
-  const auto r = std::from_chars(hex.data(), end, h, 16);
-  if (hex.empty() || r.ec != std::errc() || r.ptr != end)
-    throw std::invalid_argument("state hash '" + hex + "' is not hexadecimal");
-  return h;
 }
 
 }  // namespace gd

@@ -6,13 +6,11 @@
 #include <string>
 
 #include "geometry.hpp"
+#include "hash_hex.hpp"
 #include "particles.hpp"
 
 namespace gd {
 
 std::uint64_t state_hash(const Cylinder& cyl, const Grains& g, const Intruder& in);
-std::string hash_hex(std::uint64_t h);
-// The inverse of hash_hex; throws std::invalid_argument unless `hex` is all hex digits.
-std::uint64_t parse_hash_hex(const std::string& hex);
 
 }  // namespace gd

@@ -4,6 +4,7 @@
 // in id order, no lists, no packing, no threads, no periodic wrap (the reference loops
 // take the minimum image of every separation).
 #pragma once
+#include "pack_file.hpp"
 #include "reference.hpp"
 
 namespace gd::test {
@@ -18,15 +19,7 @@ struct ReferenceState {
 // them (reference_forces() of the positions and the velocities as they are).
 inline ReferenceState reference_start(const System& s) {
   ReferenceState r;
-  const Grains& sg = s.grains();
-  const std::size_t n = sg.size();
-  r.g.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::size_t k = std::size_t(sg.id[i] - 1);
-    r.g.id[k] = sg.id[i];
-    r.g.x[k] = sg.x[i], r.g.y[k] = sg.y[i], r.g.z[k] = sg.z[i];
-    r.g.vx[k] = sg.vx[i], r.g.vy[k] = sg.vy[i], r.g.vz[k] = sg.vz[i];
-  }
+  r.g = in_id_order(s.grains());
   r.in = s.intruder();
   r.f = reference_forces(s.params(), r.g, r.in);
   return r;

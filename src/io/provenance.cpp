@@ -1,5 +1,7 @@
 #include "provenance.hpp"
 
+#include "hash_hex.hpp"
+
 #include <unistd.h>
 
 #include <chrono>
@@ -51,9 +53,7 @@ std::string file_hash(const std::string& path) {
     }
     if (!in) break;
   }
-  char hex[17];  // 16 hex digits, as hash_hex (kernels/state_hash.hpp) writes state hashes
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
-  return hex;
+  return hash_hex(h);
 }
 
 void write_provenance(hid_t file, const Provenance& p) {
