@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "contact.hpp"
 #include "rng.hpp"
 
 namespace gd {
@@ -25,7 +26,7 @@ std::pair<Grains, Intruder> random_placement(const Cylinder& cyl, long n, double
   g.resize(std::size_t(n));
   Rng rng(seed);
   const double rmax = cyl.radius - 0.5;
-  const double excl = 0.5 * (intruder_diameter + 1.0);
+  const double excl = intruder_contact_distance(intruder_diameter);
   for (long i = 0; i < n; ++i) {
     double x, y, z;
     do {

@@ -18,7 +18,7 @@ std::array<double, 2> pair_terms(const System& s) {
   return ordered_sum<2>(int(g.size()), [&](int i) {
     std::array<double, 2> t{};
     for (int j : nl.row(i)) {
-      const double d = overlap(1.0, cyl.min_image(g.x[i] - g.x[j]), g.y[i] - g.y[j], g.z[i] - g.z[j]);
+      const double d = overlap(kGrainDiameter, cyl.min_image(g.x[i] - g.x[j]), g.y[i] - g.y[j], g.z[i] - g.z[j]);
       if (d > 0) {
         t[0] += w * 0.5 * k * d * d;
         t[1] += w;
@@ -47,7 +47,7 @@ Energies energies(const System& s) {
   };
   for (int j : s.wall_near()) e.wall += wall_energy(g.y[j], g.z[j], 0.5);
   e.wall += wall_energy(in.y, in.z, 0.5 * in.diameter);
-  const double dij = 0.5 * (in.diameter + 1.0);
+  const double dij = intruder_contact_distance(in.diameter);
   for (int j : s.intruder_near()) {
     const double d = overlap(dij, cyl.min_image(g.x[j] - in.x), g.y[j] - in.y, g.z[j] - in.z);
     if (d > 0) e.intruder += 0.5 * k * d * d;
@@ -88,7 +88,7 @@ IntruderContacts intruder_contacts(const System& s) {
   const Grains& g = s.grains();
   const Intruder& in = s.intruder();
   const Cylinder& cyl = s.params().cylinder;
-  const double dij = 0.5 * (in.diameter + 1.0);
+  const double dij = intruder_contact_distance(in.diameter);
   IntruderContacts c;
   for (int j : s.intruder_near()) {
     const double dx = cyl.min_image(g.x[j] - in.x), dy = g.y[j] - in.y, dz = g.z[j] - in.z;
@@ -114,8 +114,8 @@ std::vector<NormalForce> contact_network(const System& s) {
     for (int j : s.neighbors().row(int(i)))
       if (g.id[i] < g.id[j])  // each pair once
         add(g.id[i], g.id[j],
-            overlap(1.0, cyl.min_image(g.x[i] - g.x[j]), g.y[i] - g.y[j], g.z[i] - g.z[j]));
-  const double dij = 0.5 * (in.diameter + 1.0);
+            overlap(kGrainDiameter, cyl.min_image(g.x[i] - g.x[j]), g.y[i] - g.y[j], g.z[i] - g.z[j]));
+  const double dij = intruder_contact_distance(in.diameter);
   for (int j : s.intruder_near())
     add(0, g.id[j], overlap(dij, cyl.min_image(g.x[j] - in.x), g.y[j] - in.y, g.z[j] - in.z));
   std::sort(out.begin(), out.end(),
@@ -141,9 +141,9 @@ double max_overlap(const System& s) {
 #pragma omp parallel for schedule(static) reduction(max : worst)
   for (int i = 0; i < n; ++i)
     for (int j : nl.row(i))
-      worst = std::max(worst, overlap(1.0, cyl.min_image(g.x[i] - g.x[j]), g.y[i] - g.y[j],
+      worst = std::max(worst, overlap(kGrainDiameter, cyl.min_image(g.x[i] - g.x[j]), g.y[i] - g.y[j],
                                       g.z[i] - g.z[j]));
-  const double dij = 0.5 * (in.diameter + 1.0);
+  const double dij = intruder_contact_distance(in.diameter);
   for (int j : s.intruder_near())
     worst = std::max(worst, overlap(dij, cyl.min_image(g.x[j] - in.x), g.y[j] - in.y,
                                     g.z[j] - in.z));
