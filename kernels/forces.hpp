@@ -21,17 +21,25 @@ void wall_force_intruder(const ContactLaw& law, const Cylinder& cyl, Intruder& i
 // a pass and summed after it in list order.
 struct IntruderPush {
   Doubles fx, fy, fz;
-  // A uniform axial force on every grain, added with the pushes: the reaction of the
-  // momentum-conserving drive (EngineParams::counterforce), 0 otherwise.
-  double body_fx = 0.0;
+  Doubles tx, ty, tz;  // with friction: the torque on the intruder from each contact
+  // A uniform force on every grain, added with the pushes: the reaction of the
+  // momentum-conserving drive (EngineParams::counterforce) along x plus gravity (a grain's
+  // weight), 0 otherwise.
+  double body_fx = 0.0, body_fy = 0.0, body_fz = 0.0;
 };
-// Room for the pushes of m grains.
-void size_push(IntruderPush& push, std::size_t m);
+// Room for the pushes of m grains (and their torques with `spin`).
+void size_push(IntruderPush& push, std::size_t m, bool spin = false);
 // The force on the intruder `in` from one grain (q: the grain's x y z vx vy vz). Out of
 // line, so that every caller computes it by the same instructions.
 void intruder_grain_force(const ContactLaw& law, const Cylinder& cyl, const Intruder& in,
                           const double* q, double& fx, double& fy, double& fz);
-// The pushes summed in list order, added to in.f.
+// The frictional version (friction.hpp): the grain's angular velocity w and the contact's
+// history xi (the intruder's side), the torques on the intruder (t_in) and on the grain
+// (t_grain) set.
+void intruder_grain_friction(const ContactLaw& law, const Cylinder& cyl, const Intruder& in,
+                             const double* q, const double* w, double* xi, bool update, double dt,
+                             double f[3], double t_in[3], double t_grain[3]);
+// The pushes summed in list order, added to in.f (and their torques to in.t).
 void add_push_to_intruder(const IntruderPush& push, Intruder& in);
 
 }  // namespace gd

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "contact.hpp"
 #include "geometry.hpp"
 #include "neighbor_list.hpp"
 #include "pair_kernel.hpp"
@@ -68,18 +69,40 @@ void mix_velocities(Grains& g, double a, double b) {
   }
 }
 
-void kick_drift(Intruder& in, double h, double dt) {
-  kick(in, h);
+void kick_spins(Grains& g, double h, const GrainShares& shares) {
+  const double a = h / sphere_inertia(1.0, kGrainDiameter);
+  double* __restrict wx = g.wx.data();
+  double* __restrict wy = g.wy.data();
+  double* __restrict wz = g.wz.data();
+  const double* __restrict tx = g.tx.data();
+  const double* __restrict ty = g.ty.data();
+  const double* __restrict tz = g.tz.data();
+  run_team(shares.threads(), [&](int t) {
+    for (int i = shares.lo(t); i < shares.hi(t); ++i) {
+      wx[i] += a * tx[i];
+      wy[i] += a * ty[i];
+      wz[i] += a * tz[i];
+    }
+  });
+}
+
+void kick_drift(Intruder& in, double h, double dt, bool spin) {
+  kick(in, h, spin);
   in.x += dt * in.vx;
   in.y += dt * in.vy;
   in.z += dt * in.vz;
 }
 
-void kick(Intruder& in, double h) {
+void kick(Intruder& in, double h, bool spin) {
   const double a = h / in.mass;
   in.vx += a * in.fx;
   in.vy += a * in.fy;
   in.vz += a * in.fz;
+  if (!spin) return;
+  const double b = h / sphere_inertia(in.mass, in.diameter);
+  in.wx += b * in.tx;
+  in.wy += b * in.ty;
+  in.wz += b * in.tz;
 }
 
 }  // namespace gd

@@ -16,7 +16,11 @@ double kick_drift(Grains& g, double h, double dt, const Doubles& rx, const Doubl
 // v = a v + b f (the FIRE mixing step), a pass over the grains.
 void mix_velocities(Grains& g, double a, double b);
 
-void kick_drift(Intruder& in, double h, double dt);
-void kick(Intruder& in, double h);
+// w += h t / I for every grain (friction: the spin arrays), I = sphere_inertia(1, 1).
+void kick_spins(Grains& g, double h, const GrainShares& shares);
+
+// The intruder's halves; with `spin` also w += h t / I.
+void kick_drift(Intruder& in, double h, double dt, bool spin = false);
+void kick(Intruder& in, double h, bool spin = false);
 
 }  // namespace gd

@@ -22,10 +22,12 @@
 #include <span>
 
 #include "aligned.hpp"
+#include "bumpy_wall.hpp"
 #include "contact.hpp"
 #include "forces.hpp"
 #include "geometry.hpp"
 #include "grain_shares.hpp"
+#include "history.hpp"
 #include "neighbor_list.hpp"
 #include "particles.hpp"
 
@@ -41,6 +43,15 @@ struct StepContext {
   const Doubles &rx, &ry, &rz;
   const Intruder& intruder;
   double dt;
+  // With friction (law.frictional()): the grains' angular velocities (spin arrays of
+  // `spin`) and the contacts' histories, advanced by the pass where update_history (not
+  // in the force evaluation of a starting state). Null without friction.
+  const Grains* spin = nullptr;
+  ContactHistory* history = nullptr;
+  bool update_history = true;
+  // The bumpy wall and its bump list (beside wall_near); null: the smooth wall.
+  const BumpyWall* bumps = nullptr;
+  std::span<const int> bump_start = {}, bump_index = {};
 };
 
 // The packed states a step reads and writes, kept between steps.
@@ -54,13 +65,16 @@ inline constexpr int kChunk = 8 * kGrainBlock;
 
 // The forces on grains [first, last) (first a whole block) of the packed `state` of n
 // grains, to (bx, by, bz)[i - first]: pairs (full list), then the wall, then the
-// intruder's push (each computed for ctx.intruder and kept in push), then the
-// counterforce. `ahead`: prefetch_ahead() of the list.
+// intruder's push (each computed for ctx.intruder and kept in push), then the body force
+// (counterforce, gravity). With friction the torques go to (tx, ty, tz)[i - first] (else
+// they are not touched and may be null). `ahead`: prefetch_ahead() of the list.
 void chunk_forces(const StepContext& ctx, const double* state, int n, int ahead,
-                  IntruderPush& push, int first, int last, double* bx, double* by, double* bz);
+                  IntruderPush& push, int first, int last, double* bx, double* by, double* bz,
+                  double* tx, double* ty, double* tz);
 
 // The forces on the grains of buf.packed, stored in g.f; with `kick`, then v += h f on
-// g.v (which must hold the packed state's velocities). The intruder's contact forces on
+// g.v (which must hold the packed state's velocities). With friction also the torques,
+// in g.t, and with `kick` w += h t / I on g.w. The intruder's contact forces on
 // the grains go to `push` (add_push_to_intruder() then gives the intruder's share).
 void close_pass(const StepContext& ctx, IntruderPush& push, bool kick, GrainShares& shares,
                 StepBuffers& buf, Grains& g);

@@ -6,7 +6,8 @@ set(GRANUDRAG_TEST_SOURCES
   test_conservation.cpp test_determinism.cpp test_packing.cpp test_config.cpp test_config_keys.cpp
   test_restart.cpp test_lammps_data.cpp test_run_file.cpp test_xdmf.cpp
   test_drag_table.cpp test_drag_fit.cpp test_health.cpp test_grain_shares.cpp
-  test_step_reference.cpp test_team.cpp test_frame.cpp test_observables.cpp test_driver.cpp)
+  test_step_reference.cpp test_team.cpp test_frame.cpp test_observables.cpp test_driver.cpp
+  test_friction.cpp test_walls_gravity.cpp)
 foreach(src IN LISTS GRANUDRAG_TEST_SOURCES)
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})

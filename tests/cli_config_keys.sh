@@ -32,7 +32,7 @@ flat = {f"{s}.{n}": v for s, t in resolved.items() for n, v in t.items()}
 if set(flat) != set(by):
     bad.append(f"keys of the config but not listed: {sorted(set(flat) - set(by))}; "
                f"listed but not in the config: {sorted(set(by) - set(flat))}")
-types = {bool: "boolean", int: "integer", float: "float", str: "string"}
+types = {bool: "boolean", int: "integer", float: "float", str: "string", list: "vector"}
 for name, v in flat.items():
     k = by.get(name)
     if not k:
@@ -49,7 +49,8 @@ want = {
     "resume": ["run.steps", "run.duration", "run.threads", "output.checkpoint_every",
                "packing.tolerance", "packing.max_iterations", "packing.from"],
     "model": ["system.radius", "system.length", "system.wall", "contact.k", "contact.zeta",
-              "drive.counterforce", "run.dt"],
+              "contact.friction", "contact.tangential_stiffness", "contact.tangential_damping",
+              "drive.counterforce", "drive.gravity", "run.dt"],
     "packing": ["system.phi", "system.intruder_diameter", "system.radius", "system.length",
                 "system.wall", "run.seed", "packing.tolerance", "packing.max_iterations",
                 "packing.from"],
@@ -71,7 +72,7 @@ rows = re.findall(r"^\| `\[(\w+)\]` \| (.*) \|$", readme, re.M)
 if len(rows) != len({k.split(".")[0] for k in by}):
     bad.append(f"README: {len(rows)} section rows in the key table")
 for sec, cells in rows:
-    for name, d in re.findall(r"`(\w+)` \(([^:;),]*)", cells):
+    for name, d in re.findall(r"`(\w+)` \((\[[^\]]*\]|[^:;),]*)", cells):
         k = by.get(f"{sec}.{name}")
         if k is None:
             bad.append(f"README: {sec}.{name} is not a key")

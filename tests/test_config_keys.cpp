@@ -53,6 +53,8 @@ std::string other_value(const ConfigKey& k) {
     }
     case KeyType::boolean:
       return std::get<bool>(k.def) ? "false" : "true";
+    case KeyType::vector:
+      return "[0.0, 0.0, -0.01]";
     case KeyType::string:
       if (k.choices.empty()) return "\"pack.h5\"";
       return value_text(Slot(&(s = std::string(k.choices.back()))));
@@ -167,7 +169,9 @@ TEST(ConfigKeys, ResumeMayChangeWhatItMayBefore) {
 TEST(ConfigKeys, ModelKeysAreWhatTheDragTableCompared) {
   EXPECT_EQ(keys_with_role(role::model),
             (std::vector<std::string>{"system.radius", "system.length", "system.wall", "contact.k",
-                                      "contact.zeta", "drive.counterforce", "run.dt"}));
+                                      "contact.zeta", "contact.friction",
+                                      "contact.tangential_stiffness", "contact.tangential_damping",
+                                      "drive.counterforce", "drive.gravity", "run.dt"}));
 }
 
 TEST(ConfigKeys, PackingKeysAreWhatThePackingIsMadeFrom) {

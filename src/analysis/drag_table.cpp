@@ -49,17 +49,12 @@ double normalised_drag(double F, double D, double phi) {
 
 namespace {
 
-// The value of a physics key, for messages ("" for a key not listed here).
+// The value of a key as the config file writes it, for messages ("" for an unknown key).
 std::string value_of(const Config& c, const std::string& key) {
-  auto num = [](double v) { return fmt::format("{}", v); };
-  if (key == "system.radius") return num(c.system.radius);
-  if (key == "system.length") return num(c.system.length);
-  if (key == "system.wall") return "\"" + c.system.wall + "\"";
-  if (key == "contact.k") return num(c.contact.k);
-  if (key == "contact.zeta") return num(c.contact.zeta);
-  if (key == "run.dt") return num(c.run.dt);
-  if (key == "drive.counterforce") return c.drive.counterforce ? "true" : "false";
-  return "";
+  const ConfigKey* k = find_config_key(key);
+  if (!k) return "";
+  Config copy = c;
+  return value_text(k->bind(copy));
 }
 
 std::string differences_text(const Config& a, const Config& b,

@@ -28,7 +28,7 @@ FireParams fire_params(const Config& c) {
   FireParams fp;
   fp.force_tolerance = c.packing.tolerance;
   fp.max_iterations = c.packing.max_iterations;
-
+  fp.wall = c.engine_params().wall;
   return fp;
 }
 

@@ -46,6 +46,12 @@ void assign(const ConfigKey& f, Config& c, const toml::node& v, const std::strin
         } else if constexpr (std::is_same_v<T, bool>) {
           expect(v.is_boolean(), "true or false");
           *slot = v.value<bool>().value();
+        } else if constexpr (std::is_same_v<T, Vec3>) {
+          const toml::array* a = v.as_array();
+          expect(a && a->size() == 3 && std::all_of(a->begin(), a->end(),
+                                                     [](const toml::node& e) { return e.is_number(); }),
+                 "an array of three numbers");
+          for (std::size_t e = 0; e < 3; ++e) (*slot)[e] = (*a)[e].value<double>().value();
         } else {
           expect(v.is_string(), "a string");
           *slot = v.value<std::string>().value();
@@ -153,6 +159,11 @@ EngineParams Config::engine_params() const {
   EngineParams p;
   p.cylinder = Cylinder{system.radius, system.length};
   p.law = ContactLaw{contact.k, contact.zeta};
+  p.law.mu = contact.friction;
+  p.law.kt = contact.tangential_stiffness * contact.k;
+  p.law.gamma_t = contact.tangential_damping * contact.zeta;
+  p.gravity = drive.gravity;
+  p.wall = system.wall == "bumpy" ? EngineParams::Wall::Bumpy : EngineParams::Wall::Smooth;
   p.dt = run.dt;
   p.skin = engine.skin;
   p.external_force = drive.force;
@@ -187,6 +198,8 @@ std::string Config::to_toml() const {
           using T = std::remove_pointer_t<decltype(slot)>;
           if constexpr (std::is_same_v<T, long>)
             t.insert(f.name, std::int64_t(*slot));
+          else if constexpr (std::is_same_v<T, Vec3>)
+            t.insert(f.name, toml::array{(*slot)[0], (*slot)[1], (*slot)[2]});
           else
             t.insert(f.name, *slot);
         },

@@ -3,6 +3,7 @@
 // anything runs: an unknown key, a wrong type or a value out of range is a ConfigError
 // that names the file and the key.
 #pragma once
+#include <array>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -12,6 +13,9 @@
 #include "system.hpp"
 
 namespace gd {
+
+// A vector key's value (drive.gravity): three floats, x y z.
+using Vec3 = std::array<double, 3>;
 
 struct ConfigError : std::runtime_error {
   using std::runtime_error::runtime_error;
@@ -25,17 +29,21 @@ struct Config {
     double intruder_diameter{};
     double radius{};
     double length{};
-    std::string wall;
+    std::string wall;  // "smooth" or "bumpy"
   } system;
   struct Contact {
     double k{};
     double zeta{};
+    double friction{};              // Coulomb's mu; 0: frictionless
+    double tangential_stiffness{};  // kt / k
+    double tangential_damping{};    // gamma_t / zeta
   } contact;
   struct Drive {
     double force{};  // required
     // -force / N on every grain as well: the total momentum stays zero, so the system's
     // centre of mass stays at rest (the grains' drifts back at -m0 V / N, 1% of V at D 5).
     bool counterforce{};
+    Vec3 gravity{};  // the acceleration of gravity (x along the pull)
   } drive;
   struct Run {
     double dt{};

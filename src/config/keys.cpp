@@ -47,9 +47,10 @@ const std::vector<ConfigKey>& table() {
        .relation = "at least 3 (1 + engine.skin) and intruder_diameter + 1",
        .bind = member<&Config::system, &Config::System::length>},
       {.section = "system", .name = "wall", .def = std::string_view("smooth"),
-       .choices = {"smooth"},
+       .choices = {"smooth", "bumpy"},
        .roles = model | packing,
-       .description = "the cylinder's wall (a bumpy wall is planned)",
+       .description = "the cylinder's wall: smooth (radial forces only) or bumpy (lined with fixed "
+                      "grains, which take axial momentum; ARCHITECTURE.md \"Bumpy wall\")",
        .bind = member<&Config::system, &Config::System::wall>},
       {.section = "contact", .name = "k", .def = 1.0,
        .min = 0.0, .min_open = true,
@@ -61,6 +62,24 @@ const std::vector<ConfigKey>& table() {
        .roles = model,
        .description = "damping coefficient of the contact's dashpot",
        .bind = member<&Config::contact, &Config::Contact::zeta>},
+      {.section = "contact", .name = "friction", .def = 0.0,
+       .min = 0.0,
+       .roles = model,
+       .description = "Coulomb friction coefficient mu between grains, intruder and bumpy wall "
+                      "(0: frictionless; > 0: tangential spring and dashpot with sliding history, "
+                      "grains rotate; packings are made frictionless)",
+       .bind = member<&Config::contact, &Config::Contact::friction>},
+      {.section = "contact", .name = "tangential_stiffness", .def = 2.0 / 7.0,
+       .min = 0.0, .min_open = true,
+       .roles = model,
+       .description = "tangential spring kt as a fraction of contact.k (with friction)",
+       .bind = member<&Config::contact, &Config::Contact::tangential_stiffness>},
+      {.section = "contact", .name = "tangential_damping", .def = 0.5,
+       .min = 0.0,
+       .roles = model,
+       .description = "tangential dashpot gamma_t as a fraction of contact.zeta (with friction; "
+                      "LAMMPS's xgammat)",
+       .bind = member<&Config::contact, &Config::Contact::tangential_damping>},
       {.section = "drive", .name = "force", .def = 0.0, .required = true,
        .roles = point,
        .description = "the force F_ex pulling the intruder along +x",
@@ -70,6 +89,11 @@ const std::vector<ConfigKey>& table() {
        .description = "also -force / N on every grain: the momentum-conserving drive (the centre "
                       "of mass stays at rest)",
        .bind = member<&Config::drive, &Config::Drive::counterforce>},
+      {.section = "drive", .name = "gravity", .def = Vec3{0.0, 0.0, 0.0},
+       .roles = model,
+       .description = "acceleration of gravity [x, y, z] on grains and intruder (x: along the pull; "
+                      "packings are made without it)",
+       .bind = member<&Config::drive, &Config::Drive::gravity>},
       {.section = "run", .name = "dt", .def = 1e-3,
        .min = 0.0, .min_open = true,
        .roles = model,
@@ -180,6 +204,10 @@ std::string number_text(double v) {
 
 std::string number_text(long v) { return fmt::format("{}", v); }
 
+std::string number_text(const Vec3& v) {
+  return "[" + number_text(v[0]) + ", " + number_text(v[1]) + ", " + number_text(v[2]) + "]";
+}
+
 std::string quoted(std::string_view s) {
   std::string q = "\"";
   for (char ch : s) {
@@ -212,6 +240,7 @@ const char* type_name(KeyType t) {
     case KeyType::integer: return "integer";
     case KeyType::boolean: return "boolean";
     case KeyType::string: return "string";
+    case KeyType::vector: return "vector";
   }
   return "?";
 }
@@ -286,6 +315,9 @@ std::string ConfigKey::refusal(const Slot& v) const {
     if (outside(**d)) return must() + ", got " + number_text(**d);
   } else if (auto* l = std::get_if<long*>(&v)) {
     if (outside(double(**l))) return must() + ", got " + number_text(**l);
+  } else if (auto* a = std::get_if<Vec3*>(&v)) {
+    for (double x : **a)
+      if (!std::isfinite(x)) return "must hold three finite numbers";
   } else if (auto* s = std::get_if<std::string*>(&v)) {
     if (choices.empty()) return "";
     for (std::string_view c : choices)

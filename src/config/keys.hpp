@@ -47,12 +47,13 @@ struct RoleInfo {
 // Every role, in bit order, with its name (as in `granudrag config --keys --json`).
 std::span<const RoleInfo> config_roles();
 
-enum class KeyType { real, integer, boolean, string };
-const char* type_name(KeyType t);  // "float", "integer", "boolean", "string" (TOML's names)
+enum class KeyType { real, integer, boolean, string, vector };
+// "float", "integer", "boolean", "string" (TOML's names), "vector" (an array of 3 floats)
+const char* type_name(KeyType t);
 
-using Slot = std::variant<double*, long*, bool*, std::string*>;
+using Slot = std::variant<double*, long*, bool*, std::string*, Vec3*>;
 // A default; its alternative is the key's type (the same order as Slot's).
-using KeyValue = std::variant<double, long, bool, std::string_view>;
+using KeyValue = std::variant<double, long, bool, std::string_view, Vec3>;
 
 struct ConfigKey {
   std::string_view section, name;

@@ -117,6 +117,22 @@ RestartState read_restart(const std::string& path) {
     if (w.size() != 1) throw h5::IoError(path + ": /restart/grain_images has the wrong length");
     r.grain_images = w[0];
   }
+  if (h5::exists(grp, "wx")) {  // friction: spins and contact histories
+    g.spin = true;  // (the arrays are sized by the loads)
+    load("wx", g.wx), load("wy", g.wy), load("wz", g.wz);
+    load("tx", g.tx), load("ty", g.ty), load("tz", g.tz);
+    for (const Doubles* a : {&g.wx, &g.wy, &g.wz, &g.tx, &g.ty, &g.tz})
+      if (a->size() != n) throw h5::IoError(path + ": /restart spin arrays have the wrong length");
+    const std::vector<double> sp = h5::read<double>(grp, "intruder_spin");
+    if (sp.size() != 6) throw h5::IoError(path + ": /restart/intruder_spin has the wrong length");
+    t.wx = sp[0], t.wy = sp[1], t.wz = sp[2], t.tx = sp[3], t.ty = sp[4], t.tz = sp[5];
+    r.history.grain = h5::read<std::int32_t>(grp, "history_grain");
+    r.history.partner = h5::read<std::int32_t>(grp, "history_partner");
+    r.history.xi = h5::read<double>(grp, "history_xi");
+    if (r.history.partner.size() != r.history.grain.size() ||
+        r.history.xi.size() != 3 * r.history.grain.size())
+      throw h5::IoError(path + ": the /restart/history columns have different lengths");
+  }
   return r;
 }
 

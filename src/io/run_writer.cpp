@@ -101,9 +101,25 @@ void append_snapshots(hid_t f, const std::vector<Snapshot>& frames) {
   }
 }
 
-// /restart: arrays in memory order, written whole each time (N is fixed).
+namespace {
+// The contacts' histories (friction): as many rows as contacts, so rewritten whole.
+void write_history(hid_t grp, const HistoryRecords& h) {
+  for (const char* name : {"history_grain", "history_partner", "history_xi"}) h5::truncate(grp, name, 0);
+  h5::append(grp, "history_grain", h.grain.data(), h.size());
+  h5::append(grp, "history_partner", h.partner.data(), h.size());
+  h5::append(grp, "history_xi", h.xi.data(), h.size());
+}
+}  // namespace
+
+// /restart: arrays in memory order, written whole each time (N is fixed). With friction
+// also the spins (wx .. tz, intruder_spin = wx wy wz tx ty tz) and the contacts' histories
+// (history_grain, history_partner: ids, 0 the intruder, -(w + 1) wall grain w; history_xi).
 void write_restart(hid_t f, const RestartState& r, bool fresh, bool com) {
   const Grains& g = r.grains;
+  const std::pair<const char*, const Doubles*> spin_arrays[] = {
+      {"wx", &g.wx}, {"wy", &g.wy}, {"wz", &g.wz}, {"tx", &g.tx}, {"ty", &g.ty}, {"tz", &g.tz}};
+  const double intruder_spin[] = {r.intruder.wx, r.intruder.wy, r.intruder.wz,
+                                  r.intruder.tx, r.intruder.ty, r.intruder.tz};
   const std::pair<const char*, const Doubles*> arrays[] = {
       {"x", &g.x},         {"y", &g.y},         {"z", &g.z},         {"vx", &g.vx},
       {"vy", &g.vy},       {"vz", &g.vz},       {"fx", &g.fx},       {"fy", &g.fy},
@@ -124,6 +140,14 @@ void write_restart(hid_t f, const RestartState& r, bool fresh, bool com) {
     h5::write(grp, "intruder", intruder, {14}, false);
     h5::write(grp, "counters", counters, {3}, false);
     h5::write(grp, "grain_images", &r.grain_images, {1}, false);
+    if (g.spin) {
+      for (auto [name, a] : spin_arrays) h5::write(grp, name, a->data(), {hsize_t(a->size())}, false);
+      h5::write(grp, "intruder_spin", intruder_spin, {6}, false);
+      h5::create_growing<std::int32_t>(grp, "history_grain", {}, 4096);
+      h5::create_growing<std::int32_t>(grp, "history_partner", {}, 4096);
+      h5::create_growing<double>(grp, "history_xi", {3}, 4096);
+      write_history(grp, r.history);
+    }
     return;
   }
   h5::Handle grp = h5::open_group(f, "restart");
@@ -132,6 +156,11 @@ void write_restart(hid_t f, const RestartState& r, bool fresh, bool com) {
   h5::overwrite(grp, "intruder", intruder);
   h5::overwrite(grp, "counters", counters);
   if (com) h5::overwrite(grp, "grain_images", &r.grain_images);
+  if (g.spin) {
+    for (auto [name, a] : spin_arrays) h5::overwrite(grp, name, a->data());
+    h5::overwrite(grp, "intruder_spin", intruder_spin);
+    write_history(grp, r.history);
+  }
 }
 
 void write_status(hid_t f, const RunStatus& s) {

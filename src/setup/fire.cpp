@@ -22,6 +22,7 @@ EngineParams minimiser_params(const Cylinder& cyl, const FireParams& fp) {
   p.dt = fp.dt_start;
   p.skin = fp.skin;
   p.hold_intruder = true;
+  p.wall = fp.wall;
   return p;
 }
 

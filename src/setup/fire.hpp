@@ -16,6 +16,9 @@ struct FireParams {
   // dt ~ 0.57; 1.0 was seen to blow up, 0.5 and 0.6 converge.
   double dt_start = 0.05, dt_max = 0.5;
   double skin = 0.3;                     // large early moves: rebuild less often
+  // The wall the grains are packed against (system.wall). Packings are always made
+  // frictionless and without gravity, whatever the run then switches on.
+  EngineParams::Wall wall = EngineParams::Wall::Smooth;
 };
 
 // What `granudrag pack` reports of a packing.

@@ -49,16 +49,27 @@ std::string health_fault(const System& s, double overlap_limit) {
   return {};
 }
 
+namespace {
+std::array<double, 3> intruder_at(const System& s) {
+  return {s.intruder_unwrapped_x(), s.intruder().y, s.intruder().z};
+}
+}  // namespace
+
 EnergyBalance::EnergyBalance(const System& s)
-    : e0_(energies(s).total()), x0_(s.intruder_unwrapped_x()),
-      com0_(grains_centre_of_mass(s).position[0]) {}
+    : e0_(energies(s).total()), in0_(intruder_at(s)), com0_(grains_centre_of_mass(s).position) {}
 
 double EnergyBalance::drive_work(const System& s) const {
   const EngineParams& p = s.params();
-  double dx = s.intruder_unwrapped_x() - x0_;
+  const std::array<double, 3> in = intruder_at(s), com = grains_centre_of_mass(s).position;
+  double dx = in[0] - in0_[0];
   // The counterforce -F_ex / N on each of the N grains does -F_ex times their centre's travel.
-  if (p.counterforce) dx -= grains_centre_of_mass(s).position[0] - com0_;
-  return p.external_force * dx;
+  if (p.counterforce) dx -= com[0] - com0_[0];
+  double work = p.external_force * dx;
+  // Gravity does g . (m0 travel of the intruder + N travel of the grains' centre).
+  const double n = double(s.grains().size()), m0 = s.intruder().mass;
+  for (int c = 0; c < 3; ++c)
+    if (p.gravity[c] != 0.0) work += p.gravity[c] * (m0 * (in[c] - in0_[c]) + n * (com[c] - com0_[c]));
+  return work;
 }
 
 std::string EnergyBalance::check(const System& s) const {

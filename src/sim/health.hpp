@@ -3,6 +3,7 @@
 // the wall (SPEC.md: the wall pushes back at any depth, so this is a fault); an overlap
 // larger than a set fraction of the grain diameter (a dt too large for the forces).
 #pragma once
+#include <array>
 #include <string>
 
 #include "system.hpp"
@@ -27,8 +28,10 @@ class EnergyBalance {
   std::string check(const System& s) const;
 
  private:
-  double drive_work(const System& s) const;  // the drive's work since the reference state
-  double e0_, x0_, com0_;
+  // The drive's work since the reference state (F_ex, the counterforce and gravity).
+  double drive_work(const System& s) const;
+  double e0_;
+  std::array<double, 3> in0_, com0_;  // intruder (x unwrapped) and grains' centre
 };
 
 }  // namespace gd

@@ -3,11 +3,30 @@
 #include <algorithm>
 #include <cmath>
 
+#include "friction.hpp"
 #include "reduce.hpp"
 
 namespace gd {
 
 namespace {
+// visit(grain slot, overlap) for each contact of a grain with the bumpy wall's grains, in
+// the bump list's order.
+template <class Visit>
+void for_bump_overlaps(const System& s, Visit visit) {
+  const Grains& g = s.grains();
+  const BumpyWall& w = s.bumps();
+  const Cylinder& cyl = s.params().cylinder;
+  const auto near = s.wall_near();
+  const auto start = s.bump_start();
+  const auto index = s.bump_index();
+  for (std::size_t k = 0; k < near.size(); ++k)
+    for (int e = start[k]; e < start[k + 1]; ++e) {
+      const int j = near[k], b = index[e];
+      const double d = overlap(kGrainDiameter, cyl.min_image(g.x[j] - w.x[b]), g.y[j] - w.y[b], g.z[j] - w.z[b]);
+      if (d > 0) visit(j, d);
+    }
+}
+
 // Sum of (k delta^2 / 2, 1) over grain pairs in contact.
 std::array<double, 2> pair_terms(const System& s) {
   const Grains& g = s.grains();
@@ -45,12 +64,34 @@ Energies energies(const System& s) {
     const double d = std::sqrt(y * y + z * z) + a - cyl.radius;
     return d > 0 ? 0.5 * k * d * d : 0.0;
   };
-  for (int j : s.wall_near()) e.wall += wall_energy(g.y[j], g.z[j], 0.5);
+  if (s.params().wall == EngineParams::Wall::Bumpy) {
+    for_bump_overlaps(s, [&](int, double d) { e.wall += 0.5 * k * d * d; });
+  } else {
+    for (int j : s.wall_near()) e.wall += wall_energy(g.y[j], g.z[j], 0.5);
+  }
   e.wall += wall_energy(in.y, in.z, 0.5 * in.diameter);
   const double dij = intruder_contact_distance(in.diameter);
   for (int j : s.intruder_near()) {
     const double d = overlap(dij, cyl.min_image(g.x[j] - in.x), g.y[j] - in.y, g.z[j] - in.z);
     if (d > 0) e.intruder += 0.5 * k * d * d;
+  }
+  if (g.spin) {
+    const double I = sphere_inertia(1.0, kGrainDiameter);
+    e.rotational = ordered_sum<1>(int(g.size()), [&](int i) {
+                     return std::array<double, 1>{
+                         0.5 * I * (g.wx[i] * g.wx[i] + g.wy[i] * g.wy[i] + g.wz[i] * g.wz[i])};
+                   })[0] +
+                   0.5 * sphere_inertia(in.mass, in.diameter) *
+                       (in.wx * in.wx + in.wy * in.wy + in.wz * in.wz);
+    const ContactHistory& h = s.history();
+    const ContactLaw& law = s.params().law;
+    // Each grain pair keeps the history twice (once per side): half of each.
+    for (std::size_t c = 0; c < h.pairs.size(); c += 3)
+      e.tangential += 0.5 * tangential_energy(law, h.pairs.data() + c);
+    for (std::size_t c = 0; c < h.intruder.size(); c += 3)
+      e.tangential += tangential_energy(law, h.intruder.data() + c);
+    for (std::size_t c = 0; c < h.wall.size(); c += 3)
+      e.tangential += tangential_energy(law, h.wall.data() + c);
   }
   return e;
 }
@@ -124,6 +165,11 @@ std::vector<NormalForce> contact_network(const System& s) {
 }
 
 int wall_contacts(const System& s) {
+  if (s.params().wall == EngineParams::Wall::Bumpy) {
+    int n = 0;
+    for_bump_overlaps(s, [&](int, double) { ++n; });
+    return n;
+  }
   const Grains& g = s.grains();
   const double rin = s.params().cylinder.radius - 0.5;
   int n = 0;
@@ -147,8 +193,11 @@ double max_overlap(const System& s) {
   for (int j : s.intruder_near())
     worst = std::max(worst, overlap(dij, cyl.min_image(g.x[j] - in.x), g.y[j] - in.y,
                                     g.z[j] - in.z));
-  for (int j : s.wall_near())
-    worst = std::max(worst, std::hypot(g.y[j], g.z[j]) + 0.5 - cyl.radius);
+  if (s.params().wall == EngineParams::Wall::Bumpy)
+    for_bump_overlaps(s, [&](int, double d) { worst = std::max(worst, d); });
+  else
+    for (int j : s.wall_near())
+      worst = std::max(worst, std::hypot(g.y[j], g.z[j]) + 0.5 - cyl.radius);
   return worst;
 }
 

@@ -9,10 +9,14 @@
 
 namespace gd {
 
+// With friction, `rotational` is the spins' kinetic energy and `tangential` the elastic
+// energy of the contacts' tangential springs (kt |xi|^2 / 2 per contact); 0 otherwise.
+// With the bumpy wall, `wall` is that of its grains' contacts.
 struct Energies {
   double kinetic = 0, pair = 0, wall = 0, intruder = 0;
-  double potential() const { return pair + wall + intruder; }
-  double total() const { return kinetic + potential(); }
+  double rotational = 0, tangential = 0;
+  double potential() const { return pair + wall + intruder + tangential; }
+  double total() const { return kinetic + rotational + potential(); }
 };
 
 struct IntruderContacts {

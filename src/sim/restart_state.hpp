@@ -4,6 +4,7 @@
 #include <array>
 #include <cstdint>
 
+#include "history_records.hpp"
 #include "particles.hpp"
 
 namespace gd {
@@ -19,6 +20,8 @@ struct RestartState {
   std::array<double, 3> ref_intruder{};
   long steps = 0, rebuilds = 0;
   std::int64_t grain_images = 0;   // System::grain_images()
+  // Friction: the contacts' sliding histories by ids (the spins are in grains and intruder).
+  HistoryRecords history;
 };
 
 }  // namespace gd

@@ -29,10 +29,15 @@ System::System(const EngineParams& params, Grains grains, Intruder intruder)
       grid_(params.cylinder, kGrainDiameter + params.skin) {
   settle_team();
   check_params();
-  set_counterforce();
+  set_body_force();
+  if (friction()) g_.set_spin(true);
+  if (p_.wall == EngineParams::Wall::Bumpy) bumps_ = make_bumpy_wall(p_.cylinder);
   rebuild();
   shares_.fit(int(g_.size()));
+  // The forces of the starting state: its histories are those it was given, not advanced.
+  update_history_ = false;
   compute_forces(false);
+  update_history_ = true;
 }
 
 System::System(const EngineParams& params, const RestartState& r)
@@ -42,7 +47,11 @@ System::System(const EngineParams& params, const RestartState& r)
       grid_(params.cylinder, kGrainDiameter + params.skin) {
   settle_team();
   check_params();
-  set_counterforce();
+  set_body_force();
+  if (friction() && !(r.grains.spin && r.grains.wx.size() == r.grains.size()))
+    throw std::invalid_argument("restart state: friction is on but the state has no spins");
+  if (friction()) g_.set_spin(true);
+  if (p_.wall == EngineParams::Wall::Bumpy) bumps_ = make_bumpy_wall(p_.cylinder);
   const std::size_t n = g_.size();
   if (r.ref_x.size() != n || r.ref_y.size() != n || r.ref_z.size() != n)
     throw std::invalid_argument("restart state: reference positions do not match the grains");
@@ -58,15 +67,23 @@ System::System(const EngineParams& params, const RestartState& r)
   if (g_.id != r.grains.id)
     throw std::invalid_argument("restart state: reference positions are not in cell order");
   g_ = r.grains;
+  if (!friction()) g_.set_spin(false);
   in_ = r.intruder;
+  if (friction()) from_records(r.history, history_lists(), history_);
   steps_ = r.steps;
   rebuilds_ = r.rebuilds;
   grain_images_ = r.grain_images;
 }
 
 RestartState System::restart_state() const {
-  return RestartState{g_,     ref_x_,    ref_y_, ref_z_, in_, {ref_in_[0], ref_in_[1], ref_in_[2]},
-                      steps_, rebuilds_, grain_images_};
+  RestartState r{g_,     ref_x_,    ref_y_, ref_z_, in_, {ref_in_[0], ref_in_[1], ref_in_[2]},
+                 steps_, rebuilds_, grain_images_, {}};
+  if (friction()) r.history = to_records(history_, history_lists());
+  return r;
+}
+
+HistoryLists System::history_lists() const {
+  return HistoryLists{nl_, intruder_near_, wall_near_, bump_start_, bump_index_, g_.id};
 }
 
 void System::check_params() const {
@@ -74,10 +91,14 @@ void System::check_params() const {
   if (!(p_.dt > 0.0)) throw std::invalid_argument("time step must be positive");
 }
 
-void System::set_counterforce() {
-  // The counterforce on the grains rides with the intruder's pushes (step.cpp); F_ex and
-  // N are fixed, so it is set once.
+void System::set_body_force() {
+  // The counterforce and gravity on the grains ride with the intruder's pushes (step.cpp);
+  // F_ex, g and N are fixed, so they are set once. Each term is 0 when off, so the sums
+  // keep the bits of a run without them.
   push_.body_fx = p_.counterforce && g_.size() > 0 ? -p_.external_force / double(g_.size()) : 0.0;
+  push_.body_fx += p_.gravity[0];
+  push_.body_fy = p_.gravity[1];
+  push_.body_fz = p_.gravity[2];
 }
 
 // Velocity Verlet, in data-flow order. The grains' closing kick of one step and the
@@ -89,20 +110,27 @@ void System::advance(long steps) {
   shares_.fit(int(g_.size()));
   // Sized once, so that a list growing past the floor mid-run does not switch the stores.
   if (outgrows_caches_ < 0) outgrows_caches_ = memory_bytes() > kStreamFloor;
-  const double h = 0.5 * p_.dt;
   // Opening half of the first step: v += h f, x += dt v (grains into the packed state too).
-  double worst2 = kick_drift(g_, h, p_.dt, ref_x_, ref_y_, ref_z_, shares_, &buf_.packed);
+  double worst2 = open_grains();
   open_intruder();
   for (long s = 1;; ++s) {
     if (needs_rebuild(worst2)) rebuild();
     if (s == steps) break;
-    // Forces at t + dt, the closing kick, and the next step's opening kick and drift.
-    worst2 = close_open_pass(context(), push_, int(g_.size()), shares_, buf_, stream());
-    stale_ = true;
-    if (stream()) ++streamed_steps_;
-    shares_.rebalance(nl_.block_start());
-    intruder_force();
-    close_intruder();
+    if (friction()) {
+      // Forces and torques at t + dt, the closing kicks, then the next opening pass: the
+      // spins are kicked only once every contact has read them (step.hpp), so no fusing.
+      compute_forces(true);
+      close_intruder();
+      worst2 = open_grains();
+    } else {
+      // Forces at t + dt, the closing kick, and the next step's opening kick and drift.
+      worst2 = close_open_pass(context(), push_, int(g_.size()), shares_, buf_, stream());
+      stale_ = true;
+      if (stream()) ++streamed_steps_;
+      shares_.rebalance(nl_.block_start());
+      intruder_force();
+      close_intruder();
+    }
     open_intruder();
     ++steps_;
   }
@@ -113,9 +141,27 @@ void System::advance(long steps) {
   ++steps_;
 }
 
-StepContext System::context() const {
-  return StepContext{p_.law, p_.cylinder, nl_,    wall_near_, intruder_near_,
-                     ref_x_, ref_y_,      ref_z_, in_,        p_.dt};
+double System::open_grains() {
+  const double h = 0.5 * p_.dt;
+  const double worst2 = kick_drift(g_, h, p_.dt, ref_x_, ref_y_, ref_z_, shares_, &buf_.packed);
+  if (friction()) kick_spins(g_, h, shares_);
+  return worst2;
+}
+
+StepContext System::context() {
+  StepContext c{p_.law, p_.cylinder, nl_,    wall_near_, intruder_near_,
+                ref_x_, ref_y_,      ref_z_, in_,        p_.dt};
+  if (friction()) {
+    c.spin = &g_;
+    c.history = &history_;
+    c.update_history = update_history_;
+  }
+  if (p_.wall == EngineParams::Wall::Bumpy) {
+    c.bumps = &bumps_;
+    c.bump_start = bump_start_;
+    c.bump_index = bump_index_;
+  }
+  return c;
 }
 
 void System::compute_forces(bool kick) {
@@ -125,18 +171,19 @@ void System::compute_forces(bool kick) {
 }
 
 void System::intruder_force() {
-  in_.fx = p_.external_force;
-  in_.fy = in_.fz = 0.0;
+  in_.fx = p_.external_force + in_.mass * p_.gravity[0];
+  in_.fy = in_.mass * p_.gravity[1];
+  in_.fz = in_.mass * p_.gravity[2];
   wall_force_intruder(p_.law, p_.cylinder, in_);
   add_push_to_intruder(push_, in_);
 }
 
 void System::open_intruder() {
-  if (!p_.hold_intruder) kick_drift(in_, 0.5 * p_.dt, p_.dt);
+  if (!p_.hold_intruder) kick_drift(in_, 0.5 * p_.dt, p_.dt, friction());
 }
 
 void System::close_intruder() {
-  if (!p_.hold_intruder) kick(in_, 0.5 * p_.dt);
+  if (!p_.hold_intruder) kick(in_, 0.5 * p_.dt, friction());
 }
 
 bool System::stream() const {
@@ -158,6 +205,9 @@ void System::sync_grains() {
 
 void System::rebuild() {
   sync_grains();
+  // The histories by ids before the slots and lists change; beside the new lists after.
+  HistoryRecords carried;
+  if (friction()) carried = to_records(history_, history_lists());
   const Cylinder& cyl = p_.cylinder;
   const int n = int(g_.size());
   std::int64_t wraps = 0;  // an integer sum: exact at any thread count
@@ -181,6 +231,9 @@ void System::rebuild() {
   build_intruder_list(in_, intruder_contact_distance(in_.diameter) + p_.skin, cyl, g_,
                       intruder_near_);
   build_wall_list(cyl.radius - kGrainRadius - p_.skin, g_, wall_near_);
+  if (p_.wall == EngineParams::Wall::Bumpy)
+    build_bump_list(bumps_, cyl, g_, wall_near_, kGrainDiameter + p_.skin, bump_start_, bump_index_);
+  if (friction()) from_records(carried, history_lists(), history_);
 
   ref_x_ = g_.x;
   ref_y_ = g_.y;
@@ -217,9 +270,13 @@ std::size_t System::memory_bytes() const {
          heap_bytes(wall_near_) + heap_bytes(ref_x_) + heap_bytes(ref_y_) + heap_bytes(ref_z_) +
          heap_bytes(scratch_) + heap_bytes(iscratch_) + heap_bytes(push_.fx) +
          heap_bytes(push_.fy) + heap_bytes(push_.fz) + heap_bytes(buf_.packed) +
-         heap_bytes(buf_.next);
+         heap_bytes(buf_.next) + history_.bytes() + heap_bytes(bumps_.x) * 3 +
+         heap_bytes(bump_start_) + heap_bytes(bump_index_);
 }
 
-std::uint64_t System::hash() const { return state_hash(p_.cylinder, g_, in_); }
+std::uint64_t System::hash() const {
+  if (!friction()) return state_hash(p_.cylinder, g_, in_);
+  return state_hash(p_.cylinder, g_, in_, to_records(history_, history_lists()));
+}
 
 }  // namespace gd

@@ -9,11 +9,13 @@
 #include <string_view>
 #include <vector>
 
+#include "bumpy_wall.hpp"
 #include "cell_list.hpp"
 #include "contact.hpp"
 #include "forces.hpp"
 #include "geometry.hpp"
 #include "grain_shares.hpp"
+#include "history.hpp"
 #include "neighbor_list.hpp"
 #include "particles.hpp"
 #include "restart_state.hpp"
@@ -39,6 +41,11 @@ struct EngineParams {
   // so the total force is zero and the system's centre of mass stays at rest.
   bool counterforce = false;
   bool hold_intruder = false;   // intruder fixed in place (packing preparation)
+  // Gravity: the weight m g on every grain (mass 1) and on the intruder (mass m0).
+  std::array<double, 3> gravity{0.0, 0.0, 0.0};
+  // The wall: smooth (radial forces only) or lined with fixed grains (bumpy_wall.hpp). The
+  // intruder meets the smooth wall at radius R in both cases.
+  enum class Wall { Smooth, Bumpy } wall = Wall::Smooth;
   // Where the fused passes write the next state: Auto streams it to memory past the
   // caches once the arrays a step reads (System::memory_bytes()) outgrow kStreamFloor;
   // Cached or Streamed fix it. The trajectory is the same in every case.
@@ -90,11 +97,21 @@ class System {
   std::size_t memory_bytes() const;
 
   const NeighborList& neighbors() const { return nl_; }
+  // Friction: the contacts' sliding histories (history.hpp) and the lists they sit beside.
+  const ContactHistory& history() const { return history_; }
+  HistoryLists history_lists() const;
+  // The bumpy wall (empty for a smooth one) and its bump list beside wall_near().
+  const BumpyWall& bumps() const { return bumps_; }
+  std::span<const int> bump_start() const { return bump_start_; }
+  std::span<const int> bump_index() const { return bump_index_; }
   std::span<const int> intruder_near() const { return intruder_near_; }
   std::span<const int> wall_near() const { return wall_near_; }
 
  private:
-  StepContext context() const;
+  StepContext context();
+  bool friction() const { return p_.law.frictional(); }
+  // The opening half of a step for the grains: v += h f, x += dt v (and w += h t).
+  double open_grains();
   // Whether the grains' largest squared displacement worst2 (or the intruder's) since the
   // last build has used up the skin.
   bool needs_rebuild(double worst2) const;
@@ -110,7 +127,7 @@ class System {
   void compute_forces(bool kick);
   bool stream() const;
   void check_params() const;
-  void set_counterforce();  // EngineParams::counterforce as the grains' uniform push
+  void set_body_force();  // counterforce and gravity as the grains' uniform push
 
   EngineParams p_;
   Grains g_;
@@ -122,6 +139,10 @@ class System {
   IntruderPush push_;
   GrainShares shares_;  // the threads' grains in the passes of a step
   std::vector<int> intruder_near_, wall_near_;
+  ContactHistory history_;
+  bool update_history_ = true;  // false for the force evaluation of a starting state
+  BumpyWall bumps_;
+  std::vector<int> bump_start_, bump_index_;
   Doubles ref_x_, ref_y_, ref_z_;  // positions at the last rebuild
   double ref_in_[3] = {0, 0, 0};
   Doubles scratch_;

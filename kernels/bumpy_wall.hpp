@@ -1,0 +1,39 @@
+// kernels/bumpy_wall.hpp: the bumpy wall (system.wall = "bumpy"): the cylinder's surface
+// lined with fixed grains, so that the wall takes axial momentum and the packing cannot
+// slide along it as a whole.
+//
+// Construction (ARCHITECTURE.md "Bumpy wall"): one layer of grains of diameter 1, centres
+// on the cylinder of radius R + 1/2 (their inner surfaces touch the smooth wall's radius
+// R), in rings along the axis: an even number of rings, about sqrt(3)/2 apart (the rows of
+// a triangular lattice) and exactly Lx / rings apart, so the axis stays periodic; each ring
+// holds the most grains whose neighbours are at least a diameter apart along the ring
+// (chord), and every other ring is turned by half that spacing. The gaps of this lattice
+// are far too small for a grain to pass. The wall grains never move (velocity and angular
+// velocity 0) and do not interact with each other; with friction their contacts with the
+// grains carry sliding histories like any other.
+#pragma once
+#include <span>
+#include <vector>
+
+#include "aligned.hpp"
+#include "geometry.hpp"
+#include "particles.hpp"
+
+namespace gd {
+
+struct BumpyWall {
+  int rings = 0, per_ring = 0;
+  double ring_spacing = 0, centre_radius = 0;
+  Doubles x, y, z;  // wall grain w = ring * per_ring + j
+  std::size_t size() const { return x.size(); }
+};
+
+BumpyWall make_bumpy_wall(const Cylinder& cyl);
+
+// For entry k of near (grain slots, ascending), the wall grains closer than `range` to that
+// grain: index[start[k] .. start[k + 1]), by ring and then along the ring.
+void build_bump_list(const BumpyWall& w, const Cylinder& cyl, const Grains& g,
+                     std::span<const int> near, double range, std::vector<int>& start,
+                     std::vector<int>& index);
+
+}  // namespace gd

@@ -1,0 +1,57 @@
+// kernels/friction.hpp: the frictional contact (contact.friction > 0): the normal law of
+// contact.hpp plus a tangential spring and dashpot on the contact's sliding history, capped
+// by Coulomb's mu |f_n| (the Cundall-Strack slider), and the torques it exerts. The
+// convention is LAMMPS's `pair_style granular ... tangential linear_history kt xgammat mu`
+// with `damping velocity` (ARCHITECTURE.md "Friction" gives the equations):
+//
+//   n = r_ij / r, delta = d_ij - r, v = v_i - v_j,   f_n = k delta - zeta (v . n)
+//   v_t = v - (v . n) n - (a_i w_i + a_j w_j) x n           (a: the radii)
+//   xi  <- xi projected onto the contact plane, its length kept;  xi += dt v_t
+//   f_t = -kt xi - gamma_t v_t; where |f_t| > mu |f_n|: f_t scaled to mu |f_n| and
+//         xi = -(f_t + gamma_t v_t) / kt (the spring stretched just to the slip force);
+//         a contact without history (xi = 0) then carries no tangential force
+//   f_i = f_n n + f_t, tau_i = -(a_i - delta / 2) n x f_t, tau_j = -(a_j - delta / 2) n x f_t
+//
+// Every operation is odd in (r_ij, v_ij, xi_ij) and even in the swap of (a, w) between the
+// two sides, so grain j's row gives exactly -f_i and xi_ji = -xi_ij, to the last bit: each
+// grain sums its own row and keeps its own copy of each contact's history (friction.cpp is
+// compiled without contraction of multiply-adds, so that no product is fused differently
+// on the two sides).
+#pragma once
+#include "contact.hpp"
+#include "geometry.hpp"
+#include "particles.hpp"
+
+namespace gd {
+
+// The two particles of one contact as the frictional law reads them.
+struct SpinSide {
+  double radius;
+  double w[3];  // angular velocity
+};
+
+// The frictional force on i from j (added to f) and the torques on i and j (added to ti,
+// tj; either may be null), for the separation d = r_i - r_j (minimum image) and relative
+// velocity dv = v_i - v_j. xi is the contact's history as i keeps it: turned and advanced
+// by dt where `update` (not in the force of a starting state; a slip resets it either way). Apart (r >= dij) it is set
+// to 0 and nothing is added. Returns whether the pair is in contact.
+bool frictional_contact(const ContactLaw& law, double dij, const SpinSide& i, const SpinSide& j,
+                        const double d[3], const double dv[3], double xi[3], bool update,
+                        double dt, double f[3], double* ti, double* tj);
+
+// The elastic energy kt |xi|^2 / 2 stored in a history.
+inline double tangential_energy(const ContactLaw& law, const double xi[3]) {
+  return 0.5 * law.kt * (xi[0] * xi[0] + xi[1] * xi[1] + xi[2] * xi[2]);
+}
+
+// The frictional full-list forces of grains [first, last) (first a whole block) of the
+// packed state (pair_kernel.hpp) with the grains' angular velocities w (by slot), to
+// (fx, fy, fz)[i - first] and torques to (tx, ty, tz)[i - first]. xi holds 3 doubles per
+// slot of the blocked list (NeighborList::block_index()): the history of that entry.
+void friction_rows(const ContactLaw& law, const Cylinder& cyl, const double* packed,
+                   const double* wx, const double* wy, const double* wz, const int* block_start,
+                   const int* block_index, int n, int first, int last, double* xi, bool update,
+                   double dt, double* fx, double* fy, double* fz, double* tx, double* ty,
+                   double* tz);
+
+}  // namespace gd
