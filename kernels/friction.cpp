@@ -2,100 +2,262 @@
 
 #include <cmath>
 
+#include "columns4.hpp"
+#include "history.hpp"
 #include "neighbor_list.hpp"
 #include "pair_kernel.hpp"
+
+#if defined(__AVX2__) && defined(__FMA__)
+#include <immintrin.h>
+#endif
 
 namespace gd {
 
 namespace {
-inline double dot(const double a[3], const double b[3]) {
+
+// LAMMPS's threshold for turning the history into the new contact plane: below it the
+// out-of-plane part is rounding (pair_granular.cpp, EPSILON).
+constexpr double kFrameEpsilon = 1e-10;
+
+// The law is written once, below, in these operations: for one contact (double, bool
+// masks) and for four (V4, all-ones lane masks). Each is one IEEE operation (this file
+// is compiled without contraction), so the lanes give the scalar contact's bits.
+inline double select(bool m, double a, double b) { return m ? a : b; }
+inline bool less(double a, double b) { return a < b; }
+inline bool greater(double a, double b) { return a > b; }
+inline bool nonzero(double a) { return a != 0.0; }
+inline bool both(bool a, bool b) { return a && b; }
+inline double absolute(double a) { return std::abs(a); }
+inline double root(double a) { return std::sqrt(a); }
+inline double constant(double c, double) { return c; }
+
+#if defined(__AVX2__) && defined(__FMA__)
+struct V4 {
+  __m256d v;
+};
+inline V4 operator+(V4 a, V4 b) { return {_mm256_add_pd(a.v, b.v)}; }
+inline V4 operator-(V4 a, V4 b) { return {_mm256_sub_pd(a.v, b.v)}; }
+inline V4 operator*(V4 a, V4 b) { return {_mm256_mul_pd(a.v, b.v)}; }
+inline V4 operator/(V4 a, V4 b) { return {_mm256_div_pd(a.v, b.v)}; }
+inline V4 operator-(V4 a) { return {_mm256_xor_pd(a.v, _mm256_set1_pd(-0.0))}; }
+inline V4 select(V4 m, V4 a, V4 b) { return {_mm256_blendv_pd(b.v, a.v, m.v)}; }
+inline V4 less(V4 a, V4 b) { return {_mm256_cmp_pd(a.v, b.v, _CMP_LT_OQ)}; }
+inline V4 greater(V4 a, V4 b) { return {_mm256_cmp_pd(a.v, b.v, _CMP_GT_OQ)}; }
+inline V4 nonzero(V4 a) { return {_mm256_cmp_pd(a.v, _mm256_setzero_pd(), _CMP_NEQ_UQ)}; }
+inline V4 both(V4 a, V4 b) { return {_mm256_and_pd(a.v, b.v)}; }
+inline V4 absolute(V4 a) { return {_mm256_andnot_pd(_mm256_set1_pd(-0.0), a.v)}; }
+inline V4 root(V4 a) { return {_mm256_sqrt_pd(a.v)}; }
+inline V4 constant(double c, V4) { return {_mm256_set1_pd(c)}; }
+#endif
+
+template <class T>
+inline T dot(const T a[3], const T b[3]) {
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
-// a x b added to out with factor s: out += s (a x b).
-inline void add_cross(double s, const double a[3], const double b[3], double* out) {
-  out[0] += s * (a[1] * b[2] - a[2] * b[1]);
-  out[1] += s * (a[2] * b[0] - a[0] * b[2]);
-  out[2] += s * (a[0] * b[1] - a[1] * b[0]);
+template <class T>
+inline void cross(const T a[3], const T b[3], T out[3]) {
+  out[0] = a[1] * b[2] - a[2] * b[1];
+  out[1] = a[2] * b[0] - a[0] * b[2];
+  out[2] = a[0] * b[1] - a[1] * b[0];
 }
-// LAMMPS's threshold for turning the history into the new contact plane: below it the
-// out-of-plane part is rounding (gran_sub_mod_tangential.cpp, EPSILON).
-constexpr double kFrameEpsilon = 1e-10;
+
+// One contact (friction.hpp's equations), branch-free: the force on i and the lever arms'
+// factors. Out of contact (r >= dij) it gives zeros and a zero history, and any NaN of
+// the unused arithmetic is selected away. Returns the contact mask.
+template <class T>
+inline auto law(const ContactLaw& L, T dij, T ai, T aj, const T d[3], const T dv[3],
+                const T wi[3], const T wj[3], T xi[3], bool update, T dt, T f[3], T ft[3],
+                T n[3], T& li, T& lj) {
+  const T zero = constant(0.0, dij);
+  const T r2 = dot(d, d);
+  const auto touching = less(r2, dij * dij);
+  const T r = root(r2);
+  const T inv_r = constant(1.0, dij) / r;
+  for (int c = 0; c < 3; ++c) n[c] = d[c] * inv_r;
+  const T delta = dij - r;
+  const T vn = dot(dv, n);
+  const T fn = constant(L.k, dij) * delta - constant(L.zeta, dij) * vn;
+  const T wr[3] = {ai * wi[0] + aj * wj[0], ai * wi[1] + aj * wj[1], ai * wi[2] + aj * wj[2]};
+  T wxn[3];
+  cross(wr, n, wxn);
+  const T vt[3] = {dv[0] - vn * n[0] - wxn[0], dv[1] - vn * n[1] - wxn[1],
+                   dv[2] - vn * n[2] - wxn[2]};
+  const T f_slip = constant(L.mu, dij) * absolute(fn);
+  const T kt = constant(L.kt, dij), gt = constant(L.gamma_t, dij);
+  if (update) {
+    const T out = dot(xi, n);
+    const auto turn = greater(absolute(out) * kt, constant(kFrameEpsilon, dij) * f_slip);
+    // The turned history keeps its length: a factor sqrt(|xi|^2 / |xi_in plane|^2), one
+    // root and one division (LAMMPS takes two roots; the factor differs in the last bit).
+    const T before2 = dot(xi, xi);
+    T in_plane[3] = {xi[0] - out * n[0], xi[1] - out * n[1], xi[2] - out * n[2]};
+    const T after2 = dot(in_plane, in_plane);
+    const T keep = select(greater(after2, zero), root(before2 / after2), zero);
+    for (int c = 0; c < 3; ++c) xi[c] = select(turn, in_plane[c] * keep, xi[c]) + dt * vt[c];
+  }
+  for (int c = 0; c < 3; ++c) ft[c] = -kt * xi[c] - gt * vt[c];
+  const T ft_mag = root(dot(ft, ft));
+  // Slip: the spring reset to give the capped force; without history no tangential force.
+  const auto slip = greater(ft_mag, f_slip);
+  const auto held = nonzero(dot(xi, xi));
+  const auto reset = both(slip, held);
+  const T inv_kt = constant(-1.0 / L.kt, dij);
+  const T scale = f_slip / ft_mag;
+  for (int c = 0; c < 3; ++c) {
+    // (LAMMPS divides each component by |f_t|: the same to the last bit or two.)
+    const T capped = ft[c] * scale;
+    xi[c] = select(reset, inv_kt * (capped + gt * vt[c]), xi[c]);
+    ft[c] = select(slip, select(held, capped, zero), ft[c]);
+  }
+  for (int c = 0; c < 3; ++c) {
+    xi[c] = select(touching, xi[c], zero);
+    ft[c] = select(touching, ft[c], zero);
+    f[c] = select(touching, fn * n[c] + ft[c], zero);
+  }
+  // Torques -(a - delta / 2) n x f_t: the factors, to multiply n x f_t by.
+  li = select(touching, -(ai - constant(0.5, dij) * delta), zero);
+  lj = select(touching, -(aj - constant(0.5, dij) * delta), zero);
+  return touching;
+}
+
 }  // namespace
 
-bool frictional_contact(const ContactLaw& law, double dij, const SpinSide& a, const SpinSide& b,
+void pack_spins(const Grains& g, Doubles& rows) {
+  const int n = int(g.size());
+  rows.resize(std::size_t(kSpinWidth) * (n + 1));
+  double* out = rows.data();
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < n; ++i) {
+    double* o = out + std::size_t(kSpinWidth) * i;
+    o[0] = g.wx[i], o[1] = g.wy[i], o[2] = g.wz[i], o[3] = 0.0;
+  }
+  for (int c = 0; c < kSpinWidth; ++c) out[std::size_t(kSpinWidth) * n + c] = 0.0;
+}
+
+bool frictional_contact(const ContactLaw& law_, double dij, const SpinSide& a, const SpinSide& b,
                         const double d[3], const double dv[3], double xi[3], bool update,
                         double dt, double f[3], double* ti, double* tj) {
-  const double r2 = dot(d, d);
-  if (!(r2 < dij * dij)) {
-    xi[0] = xi[1] = xi[2] = 0.0;
-    return false;
-  }
-  const double r = std::sqrt(r2);
-  const double inv_r = 1.0 / r;
-  const double n[3] = {d[0] * inv_r, d[1] * inv_r, d[2] * inv_r};
-  const double delta = dij - r;
-  const double vn = dot(dv, n);
-  const double fn = law.k * delta - law.zeta * vn;
-  // The surfaces' relative velocity at the contact, in the contact plane.
-  const double wr[3] = {a.radius * a.w[0] + b.radius * b.w[0], a.radius * a.w[1] + b.radius * b.w[1],
-                        a.radius * a.w[2] + b.radius * b.w[2]};
-  double vt[3] = {dv[0] - vn * n[0], dv[1] - vn * n[1], dv[2] - vn * n[2]};
-  add_cross(-1.0, wr, n, vt);
-  const double f_slip = law.mu * std::abs(fn);
-  if (update) {
-    const double out = dot(xi, n);
-    if (std::abs(out) * law.kt > kFrameEpsilon * f_slip) {
-      const double before = std::sqrt(dot(xi, xi));
-      for (int c = 0; c < 3; ++c) xi[c] -= out * n[c];
-      const double after = std::sqrt(dot(xi, xi));
-      const double keep = after > 0.0 ? before / after : 0.0;
-      for (int c = 0; c < 3; ++c) xi[c] *= keep;
-    }
-    for (int c = 0; c < 3; ++c) xi[c] += dt * vt[c];
-  }
-  double ft[3] = {-law.kt * xi[0] - law.gamma_t * vt[0], -law.kt * xi[1] - law.gamma_t * vt[1],
-                  -law.kt * xi[2] - law.gamma_t * vt[2]};
-  const double ft_mag = std::sqrt(dot(ft, ft));
-  if (ft_mag > f_slip) {
-    // Slip: the spring is reset to give the capped force (LAMMPS does this in the starting
-    // state's evaluation too; a contact without history then carries no tangential force).
-    if (dot(xi, xi) != 0.0) {
-      for (int c = 0; c < 3; ++c) xi[c] = -1.0 / law.kt * (f_slip * ft[c] / ft_mag + law.gamma_t * vt[c]);
-      for (int c = 0; c < 3; ++c) ft[c] *= f_slip / ft_mag;
-    } else {
-      ft[0] = ft[1] = ft[2] = 0.0;
-    }
-  }
-  for (int c = 0; c < 3; ++c) f[c] += fn * n[c] + ft[c];
-  if (ti) add_cross(-(a.radius - 0.5 * delta), n, ft, ti);
-  if (tj) add_cross(-(b.radius - 0.5 * delta), n, ft, tj);
+  double fc[3], ft[3], nrm[3], li, lj;
+  const bool touching = law<double>(law_, dij, a.radius, b.radius, d, dv, a.w, b.w, xi, update, dt,
+                                    fc, ft, nrm, li, lj);
+  if (!touching) return false;
+  for (int c = 0; c < 3; ++c) f[c] += fc[c];
+  double nxf[3];
+  cross(nrm, ft, nxf);
+  for (int c = 0; ti && c < 3; ++c) ti[c] += li * nxf[c];
+  for (int c = 0; tj && c < 3; ++c) tj[c] += lj * nxf[c];
   return true;
 }
 
-void friction_rows(const ContactLaw& law, const Cylinder& cyl, const double* packed,
-                   const double* wx, const double* wy, const double* wz, const int* block_start,
+namespace {
+// One grain's row, one contact at a time (the lanes' fallback, and the tail of a block).
+void row_scalar(const ContactLaw& L, const Cylinder& cyl, const double* packed, const double* spins,
+                const int* block_start, const int* block_index, int n, int i, double* xi,
+                bool update, double dt, double f[3], double t[3]) {
+  const int b = i / kGrainBlock, l = i % kGrainBlock;
+  const double* p = packed + std::size_t(kPackedWidth) * i;
+  const double* wi = spins + kSpinWidth * std::size_t(i);
+  f[0] = f[1] = f[2] = t[0] = t[1] = t[2] = 0.0;
+  for (int k = block_start[b]; k < block_start[b + 1]; ++k) {
+    const int j = block_index[std::size_t(kGrainBlock) * k + l];
+    if (j >= n) continue;  // the padding's sentinel
+    const double* q = packed + std::size_t(kPackedWidth) * j;
+    const double d[3] = {cyl.min_image(p[0] - q[0]), p[1] - q[1], p[2] - q[2]};
+    const double dv[3] = {p[4] - q[4], p[5] - q[5], p[6] - q[6]};
+    const double* wj = spins + kSpinWidth * std::size_t(j);
+    double h[3], fc[3], ft[3], nrm[3], li, lj;
+    double* e = xi + pair_history_offset(k, l);
+    for (int c = 0; c < 3; ++c) h[c] = e[c * kGrainBlock];
+    if (law<double>(L, kGrainDiameter, kGrainRadius, kGrainRadius, d, dv, wi, wj, h, update, dt, fc,
+                    ft, nrm, li, lj)) {
+      double nxf[3];
+      cross(nrm, ft, nxf);
+      for (int c = 0; c < 3; ++c) f[c] += fc[c], t[c] += li * nxf[c];
+    }
+    for (int c = 0; c < 3; ++c) e[c * kGrainBlock] = h[c];
+  }
+}
+}  // namespace
+
+#if defined(__AVX2__) && defined(__FMA__)
+
+// Four grains of a block per vector (its two halves in turn), slot by slot: per lane the
+// operations of row_scalar(), so the same bits, the sums in the same order.
+void friction_rows(const ContactLaw& L, const Cylinder& cyl, const double* packed,
+                   const double* spins, const int* block_start,
+                   const int* block_index, int n, int first, int last, double* xi, bool update,
+                   double dt, double* fx, double* fy, double* fz, double* tx, double* ty,
+                   double* tz) {
+  const V4 dij{_mm256_set1_pd(kGrainDiameter)}, a{_mm256_set1_pd(kGrainRadius)};
+  const V4 vdt{_mm256_set1_pd(dt)}, zero{_mm256_setzero_pd()};
+  const V4 length{_mm256_set1_pd(cyl.length)}, inv_length{_mm256_set1_pd(1.0 / cyl.length)};
+  for (int i0 = first; i0 < last; i0 += 4) {
+    const int b = i0 / kGrainBlock, l0 = i0 % kGrainBlock;
+    if (i0 + 4 > last || i0 + 4 > n) {  // a partial group: one grain at a time
+      for (int i = i0; i < last; ++i) {
+        double f[3], t[3];
+        row_scalar(L, cyl, packed, spins, block_start, block_index, n, i, xi, update, dt, f, t);
+        const int o = i - first;
+        fx[o] = f[0], fy[o] = f[1], fz[o] = f[2], tx[o] = t[0], ty[o] = t[1], tz[o] = t[2];
+      }
+      break;
+    }
+    const int self[4] = {i0, i0 + 1, i0 + 2, i0 + 3};
+    V4 p[6], wi[3];
+    load_columns4(packed, kPackedWidth, self, p[0].v, p[1].v, p[2].v);
+    load_columns4(packed + 4, kPackedWidth, self, p[3].v, p[4].v, p[5].v);
+    load_columns4(spins, kSpinWidth, self, wi[0].v, wi[1].v, wi[2].v);
+    V4 f[3] = {zero, zero, zero}, t[3] = {zero, zero, zero};
+    for (int k = block_start[b]; k < block_start[b + 1]; ++k) {
+      const int* ids = block_index + std::size_t(kGrainBlock) * k + l0;
+      V4 q[6], wj[3];
+      load_columns4(packed, kPackedWidth, ids, q[0].v, q[1].v, q[2].v);
+      load_columns4(packed + 4, kPackedWidth, ids, q[3].v, q[4].v, q[5].v);
+      load_columns4(spins, kSpinWidth, ids, wj[0].v, wj[1].v, wj[2].v);  // row n: the sentinel's 0
+      const __m256d ux = _mm256_sub_pd(p[0].v, q[0].v);
+      const V4 d[3] = {V4{_mm256_fnmadd_pd(length.v, _mm256_round_pd(_mm256_mul_pd(ux, inv_length.v),
+                                                                     _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC),
+                                           ux)},
+                       p[1] - q[1], p[2] - q[2]};
+      const V4 dv[3] = {p[3] - q[3], p[4] - q[4], p[5] - q[5]};
+      double* e = xi + pair_history_offset(k, l0);
+      V4 h[3] = {V4{_mm256_loadu_pd(e)}, V4{_mm256_loadu_pd(e + kGrainBlock)},
+                 V4{_mm256_loadu_pd(e + 2 * kGrainBlock)}};
+      V4 fc[3], ft[3], nrm[3], li, lj;
+      law<V4>(L, dij, a, a, d, dv, wi, wj, h, update, vdt, fc, ft, nrm, li, lj);
+      V4 nxf[3];
+      cross(nrm, ft, nxf);
+      for (int c = 0; c < 3; ++c) {
+        f[c] = f[c] + fc[c];
+        t[c] = t[c] + li * nxf[c];
+        _mm256_storeu_pd(e + c * kGrainBlock, h[c].v);
+      }
+    }
+    alignas(32) double out[6][4];
+    for (int c = 0; c < 3; ++c) _mm256_store_pd(out[c], f[c].v), _mm256_store_pd(out[3 + c], t[c].v);
+    for (int q = 0; q < 4; ++q) {
+      const int o = i0 + q - first;
+      fx[o] = out[0][q], fy[o] = out[1][q], fz[o] = out[2][q];
+      tx[o] = out[3][q], ty[o] = out[4][q], tz[o] = out[5][q];
+    }
+  }
+}
+
+#else
+
+void friction_rows(const ContactLaw& L, const Cylinder& cyl, const double* packed,
+                   const double* spins, const int* block_start,
                    const int* block_index, int n, int first, int last, double* xi, bool update,
                    double dt, double* fx, double* fy, double* fz, double* tx, double* ty,
                    double* tz) {
   for (int i = first; i < last; ++i) {
-    const int b = i / kGrainBlock, l = i % kGrainBlock;
-    const double* p = packed + std::size_t(kPackedWidth) * i;
-    const SpinSide si{kGrainRadius, {wx[i], wy[i], wz[i]}};
-    double f[3] = {0, 0, 0}, t[3] = {0, 0, 0};
-    for (int k = block_start[b]; k < block_start[b + 1]; ++k) {
-      const std::size_t e = std::size_t(kGrainBlock) * k + l;
-      const int j = block_index[e];
-      if (j >= n) continue;  // the padding's sentinel
-      const double* q = packed + std::size_t(kPackedWidth) * j;
-      const double d[3] = {cyl.min_image(p[0] - q[0]), p[1] - q[1], p[2] - q[2]};
-      const double dv[3] = {p[4] - q[4], p[5] - q[5], p[6] - q[6]};
-      const SpinSide sj{kGrainRadius, {wx[j], wy[j], wz[j]}};
-      frictional_contact(law, kGrainDiameter, si, sj, d, dv, xi + 3 * e, update, dt, f, t, nullptr);
-    }
+    double f[3], t[3];
+    row_scalar(L, cyl, packed, spins, block_start, block_index, n, i, xi, update, dt, f, t);
     const int o = i - first;
-    fx[o] = f[0], fy[o] = f[1], fz[o] = f[2];
-    tx[o] = t[0], ty[o] = t[1], tz[o] = t[2];
+    fx[o] = f[0], fy[o] = f[1], fz[o] = f[2], tx[o] = t[0], ty[o] = t[1], tz[o] = t[2];
   }
 }
+
+#endif
 
 }  // namespace gd

@@ -20,6 +20,7 @@
 #pragma once
 #include "contact.hpp"
 #include "geometry.hpp"
+#include "aligned.hpp"
 #include "particles.hpp"
 
 namespace gd {
@@ -44,12 +45,17 @@ inline double tangential_energy(const ContactLaw& law, const double xi[3]) {
   return 0.5 * law.kt * (xi[0] * xi[0] + xi[1] * xi[1] + xi[2] * xi[2]);
 }
 
+// The grains' angular velocities as rows of kSpinWidth doubles (wx wy wz 0), 32-byte
+// aligned, row n (the list's sentinel) zero: what the frictional rows read.
+inline constexpr int kSpinWidth = 4;
+void pack_spins(const Grains& g, Doubles& rows);
+
 // The frictional full-list forces of grains [first, last) (first a whole block) of the
-// packed state (pair_kernel.hpp) with the grains' angular velocities w (by slot), to
-// (fx, fy, fz)[i - first] and torques to (tx, ty, tz)[i - first]. xi holds 3 doubles per
-// slot of the blocked list (NeighborList::block_index()): the history of that entry.
+// packed state (pair_kernel.hpp) with the spin rows (pack_spins()), to
+// (fx, fy, fz)[i - first] and torques to (tx, ty, tz)[i - first]. xi holds the entries'
+// histories (history.hpp: pair_history_offset()).
 void friction_rows(const ContactLaw& law, const Cylinder& cyl, const double* packed,
-                   const double* wx, const double* wy, const double* wz, const int* block_start,
+                   const double* spins, const int* block_start,
                    const int* block_index, int n, int first, int last, double* xi, bool update,
                    double dt, double* fx, double* fy, double* fz, double* tx, double* ty,
                    double* tz);

@@ -17,8 +17,9 @@ std::size_t ContactHistory::bytes() const {
 }
 
 namespace {
-// Calls visit(partner key, entry's 3 doubles) for each list entry of grain slot i, in the
-// lists' order: its row of the full list, the intruder, its bump-list entries.
+// Calls visit(partner key, entry's first double, stride of its components) for each list
+// entry of grain slot i, in the lists' order: its row of the full list, the intruder, its
+// bump-list entries.
 template <class Xi, class Visit>
 void for_entries(const HistoryLists& L, Xi* pairs, Xi* intruder, Xi* wall, int i, Visit visit) {
   const NeighborList& nl = L.nl;
@@ -27,16 +28,16 @@ void for_entries(const HistoryLists& L, Xi* pairs, Xi* intruder, Xi* wall, int i
   const int* index = nl.block_index().data();
   for (int k = nl.block_start()[b]; k < nl.block_start()[b + 1]; ++k) {
     const std::size_t e = std::size_t(kGrainBlock) * k + l;
-    if (index[e] < n) visit(L.id[index[e]], pairs + 3 * e);
+    if (index[e] < n) visit(L.id[index[e]], pairs + pair_history_offset(k, l), kGrainBlock);
   }
   const auto c = std::lower_bound(L.intruder_near.begin(), L.intruder_near.end(), i);
   if (c != L.intruder_near.end() && *c == i)
-    visit(kIntruderPartner, intruder + 3 * std::size_t(c - L.intruder_near.begin()));
+    visit(kIntruderPartner, intruder + 3 * std::size_t(c - L.intruder_near.begin()), 1);
   const auto w = std::lower_bound(L.wall_near.begin(), L.wall_near.end(), i);
   if (!L.wall_start.empty() && w != L.wall_near.end() && *w == i) {
     const std::size_t k = std::size_t(w - L.wall_near.begin());
     for (int e = L.wall_start[k]; e < L.wall_start[k + 1]; ++e)
-      visit(wall_partner(L.wall_index[e]), wall + 3 * std::size_t(e));
+      visit(wall_partner(L.wall_index[e]), wall + 3 * std::size_t(e), 1);
   }
 }
 
@@ -57,11 +58,11 @@ HistoryRecords to_records(const ContactHistory& h, const HistoryLists& lists) {
   const std::vector<int> slot = slots_by_id(lists.id);
   for (std::size_t id = 1; id < slot.size(); ++id)
     for_entries(lists, h.pairs.data(), h.intruder.data(), h.wall.data(), slot[id],
-                [&](int partner, const double* xi) {
-                  if (xi[0] == 0.0 && xi[1] == 0.0 && xi[2] == 0.0) return;
+                [&](int partner, const double* xi, int stride) {
+                  if (xi[0] == 0.0 && xi[stride] == 0.0 && xi[2 * stride] == 0.0) return;
                   r.grain.push_back(std::int32_t(id));
                   r.partner.push_back(partner);
-                  r.xi.insert(r.xi.end(), xi, xi + 3);
+                  for (int c = 0; c < 3; ++c) r.xi.push_back(xi[c * stride]);
                 });
   return r;
 }
@@ -77,10 +78,10 @@ void from_records(const HistoryRecords& r, const HistoryLists& lists, ContactHis
     if (r.grain[a] < 1 || std::size_t(r.grain[a]) >= slot.size())
       throw std::invalid_argument("contact history: a record names a grain that does not exist");
     for_entries(lists, h.pairs.data(), h.intruder.data(), h.wall.data(), slot[r.grain[a]],
-                [&](int partner, double* xi) {
+                [&](int partner, double* xi, int stride) {
                   for (std::size_t q = a; q < e; ++q)
                     if (r.partner[q] == partner) {
-                      std::copy_n(r.xi.data() + 3 * q, 3, xi);
+                      for (int c = 0; c < 3; ++c) xi[c * stride] = r.xi[3 * q + c];
                       return;
                     }
                 });

@@ -19,8 +19,15 @@
 
 namespace gd {
 
+// Entry (slot k, lane l) of the blocked list keeps its history at
+// pairs[pair_history_offset(k, l) + c kGrainBlock], c = 0, 1, 2: a slot's lanes side by
+// side, so that a vector of lanes loads each component at once.
+inline std::size_t pair_history_offset(int k, int l) {
+  return 3 * std::size_t(kGrainBlock) * std::size_t(k) + std::size_t(l);
+}
+
 struct ContactHistory {
-  Doubles pairs;     // 3 per slot of NeighborList::block_index()
+  Doubles pairs;     // 3 per slot of NeighborList::block_index() (pair_history_offset())
   Doubles intruder;  // 3 per entry of the intruder's list
   Doubles wall;      // 3 per entry of the bump list (BumpyWall)
 

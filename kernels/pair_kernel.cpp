@@ -1,6 +1,8 @@
 #include "avx512.hpp"
 #include "pair_kernel.hpp"
 
+#include "columns4.hpp"
+
 #include "neighbor_list.hpp"
 
 #include <algorithm>
@@ -238,22 +240,9 @@ struct Columns4 {
 // The states of grains ids[0..3]: the two halves of four packed rows, each a 4x4
 // transpose (x y z 0 -> columns x, y, z; vx vy vz 0 -> vx, vy, vz).
 inline Columns4 load_columns4(const double* packed, const int* ids) {
-  __m256d lo[4], hi[4];
-  for (int l = 0; l < 4; ++l) {
-    const double* r = packed + std::size_t(kPackedWidth) * ids[l];
-    lo[l] = _mm256_load_pd(r);
-    hi[l] = _mm256_load_pd(r + 4);
-  }
-  const auto transpose = [](const __m256d* r, __m256d& a, __m256d& b, __m256d& c) {
-    const __m256d t0 = _mm256_unpacklo_pd(r[0], r[1]), t1 = _mm256_unpackhi_pd(r[0], r[1]);
-    const __m256d t2 = _mm256_unpacklo_pd(r[2], r[3]), t3 = _mm256_unpackhi_pd(r[2], r[3]);
-    a = _mm256_permute2f128_pd(t0, t2, 0x20);  // r0[0] r1[0] r2[0] r3[0]
-    b = _mm256_permute2f128_pd(t1, t3, 0x20);  // column 1
-    c = _mm256_permute2f128_pd(t0, t2, 0x31);  // column 2
-  };
   Columns4 c;
-  transpose(lo, c.x.v, c.y.v, c.z.v);
-  transpose(hi, c.vx.v, c.vy.v, c.vz.v);
+  gd::load_columns4(packed, kPackedWidth, ids, c.x.v, c.y.v, c.z.v);
+  gd::load_columns4(packed + 4, kPackedWidth, ids, c.vx.v, c.vy.v, c.vz.v);
   return c;
 }
 }  // namespace

@@ -51,8 +51,8 @@ void chunk_forces(const StepContext& ctx, const double* state, int n, int ahead,
   const NeighborList& nl = ctx.nl;
   if (ctx.spin) {
     const Grains& g = *ctx.spin;
-    friction_rows(ctx.law, ctx.cyl, state, g.wx.data(), g.wy.data(), g.wz.data(),
-                  nl.block_start().data(), nl.block_index().data(), n, first, last,
+    friction_rows(ctx.law, ctx.cyl, state, ctx.spin_rows, nl.block_start().data(),
+                  nl.block_index().data(), n, first, last,
                   ctx.history->pairs.data(), ctx.update_history, ctx.dt, bx, by, bz, tx, ty, tz);
   } else {
     full_block_forces(ctx.law, ctx.cyl, state, nl.block_start().data(), nl.block_index().data(), n,
@@ -133,7 +133,12 @@ void close_pass(const StepContext& ctx, IntruderPush& push, bool kick, GrainShar
                 StepBuffers& buf, Grains& g) {
   const double h = 0.5 * ctx.dt;
   const bool spin = ctx.spin != nullptr;
-  force_pass(ctx, push, int(g.size()), shares, buf,
+  StepContext with_rows = ctx;
+  if (spin) {
+    pack_spins(g, buf.spins);
+    with_rows.spin_rows = buf.spins.data();
+  }
+  force_pass(with_rows, push, int(g.size()), shares, buf,
              [&](int first, int last, const double* fx, const double* fy, const double* fz,
                  const double* tx, const double* ty, const double* tz) {
                for (int i = first; i < last; ++i) {

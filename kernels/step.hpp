@@ -47,6 +47,7 @@ struct StepContext {
   // `spin`) and the contacts' histories, advanced by the pass where update_history (not
   // in the force evaluation of a starting state). Null without friction.
   const Grains* spin = nullptr;
+  const double* spin_rows = nullptr;  // StepBuffers::spins, set by close_pass()
   ContactHistory* history = nullptr;
   bool update_history = true;
   // The bumpy wall and its bump list (beside wall_near); null: the smooth wall.
@@ -58,6 +59,7 @@ struct StepContext {
 struct StepBuffers {
   Doubles packed;  // the state the next force pass reads
   Doubles next;    // the state close_open_pass() writes; then swapped with packed
+  Doubles spins;   // with friction: the spins as rows (friction.hpp: pack_spins())
 };
 
 // Grains a pass takes at a time: their forces stay in L1 until they are finished.

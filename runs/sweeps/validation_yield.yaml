@@ -14,7 +14,7 @@ overrides:
   run.duration: 5000.0
   output.sample_every: 50
   output.snapshot_every: 0
-analysis: {pdf: false, spectrum: false}
+analysis: {pdf: false, spectrum: false, lag: 0.25}  # lag: one sample (50 steps of 0.005)
 figures: []
 quick:
   F_ex: [0.02]

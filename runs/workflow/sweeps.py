@@ -123,6 +123,7 @@ SMALL_DEFAULTS = {
 PLOTS = {  # plot kind -> what it reads
     "drag_law": "table",
     "zeta": "table",
+    "yield_force": "table",
     "time_series": "analysis",
     "spectrum": "analysis",
     "displacement_pdf": "analysis",
@@ -141,6 +142,18 @@ def fmt_phi(phi: float) -> str:
 
 def fmt_num(x: float) -> str:
     return f"{x:.4g}"
+
+
+def tag_value(v) -> str:
+    """A value of a `vary` key as it appears in run and packing names: numbers short,
+    vectors (drive.gravity) as their components joined by 'x', strings as they are."""
+    if isinstance(v, bool):
+        return str(v).lower()
+    if isinstance(v, (int, float)):
+        return fmt_num(v)
+    if isinstance(v, (list, tuple)):
+        return "x".join(fmt_num(float(c)) for c in v)
+    return str(v)
 
 
 def mass_ratio(D: float) -> float:
@@ -363,15 +376,14 @@ def expand(sw: dict, repo: str, resolve: Resolver, threads_override: int | None 
                 extra = _force_override(force_overrides, F, Fn, dict(zip(vary_keys, vals)), path)
                 common = {**overrides, **extra, **dict(zip(vary_keys, vals)),
                           "system.phi": phi, "system.intruder_diameter": D}
-                tag = "".join(f"_{k.split('.')[-1]}{fmt_num(v) if isinstance(v, (int, float)) else v}"
-                              for k, v in zip(vary_keys, vals))
+                tag = "".join(f"_{k.split('.')[-1]}{tag_value(v)}" for k, v in zip(vary_keys, vals))
                 cfg = resolve(base, set_args(sorted(common.items())))
                 R, Lx = cfg["system"]["radius"], cfg["system"]["length"]
                 steps = cfg["run"]["steps"] or int(round(cfg["run"]["duration"] / cfg["run"]["dt"]))
                 N = grain_count(phi, D, R, Lx)
                 for seed in seeds:
                     pack_sets = {k: v for k, v in common.items() if k in for_packing}
-                    pack_tag = "".join(f"_{k.split('.')[-1]}{fmt_num(v)}" for k, v in zip(vary_keys, vals)
+                    pack_tag = "".join(f"_{k.split('.')[-1]}{tag_value(v)}" for k, v in zip(vary_keys, vals)
                                        if k in for_packing)
                     pack_id = f"phi{fmt_phi(phi)}_D{D:g}{pack_tag}_s{seed}"
                     pack_args = set_args(sorted(pack_sets.items())) + set_args([("run.seed", int(seed))])

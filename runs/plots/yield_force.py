@@ -1,0 +1,92 @@
+#!/usr/bin/python3
+"""The yield force against friction and wall (issue 17's study): for each packing (phi, D)
+and model (the drag table's variant: contact.friction, system.wall, drive.gravity), the
+largest pull that leaves the intruder at rest relative to the packing and the smallest
+that moves it. "At rest": V below 3 V_err or below 1e-3 (one grain diameter in 1,000 time
+units, the runs' length). F_y is drawn as the bracket [largest at rest, smallest moving]
+against mu, one line per wall; a CSV of the brackets is written beside the PNG.
+Reads the drag table (granudrag drag-table --allow-mixed: CSV).
+
+    yield_force.py TABLE.csv [TABLE.h5] -o FIG.png [--title T]
+"""
+
+import csv
+import math
+import re
+
+import numpy as np
+
+import plotlib as pl
+from plotlib import plt
+
+REST_SPEED = 1e-3
+
+
+def model_of(variant: str) -> dict:
+    keys = dict(re.findall(r'(\S+)=("[^"]*"|\[[^\]]*\]|\S+)', variant or ""))
+    grav = keys.get("drive.gravity", "[0.0, 0.0, 0.0]").strip("[]").split(",")
+    return {"mu": float(keys.get("contact.friction", 0.0)),
+            "wall": keys.get("system.wall", '"smooth"').strip('"'),
+            "g": math.sqrt(sum(float(c) ** 2 for c in grav))}
+
+
+def brackets(t) -> list[dict]:
+    groups = {}
+    for i in range(len(t["F_ex"])):
+        m = model_of(str(t["variant"][i]) if "variant" in t else "")
+        key = (float(t["phi"][i]), float(t["D"][i]), m["mu"], m["wall"], m["g"])
+        groups.setdefault(key, []).append((float(t["F_ex"][i]), float(t["V"][i]), float(t["V_err"][i])))
+    out = []
+    for (phi, D, mu, wall, g), rows in sorted(groups.items()):
+        rows.sort()
+        moving = [F for F, V, e in rows if V > 3 * e and V > REST_SPEED]
+        first_move = min(moving) if moving else math.inf
+        rest = [F for F, V, e in rows if not (V > 3 * e and V > REST_SPEED) and F < first_move]
+        out.append({"phi": phi, "D": D, "mu": mu, "wall": wall, "g": g,
+                    "F_rest": max(rest) if rest else 0.0, "F_move": first_move,
+                    "forces": len(rows)})
+    return out
+
+
+def draw(args):
+    table_csv, _ = pl.split_inputs(args.inputs)
+    t = pl.table(table_csv, ["phi", "D", "F_ex", "V", "V_err"])
+    b = brackets(t)
+    out_csv = args.output[:-4] + ".csv" if args.output.endswith(".png") else args.output + ".csv"
+    with open(out_csv, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(b[0].keys()))
+        w.writeheader()
+        w.writerows(b)
+    fig, ax = plt.subplots(figsize=(6.4, 4.8))
+    styles = {"smooth": ("o", "tab:blue"), "bumpy": ("s", "tab:red")}
+    lines = sorted({(r["phi"], r["D"], r["wall"], r["g"]) for r in b})
+    for k, (phi, D, wall, g) in enumerate(lines):
+        rs = sorted((r for r in b if (r["phi"], r["D"], r["wall"], r["g"]) == (phi, D, wall, g)),
+                    key=lambda r: r["mu"])
+        mu = np.array([r["mu"] for r in rs])
+        lo = np.array([r["F_rest"] for r in rs])
+        hi = np.array([r["F_move"] for r in rs])
+        top = np.where(np.isfinite(hi), hi, 2 * np.maximum(lo, 1e-3))
+        mid = np.sqrt(np.maximum(lo, 1e-4) * top)
+        marker, colour = styles.get(wall, ("^", "k"))
+        shade = 0.55 + 0.45 * (k % 2)
+        label = f"{wall} wall, $\\varphi$ = {phi:.3f}, D = {D:g}" + (f", g = {g:g}" if g else "")
+        ax.errorbar(mu, mid, yerr=[mid - np.maximum(lo, 1e-4), top - mid], fmt=marker + "-",
+                    color=colour, alpha=shade, mfc="none", capsize=3, lw=1, label=label)
+        for x, h in zip(mu, hi):
+            if not np.isfinite(h):
+                ax.annotate("no motion", (x, 2 * max(lo.max(), 1e-3)), fontsize=6, ha="center")
+    ax.set_yscale("log")
+    ax.set_xlabel("friction coefficient $\\mu$")
+    ax.set_ylabel("yield force $F_y$ (bracket: at rest .. moving)")
+    ax.set_title(args.title or "yield force against friction")
+    ax.legend(fontsize=7, frameon=False)
+    pl.save(fig, args.output)
+
+
+def main():
+    pl.standard_cli(draw, __doc__)
+
+
+if __name__ == "__main__":
+    main()
