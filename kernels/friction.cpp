@@ -219,8 +219,14 @@ void friction_rows(const ContactLaw& L, const Cylinder& cyl, const double* packe
                                                                      _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC),
                                            ux)},
                        p[1] - q[1], p[2] - q[2]};
-      const V4 dv[3] = {p[3] - q[3], p[4] - q[4], p[5] - q[5]};
       double* e = xi + pair_history_offset(k, l0);
+      // No lane in contact (the padding of short rows, pairs in the skin): no force, no
+      // history (the law would give exactly these zeros).
+      if (_mm256_movemask_pd(less(dot(d, d), dij * dij).v) == 0) {
+        for (int c = 0; c < 3; ++c) _mm256_storeu_pd(e + c * kGrainBlock, zero.v);
+        continue;
+      }
+      const V4 dv[3] = {p[3] - q[3], p[4] - q[4], p[5] - q[5]};
       V4 h[3] = {V4{_mm256_loadu_pd(e)}, V4{_mm256_loadu_pd(e + kGrainBlock)},
                  V4{_mm256_loadu_pd(e + 2 * kGrainBlock)}};
       V4 fc[3], ft[3], nrm[3], li, lj;

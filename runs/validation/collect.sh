@@ -31,6 +31,17 @@ if [ -d "$base/validation_fig2/runs" ] && ls "$base"/validation_fig2/runs/*.h5 >
   "$py" "$root/runs/plots/drag_law.py" "$docs/drag_fig2.csv" "$tmp/t.h5" -o "$docs/drag_fig2.png" \
     --title "Drag below jamming (packing's frame)"
 fi
+if ls "$base"/validation_yield/runs/*.h5 > /dev/null 2>&1; then
+  # Claim (i) at phi 0.645, D 5: the drag table (V in the packing's frame beside V_lab)
+  # and the yield-force bracket of runs/plots/yield_force.py.
+  ytmp=$(mktemp -d)
+  "$gd" drag-table "$base"/validation_yield/runs/*.h5 -o "$docs/drag_yield.csv" --h5 "$ytmp/t.h5" --force \
+    > "$docs/drag_yield.txt"
+  "$py" "$root/runs/plots/yield_force.py" "$docs/drag_yield.csv" -o "$ytmp/yield.png" \
+    --title "Yield force, phi 0.645, D 5"
+  cp "$ytmp/yield.csv" "$docs/yield_bracket.csv"
+  rm -rf "$ytmp"
+fi
 if ls "$base"/validation_plateau/runs/*.h5 > /dev/null 2>&1; then
   # The D = 1 plateau at phi 0.635 (Figs. 3-6): the drag with both log-law readings, and
   # per run the moments of P(dx) at lag 0.1 and the stick-slip intervals (the sweep's
