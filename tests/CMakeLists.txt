@@ -60,6 +60,9 @@ endforeach()
 add_test(NAME lammps.same_trajectory
          COMMAND ${PROJECT_SOURCE_DIR}/bench/lammps/compare_trajectory.sh $<TARGET_FILE:granudrag>)
 set_tests_properties(lammps.same_trajectory PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+add_test(NAME lammps.friction_trajectory
+         COMMAND ${PROJECT_SOURCE_DIR}/bench/lammps/compare_friction.sh $<TARGET_FILE:granudrag>)
+set_tests_properties(lammps.friction_trajectory PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
 # The sweep workflow end to end at scale=small (runs/Snakefile; skipped without snakemake).
 add_test(NAME workflow.small
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/workflow_small.sh $<TARGET_FILE:granudrag> ${PROJECT_SOURCE_DIR})

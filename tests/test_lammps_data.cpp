@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "h5.hpp"
 #include "lammps_data.hpp"
@@ -138,6 +139,41 @@ TEST_F(LammpsData, RoundTripIsExact) {
   a << std::ifstream(file).rdbuf();
   b << std::ifstream(path("q.data")).rdbuf();
   EXPECT_EQ(a.str(), b.str());
+}
+
+TEST_F(LammpsData, BumpyWallGrainsFollowAsType3) {
+  const Packing p = sample();
+  const BumpyWall wall = make_bumpy_wall(p.cylinder);
+  write_lammps_data(path("smooth.data"), p, Overwrite::Refuse);
+  write_lammps_data(path("bumpy.data"), p, Overwrite::Refuse, &wall);
+  std::vector<std::string> smooth, bumpy;
+  for (std::ifstream is(path("smooth.data")); std::getline(is, smooth.emplace_back());) {}
+  for (std::ifstream is(path("bumpy.data")); std::getline(is, bumpy.emplace_back());) {}
+  const std::size_t n = p.grains.size(), nw = wall.size();
+  ASSERT_GT(nw, 0u);
+  ASSERT_EQ(bumpy.size(), smooth.size() + 2 * nw);
+  EXPECT_EQ(bumpy[2], std::to_string(n + 1 + nw) + " atoms");
+  EXPECT_EQ(bumpy[3], "3 atom types");
+  EXPECT_EQ(bumpy[6], "-8 8 ylo yhi");  // 2R: the wall grains' centres at R + 1/2 inside
+  EXPECT_EQ(bumpy[7], "-8 8 zlo zhi");
+  // The grains and the intruder as without the wall, then the wall grains at exactly
+  // make_bumpy_wall's positions, at rest.
+  const std::size_t atoms = 11;  // the first Atoms line
+  for (std::size_t i = 0; i <= n; ++i) EXPECT_EQ(bumpy[atoms + i], smooth[atoms + i]) << i;
+  for (std::size_t w = 0; w < nw; ++w) {
+    std::istringstream line(bumpy[atoms + n + 1 + w]);
+    long long id = 0, type = 0;
+    double diameter = 0, density = 0, x = 0, y = 0, z = 0;
+    line >> id >> type >> diameter >> density >> x >> y >> z;
+    EXPECT_EQ(id, (long long)(n + 2 + w));
+    EXPECT_EQ(type, 3);
+    EXPECT_EQ(diameter, 1.0);
+    EXPECT_EQ(x, wall.x[w]) << w;
+    EXPECT_EQ(y, wall.y[w]) << w;
+    EXPECT_EQ(z, wall.z[w]) << w;
+    EXPECT_EQ(bumpy[atoms + 2 * (n + 1) + nw + 3 + w], std::to_string(n + 2 + w) + " 0 0 0 0 0 0") << w;
+  }
+  EXPECT_THROW((void)read_lammps_data(path("bumpy.data")), h5::IoError);  // granudrag has no type 3
 }
 
 TEST_F(LammpsData, RefusesToOverwriteUnlessAllowed) {

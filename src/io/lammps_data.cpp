@@ -36,7 +36,8 @@ struct File {
 
 }  // namespace
 
-void write_lammps_data(const std::string& path, const Packing& p, Overwrite policy) {
+void write_lammps_data(const std::string& path, const Packing& p, Overwrite policy,
+                       const BumpyWall* wall) {
   Grains g;
   try {
     g = in_id_order(p.grains);
@@ -44,7 +45,9 @@ void write_lammps_data(const std::string& path, const Packing& p, Overwrite poli
     throw h5::IoError(path + ": cannot write: the packing's grain ids are not 1..N");
   }
   const std::size_t n = g.size();
+  const std::size_t nw = wall ? wall->size() : 0;
   const double R = p.cylinder.radius, L = p.cylinder.length;
+  const double half = wall ? 2.0 * R : R;
   const Intruder& in = p.intruder;
   AtomicFile out(path, policy);
   {
@@ -54,19 +57,25 @@ void write_lammps_data(const std::string& path, const Packing& p, Overwrite poli
     std::FILE* f = file.f;
     std::fprintf(f,
                  "LAMMPS data file (atom_style sphere) from granudrag %s: R = %.17g, Lx = %.17g, "
-                 "D = %.17g, phi = %.17g, N = %zu, seed = %ld; grains type 1, intruder type 2\n\n",
-                 build::version, R, L, in.diameter, p.phi, n, p.seed);
-    std::fprintf(f, "%zu atoms\n2 atom types\n\n", n + 1);
-    std::fprintf(f, "0 %.17g xlo xhi\n%.17g %.17g ylo yhi\n%.17g %.17g zlo zhi\n\n", L, -R, R, -R, R);
+                 "D = %.17g, phi = %.17g, N = %zu, seed = %ld; grains type 1, intruder type 2%s\n\n",
+                 build::version, R, L, in.diameter, p.phi, n, p.seed,
+                 wall ? ", bumpy wall grains type 3" : "");
+    std::fprintf(f, "%zu atoms\n%d atom types\n\n", n + 1 + nw, wall ? 3 : 2);
+    std::fprintf(f, "0 %.17g xlo xhi\n%.17g %.17g ylo yhi\n%.17g %.17g zlo zhi\n\n", L, -half, half, -half,
+                 half);
     std::fprintf(f, "Atoms # sphere\n\n");
     for (std::size_t i = 0; i < n; ++i)
       std::fprintf(f, "%d 1 1 %.17g %.17g %.17g %.17g 0 0 0\n", g.id[i], kDensity, g.x[i], g.y[i], g.z[i]);
     std::fprintf(f, "%zu 2 %.17g %.17g %.17g %.17g %.17g %lld 0 0\n", n + 1, in.diameter, kDensity, in.x, in.y,
                  in.z, in.image);
+    for (std::size_t w = 0; w < nw; ++w)
+      std::fprintf(f, "%zu 3 1 %.17g %.17g %.17g %.17g 0 0 0\n", n + 2 + w, kDensity, wall->x[w], wall->y[w],
+                   wall->z[w]);
     std::fprintf(f, "\nVelocities\n\n");
     for (std::size_t i = 0; i < n; ++i)
       std::fprintf(f, "%d %.17g %.17g %.17g 0 0 0\n", g.id[i], g.vx[i], g.vy[i], g.vz[i]);
     std::fprintf(f, "%zu %.17g %.17g %.17g 0 0 0\n", n + 1, in.vx, in.vy, in.vz);
+    for (std::size_t w = 0; w < nw; ++w) std::fprintf(f, "%zu 0 0 0 0 0 0\n", n + 2 + w);
     const bool bad = std::ferror(f) != 0;
     const int rc = std::fclose(f);
     file.f = nullptr;

@@ -8,16 +8,22 @@
 // for both, so a grain has mass 1 and the intruder D^3; the intruder's image count along
 // x is its ix); a `Velocities` section of `id vx vy vz wx wy wz` lines. Numbers are
 // written with %.17g, so reading the file back gives the same doubles.
+//
+// With a bumpy wall (bumpy_wall.hpp) its grains follow as type 3 (ids N + 2 on, diameter
+// 1, at rest) and the box's y and z run from -2R to 2R, so that they lie inside it and
+// R = yhi / 2 exactly (bench/lammps/in.friction); read_lammps_data does not take such files.
 #pragma once
 #include <string>
 
 #include "atomic_file.hpp"
+#include "bumpy_wall.hpp"
 #include "packing.hpp"
 
 namespace gd {
 
 // Grains in id order. Atomic: the file appears whole or not at all.
-void write_lammps_data(const std::string& path, const Packing& p, Overwrite policy);
+void write_lammps_data(const std::string& path, const Packing& p, Overwrite policy,
+                       const BumpyWall* wall = nullptr);
 
 // Reads an atom_style sphere data file (such as write_lammps_data or LAMMPS's write_data
 // makes). The intruder is the one atom of type 2; the grains (type 1, diameter 1, mass 1)
