@@ -2,13 +2,14 @@
 // lined with fixed grains, so that the wall takes axial momentum and the packing cannot
 // slide along it as a whole.
 //
-// Construction (ARCHITECTURE.md "Bumpy wall"): one layer of grains of diameter 1, centres
-// on the cylinder of radius R + 1/2 (their inner surfaces touch the smooth wall's radius
+// Construction (ARCHITECTURE.md "Friction, the bumpy wall, gravity"): one layer of grains
+// of diameter 1, centres on the cylinder of radius R + 1/2 (their inner surfaces touch the smooth wall's radius
 // R), in rings along the axis: an even number of rings, about sqrt(3)/2 apart (the rows of
 // a triangular lattice) and exactly Lx / rings apart, so the axis stays periodic; each ring
 // holds the most grains whose neighbours are at least a diameter apart along the ring
 // (chord), and every other ring is turned by half that spacing. The gaps of this lattice
-// are far too small for a grain to pass. The wall grains never move (velocity and angular
+// hold a grain under loads well below k d (the contacts are soft: under a gravity of 0.05
+// k / m a grain was pressed through at the bottom, in LAMMPS as here). The wall grains never move (velocity and angular
 // velocity 0) and do not interact with each other; with friction their contacts with the
 // grains carry sliding histories like any other.
 #pragma once

@@ -50,7 +50,7 @@ const std::vector<ConfigKey>& table() {
        .choices = {"smooth", "bumpy"},
        .roles = model | packing,
        .description = "the cylinder's wall: smooth (radial forces only) or bumpy (lined with fixed "
-                      "grains, which take axial momentum; ARCHITECTURE.md \"Bumpy wall\")",
+                      "grains, which take axial momentum; ARCHITECTURE.md \"Friction, the bumpy wall, gravity\")",
        .bind = member<&Config::system, &Config::System::wall>},
       {.section = "contact", .name = "k", .def = 1.0,
        .min = 0.0, .min_open = true,
