@@ -341,7 +341,11 @@ def expand(sw: dict, repo: str, resolve: Resolver, threads_override: int | None 
     seglen = analysis.get("segment_length")
     analyze_args = []
     if analysis.get("pdf", True):
-        analyze_args += ["--pdf", "--lag", _toml_value(lag)]
+        analyze_args += ["--pdf"]
+    # The lag also sets the displacement moments analyze always computes: given whenever
+    # the sweep names one (its default 0.1 must be a multiple of the sampling interval).
+    if analysis.get("pdf", True) or "lag" in analysis:
+        analyze_args += ["--lag", _toml_value(lag)]
     if analysis.get("spectrum", True):
         analyze_args += ["--spectrum"]
     if seglen is not None and analysis.get("spectrum", True):
