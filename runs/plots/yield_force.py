@@ -63,19 +63,30 @@ def draw(args):
     for k, (phi, D, wall, g) in enumerate(lines):
         rs = sorted((r for r in b if (r["phi"], r["D"], r["wall"], r["g"]) == (phi, D, wall, g)),
                     key=lambda r: r["mu"])
-        mu = np.array([r["mu"] for r in rs])
-        lo = np.array([r["F_rest"] for r in rs])
-        hi = np.array([r["F_move"] for r in rs])
-        top = np.where(np.isfinite(hi), hi, 2 * np.maximum(lo, 1e-3))
-        mid = np.sqrt(np.maximum(lo, 1e-4) * top)
         marker, colour = styles.get(wall, ("^", "k"))
         shade = 0.55 + 0.45 * (k % 2)
         label = f"{wall} wall, $\\varphi$ = {phi:.3f}, D = {D:g}" + (f", g = {g:g}" if g else "")
-        ax.errorbar(mu, mid, yerr=[mid - np.maximum(lo, 1e-4), top - mid], fmt=marker + "-",
-                    color=colour, alpha=shade, mfc="none", capsize=3, lw=1, label=label)
-        for x, h in zip(mu, hi):
-            if not np.isfinite(h):
-                ax.annotate("no motion", (x, 2 * max(lo.max(), 1e-3)), fontsize=6, ha="center")
+        # A closed bracket as a bar between its ends; F_y below the smallest force tried
+        # (nothing at rest) as a downward marker at it; above the largest (nothing moved)
+        # as an upward marker at that one.
+        closed = [r for r in rs if r["F_rest"] > 0 and np.isfinite(r["F_move"])]
+        below = [r for r in rs if r["F_rest"] == 0 and np.isfinite(r["F_move"])]
+        above = [r for r in rs if not np.isfinite(r["F_move"])]
+        if closed:
+            mu = np.array([r["mu"] for r in closed])
+            lo = np.array([r["F_rest"] for r in closed])
+            hi = np.array([r["F_move"] for r in closed])
+            mid = np.sqrt(lo * hi)
+            ax.errorbar(mu, mid, yerr=[mid - lo, hi - mid], fmt=marker, color=colour, alpha=shade,
+                        mfc="none", capsize=3, lw=1, label=label)
+            label = None
+        if below:
+            ax.plot([r["mu"] for r in below], [r["F_move"] for r in below], "v", color=colour,
+                    alpha=shade, ms=8, label=(label + " (below the smallest force)") if label else None)
+            label = None
+        if above:
+            ax.plot([r["mu"] for r in above], [r["F_rest"] for r in above], "^", color=colour,
+                    alpha=shade, ms=8, label=(label + " (above the largest force)") if label else None)
     ax.set_yscale("log")
     ax.set_xlabel("friction coefficient $\\mu$")
     ax.set_ylabel("yield force $F_y$ (bracket: at rest .. moving)")
