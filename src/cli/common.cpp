@@ -61,6 +61,24 @@ void check_matches(const Packing& p, const Config& c) {
     throw ConfigError(fmt::format("{}: key 'packing.from': {} has {} grains; phi = {} needs {}", c.source,
                                   p.source, p.grains.size(), c.system.phi, n));
 }
+
+// A packing is made against its own wall (FIRE sees the bumpy wall's grains); one made
+// against the other wall is allowed but is not the documented protocol.
+void warn_if_other_wall(const Packing& p, const Config& c) {
+  if (p.config_toml.empty()) return;  // imported: no record of its wall
+  std::string made;
+  try {
+    made = parse_config(p.config_toml, p.source).system.wall;
+  } catch (const ConfigError&) {
+    return;  // a record this build does not read: nothing to compare
+  }
+  if (made == c.system.wall) return;
+  fmt::print(stderr,
+             "granudrag: warning: {} was packed against the {} wall and this run has the {} one "
+             "(packings for a run are made against its wall: granudrag pack with system.wall = "
+             "\"{}\")\n",
+             p.source, made, c.system.wall, c.system.wall);
+}
 }  // namespace
 
 Packing starting_packing(const Config& c, Provenance& prov) {
@@ -70,6 +88,7 @@ Packing starting_packing(const Config& c, Provenance& prov) {
     throw ConfigError(c.source + ": key 'packing.from': file '" + path + "' does not exist");
   Packing p = path.ends_with(".data") ? read_lammps_data(path) : read_packing(path);
   check_matches(p, c);
+  warn_if_other_wall(p, c);
   prov.inputs.emplace_back(path, file_hash(path));
   return p;
 }
