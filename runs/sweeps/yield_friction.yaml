@@ -8,8 +8,8 @@
 # 1,000 time units, is below 3 errors or below 1e-3 (one grain diameter in 1,000 t.u.);
 # F_y lies between the largest such force and the smallest force that moves it.
 # dt 0.005 (validation item 6), skin 0.1. Cost: 2 x 4 x 2 x 7 = 112 runs of 200,000 steps
-# of 12,478 grains: ~15 core-hours at 400 frictional steps/s (bench/RESULTS.md); `quick`
-# is phi 0.62, mu 0 and 0.3, both walls, three forces, 200 t.u. (~40 core-minutes).
+# of 12,478 grains: ~15 core-hours at 460 frictional steps/s (bench/RESULTS.md); `quick`
+# is phi 0.62, all four mu, both walls, three forces, 200 t.u. (~1 core-hour).
 description: "Yield force against friction and wall (phi 0.62, 0.635, D 5)"
 cases: [[0.620, 5], [0.635, 5]]
 F_ex: [0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1.0]
@@ -31,7 +31,7 @@ quick:
   cases: [[0.620, 5]]
   F_ex: [0.05, 0.2, 1.0]
   vary:
-    contact.friction: [0.0, 0.3]
+    contact.friction: [0.0, 0.1, 0.3, 0.5]
     system.wall: ["smooth", "bumpy"]
   overrides: {run.duration: 200.0}
 small:
