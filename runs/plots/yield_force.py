@@ -65,6 +65,7 @@ def draw(args):
                     key=lambda r: r["mu"])
         marker, colour = styles.get(wall, ("^", "k"))
         shade = 0.55 + 0.45 * (k % 2)
+        shift = 0.008 * (wall == "bumpy")  # side by side where the brackets coincide
         label = f"{wall} wall, $\\varphi$ = {phi:.3f}, D = {D:g}" + (f", g = {g:g}" if g else "")
         # A closed bracket as a bar between its ends; F_y below the smallest force tried
         # (nothing at rest) as a downward marker at it; above the largest (nothing moved)
@@ -73,7 +74,7 @@ def draw(args):
         below = [r for r in rs if r["F_rest"] == 0 and np.isfinite(r["F_move"])]
         above = [r for r in rs if not np.isfinite(r["F_move"])]
         if closed:
-            mu = np.array([r["mu"] for r in closed])
+            mu = np.array([r["mu"] + shift for r in closed])
             lo = np.array([r["F_rest"] for r in closed])
             hi = np.array([r["F_move"] for r in closed])
             mid = np.sqrt(lo * hi)
@@ -81,11 +82,11 @@ def draw(args):
                         mfc="none", capsize=3, lw=1, label=label)
             label = None
         if below:
-            ax.plot([r["mu"] for r in below], [r["F_move"] for r in below], "v", color=colour,
+            ax.plot([r["mu"] + shift for r in below], [r["F_move"] for r in below], "v", color=colour,
                     alpha=shade, ms=8, label=(label + " (below the smallest force)") if label else None)
             label = None
         if above:
-            ax.plot([r["mu"] for r in above], [r["F_rest"] for r in above], "^", color=colour,
+            ax.plot([r["mu"] + shift for r in above], [r["F_rest"] for r in above], "^", color=colour,
                     alpha=shade, ms=8, label=(label + " (above the largest force)") if label else None)
     ax.set_yscale("log")
     ax.set_xlabel("friction coefficient $\\mu$")
