@@ -27,9 +27,9 @@ void bump_forces(const StepContext& ctx, const double* state, int first, int las
     for (int e = ctx.bump_start[k]; e < ctx.bump_start[k + 1]; ++e) {
       const int b = ctx.bump_index[e];
       const double d[3] = {ctx.cyl.min_image(a[0] - w.x[b]), a[1] - w.y[b], a[2] - w.z[b]};
-      if (ctx.spin) {
-        const Grains& g = *ctx.spin;
-        const SpinSide me{kGrainRadius, {g.wx[*c], g.wy[*c], g.wz[*c]}}, wall{kGrainRadius, {0, 0, 0}};
+      if (ctx.law.frictional()) {
+        const double* spin = ctx.spin_rows + std::size_t(kSpinWidth) * *c;
+        const SpinSide me{kGrainRadius, {spin[0], spin[1], spin[2]}}, wall{kGrainRadius, {0, 0, 0}};
         double f[3] = {0, 0, 0}, t[3] = {0, 0, 0};
         const double dv[3] = {a[4], a[5], a[6]};
         frictional_contact(ctx.law, kGrainDiameter, me, wall, d, dv, ctx.history->wall.data() + 3 * e,
@@ -49,8 +49,7 @@ void chunk_forces(const StepContext& ctx, const double* state, int n, int ahead,
                   IntruderPush& push, int first, int last, double* bx, double* by, double* bz,
                   double* tx, double* ty, double* tz) {
   const NeighborList& nl = ctx.nl;
-  if (ctx.spin) {
-    const Grains& g = *ctx.spin;
+  if (ctx.law.frictional()) {
     friction_rows(ctx.law, ctx.cyl, state, ctx.spin_rows, nl.block_start().data(),
                   nl.block_index().data(), n, first, last,
                   ctx.history->pairs.data(), ctx.update_history, ctx.dt, bx, by, bz, tx, ty, tz);
@@ -75,9 +74,8 @@ void chunk_forces(const StepContext& ctx, const double* state, int n, int ahead,
     const double* a = state + std::size_t(kPackedWidth) * *c;
     const double q[6] = {a[0], a[1], a[2], a[4], a[5], a[6]};
     const int o = *c - first;
-    if (ctx.spin) {
-      const Grains& g = *ctx.spin;
-      const double w[3] = {g.wx[*c], g.wy[*c], g.wz[*c]};
+    if (ctx.law.frictional()) {
+      const double* w = ctx.spin_rows + std::size_t(kSpinWidth) * *c;
       double f[3], t_in[3], t_g[3];
       intruder_grain_friction(ctx.law, ctx.cyl, ctx.intruder, q, w, ctx.history->intruder.data() + 3 * k,
                               ctx.update_history, ctx.dt, f, t_in, t_g);
@@ -92,12 +90,11 @@ void chunk_forces(const StepContext& ctx, const double* state, int n, int ahead,
     bz[o] -= push.fz[k];
   }
   // 0: no loop, so the default keeps its bits.
-  if (push.body_fx != 0.0)
-    for (int i = first; i < last; ++i) bx[i - first] += push.body_fx;
-  if (push.body_fy != 0.0)
-    for (int i = first; i < last; ++i) by[i - first] += push.body_fy;
-  if (push.body_fz != 0.0)
-    for (int i = first; i < last; ++i) bz[i - first] += push.body_fz;
+  const double body[3] = {push.body_fx, push.body_fy, push.body_fz};
+  double* sums[3] = {bx, by, bz};
+  for (int c = 0; c < 3; ++c)
+    if (body[c] != 0.0)
+      for (int i = first; i < last; ++i) sums[c][i - first] += body[c];
 }
 
 namespace {
@@ -110,7 +107,7 @@ double force_pass(const StepContext& ctx, IntruderPush& push, int n, GrainShares
                   const StepBuffers& buf, Finish finish) {
   const double* packed = buf.packed.data();
   const int ahead = prefetch_ahead(ctx.nl.reach());
-  size_push(push, ctx.intruder_near.size(), ctx.spin != nullptr);
+  size_push(push, ctx.intruder_near.size(), ctx.law.frictional());
   const int nt = shares.threads();
   ThreadMax worst(nt);
   run_team(nt, [&](int t) {
@@ -132,7 +129,7 @@ double force_pass(const StepContext& ctx, IntruderPush& push, int n, GrainShares
 void close_pass(const StepContext& ctx, IntruderPush& push, bool kick, GrainShares& shares,
                 StepBuffers& buf, Grains& g) {
   const double h = 0.5 * ctx.dt;
-  const bool spin = ctx.spin != nullptr;
+  const bool spin = ctx.law.frictional();
   StepContext with_rows = ctx;
   if (spin) {
     pack_spins(g, buf.spins);
@@ -164,7 +161,7 @@ void close_pass(const StepContext& ctx, IntruderPush& push, bool kick, GrainShar
 
 double close_open_pass(const StepContext& ctx, IntruderPush& push, int n, GrainShares& shares,
                        StepBuffers& buf, bool stream) {
-  if (ctx.spin) throw std::logic_error("close_open_pass: the fused pass has no spins");
+  if (ctx.law.frictional()) throw std::logic_error("close_open_pass: the fused pass has no spins");
   size_packed(buf.next, n);
   const double* cur = buf.packed.data();
   double* out = buf.next.data();

@@ -43,11 +43,10 @@ struct StepContext {
   const Doubles &rx, &ry, &rz;
   const Intruder& intruder;
   double dt;
-  // With friction (law.frictional()): the grains' angular velocities (spin arrays of
-  // `spin`) and the contacts' histories, advanced by the pass where update_history (not
-  // in the force evaluation of a starting state). Null without friction.
-  const Grains* spin = nullptr;
-  const double* spin_rows = nullptr;  // StepBuffers::spins, set by close_pass()
+  // With friction (law.frictional()): the contacts' histories, advanced by the pass where
+  // update_history (not in the force evaluation of a starting state), and the grains'
+  // spins as rows (StepBuffers::spins, set by close_pass()). Null without friction.
+  const double* spin_rows = nullptr;
   ContactHistory* history = nullptr;
   bool update_history = true;
   // The bumpy wall and its bump list (beside wall_near); null: the smooth wall.

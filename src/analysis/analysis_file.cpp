@@ -206,7 +206,13 @@ RunAnalysis analyze_run(const RunRecord& r, const RunSettings& settings, const A
     a.spectrum = std::move(sr);
   }
 
-  if (q.segments) a.segments = segment(t, x, vx, s.V.mean, q.rule);
+  const bool no_scale = q.rule.scale == SegmentRule::Scale::MeanVelocity && !(s.V.mean > 0.0);
+  if (q.segments && q.segments_optional && no_scale)
+    a.warnings.push_back(fmt::format("stick-slip segments left out: the intruder is at rest (V = {:.6g}), "
+                                     "so V is no threshold scale (--segments --scale median gives them)",
+                                     s.V.mean));
+  else if (q.segments)
+    a.segments = segment(t, x, vx, s.V.mean, q.rule);
   return a;
 }
 

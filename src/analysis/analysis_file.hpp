@@ -40,6 +40,9 @@ struct AnalysisRequest {
   double segment_length = 0;  // time units; 0: the largest power of two <= n/8 samples
   Window window = Window::Hann;
   bool segments = false;
+  // Leave the segments out (with a warning) rather than fail where the rule's scale is V
+  // and the intruder is at rest (V <= 0): for analyses that ask for everything.
+  bool segments_optional = false;
   SegmentRule rule;           // its scale included
   std::string frame = "packing";  // of P(dx), the spectrum and the segments: "packing" or "lab"
 };

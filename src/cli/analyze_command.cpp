@@ -78,19 +78,11 @@ int run_analysis(const AnalyzeArgs& a) {
   q.rule.scale = a.scale == "median" ? SegmentRule::Scale::MedianSpeed : SegmentRule::Scale::MeanVelocity;
   q.frame = a.frame;
 
+  // -o alone asks for all three: an intruder at rest then gets the other two.
+  q.segments_optional = all;
+
   const RunRecord r = read_run(a.run_file);
-  const RunSettings settings = run_settings(r, a.run_file);
-  RunAnalysis result;
-  try {
-    result = analyze_run(r, settings, q, a.run_file);
-  } catch (const std::invalid_argument& e) {
-    // -o alone asks for all three; an intruder at rest (V <= 0) has no scale for the
-    // segments' threshold: then they are left out, not the whole analysis.
-    if (!all) throw;
-    q.segments = false;
-    result = analyze_run(r, settings, q, a.run_file);
-    result.warnings.push_back(std::string("stick-slip segments left out: ") + e.what());
-  }
+  const RunAnalysis result = analyze_run(r, run_settings(r, a.run_file), q, a.run_file);
   for (const std::string& w : result.warnings) fmt::print(stderr, "granudrag: warning: {}\n", w);
   long xdmf_frames = -1;
   if (a.xdmf) xdmf_frames = write_xdmf(a.run_file, a.force ? Overwrite::Allow : Overwrite::Refuse);

@@ -152,7 +152,6 @@ StepContext System::context() {
   StepContext c{p_.law, p_.cylinder, nl_,    wall_near_, intruder_near_,
                 ref_x_, ref_y_,      ref_z_, in_,        p_.dt};
   if (friction()) {
-    c.spin = &g_;
     c.history = &history_;
     c.update_history = update_history_;
   }
