@@ -185,9 +185,9 @@ void row_scalar(const ContactLaw& L, const Cylinder& cyl, const double* packed, 
 // operations of row_scalar(), so the same bits, the sums in the same order.
 void friction_rows(const ContactLaw& L, const Cylinder& cyl, const double* packed,
                    const double* spins, const int* block_start,
-                   const int* block_index, int n, int first, int last, double* xi, bool update,
-                   double dt, double* fx, double* fy, double* fz, double* tx, double* ty,
-                   double* tz) {
+                   const int* block_index, int n, int first, int last, double* xi, int* held,
+                   bool update, double dt, double* fx, double* fy, double* fz, double* tx,
+                   double* ty, double* tz) {
   const V4 dij{_mm256_set1_pd(kGrainDiameter)}, a{_mm256_set1_pd(kGrainRadius)};
   const V4 vdt{_mm256_set1_pd(dt)}, zero{_mm256_setzero_pd()};
   const V4 length{_mm256_set1_pd(cyl.length)}, inv_length{_mm256_set1_pd(1.0 / cyl.length)};
@@ -208,12 +208,14 @@ void friction_rows(const ContactLaw& L, const Cylinder& cyl, const double* packe
     load_columns4(packed + 4, kPackedWidth, self, p[3].v, p[4].v, p[5].v);
     load_columns4(spins, kSpinWidth, self, wi[0].v, wi[1].v, wi[2].v);
     V4 f[3] = {zero, zero, zero}, t[3] = {zero, zero, zero};
-    for (int k = block_start[b]; k < block_start[b + 1]; ++k) {
+    // Rows nearest first (NeighborList::build()): the contacts sit in the first slots;
+    // beyond the last slot that had one, the histories are 0 and are left untouched.
+    const int k0 = block_start[b], held_end = k0 + std::min(held[i0 / 4], block_start[b + 1] - k0);
+    int last_contact = k0 - 1;
+    for (int k = k0; k < block_start[b + 1]; ++k) {
       const int* ids = block_index + std::size_t(kGrainBlock) * k + l0;
       V4 q[6], wj[3];
       load_columns4(packed, kPackedWidth, ids, q[0].v, q[1].v, q[2].v);
-      load_columns4(packed + 4, kPackedWidth, ids, q[3].v, q[4].v, q[5].v);
-      load_columns4(spins, kSpinWidth, ids, wj[0].v, wj[1].v, wj[2].v);  // row n: the sentinel's 0
       const __m256d ux = _mm256_sub_pd(p[0].v, q[0].v);
       const V4 d[3] = {V4{_mm256_fnmadd_pd(length.v, _mm256_round_pd(_mm256_mul_pd(ux, inv_length.v),
                                                                      _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC),
@@ -223,9 +225,13 @@ void friction_rows(const ContactLaw& L, const Cylinder& cyl, const double* packe
       // No lane in contact (the padding of short rows, pairs in the skin): no force, no
       // history (the law would give exactly these zeros).
       if (_mm256_movemask_pd(less(dot(d, d), dij * dij).v) == 0) {
-        for (int c = 0; c < 3; ++c) _mm256_storeu_pd(e + c * kGrainBlock, zero.v);
+        if (k < held_end)
+          for (int c = 0; c < 3; ++c) _mm256_storeu_pd(e + c * kGrainBlock, zero.v);
         continue;
       }
+      last_contact = k;
+      load_columns4(packed + 4, kPackedWidth, ids, q[3].v, q[4].v, q[5].v);
+      load_columns4(spins, kSpinWidth, ids, wj[0].v, wj[1].v, wj[2].v);  // row n: the sentinel's 0
       const V4 dv[3] = {p[3] - q[3], p[4] - q[4], p[5] - q[5]};
       V4 h[3] = {V4{_mm256_loadu_pd(e)}, V4{_mm256_loadu_pd(e + kGrainBlock)},
                  V4{_mm256_loadu_pd(e + 2 * kGrainBlock)}};
@@ -239,6 +245,7 @@ void friction_rows(const ContactLaw& L, const Cylinder& cyl, const double* packe
         _mm256_storeu_pd(e + c * kGrainBlock, h[c].v);
       }
     }
+    held[i0 / 4] = last_contact + 1 - k0;
     alignas(32) double out[6][4];
     for (int c = 0; c < 3; ++c) _mm256_store_pd(out[c], f[c].v), _mm256_store_pd(out[3 + c], t[c].v);
     for (int q = 0; q < 4; ++q) {
@@ -253,9 +260,10 @@ void friction_rows(const ContactLaw& L, const Cylinder& cyl, const double* packe
 
 void friction_rows(const ContactLaw& L, const Cylinder& cyl, const double* packed,
                    const double* spins, const int* block_start,
-                   const int* block_index, int n, int first, int last, double* xi, bool update,
-                   double dt, double* fx, double* fy, double* fz, double* tx, double* ty,
-                   double* tz) {
+                   const int* block_index, int n, int first, int last, double* xi, int* held,
+                   bool update, double dt, double* fx, double* fy, double* fz, double* tx,
+                   double* ty, double* tz) {
+  (void)held;  // every slot is visited
   for (int i = first; i < last; ++i) {
     double f[3], t[3];
     row_scalar(L, cyl, packed, spins, block_start, block_index, n, i, xi, update, dt, f, t);

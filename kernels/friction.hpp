@@ -53,11 +53,12 @@ void pack_spins(const Grains& g, Doubles& rows);
 // The frictional full-list forces of grains [first, last) (first a whole block) of the
 // packed state (pair_kernel.hpp) with the spin rows (pack_spins()), to
 // (fx, fy, fz)[i - first] and torques to (tx, ty, tz)[i - first]. xi holds the entries'
-// histories (history.hpp: pair_history_offset()).
+// histories (history.hpp: pair_history_offset()), held how far they reach
+// (ContactHistory::held), updated.
 void friction_rows(const ContactLaw& law, const Cylinder& cyl, const double* packed,
                    const double* spins, const int* block_start,
-                   const int* block_index, int n, int first, int last, double* xi, bool update,
-                   double dt, double* fx, double* fy, double* fz, double* tx, double* ty,
-                   double* tz);
+                   const int* block_index, int n, int first, int last, double* xi, int* held,
+                   bool update, double dt, double* fx, double* fy, double* fz, double* tx,
+                   double* ty, double* tz);
 
 }  // namespace gd

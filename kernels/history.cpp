@@ -1,19 +1,21 @@
 #include "history.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <stdexcept>
 
 namespace gd {
 
-void ContactHistory::size_for(std::size_t pair_slots, std::size_t intruder_entries,
+void ContactHistory::size_for(std::size_t pair_slots, int n, std::size_t intruder_entries,
                               std::size_t wall_entries) {
   pairs.assign(3 * pair_slots, 0.0);
+  held.assign(std::size_t(n + 3) / 4, std::numeric_limits<int>::max());
   intruder.assign(3 * intruder_entries, 0.0);
   wall.assign(3 * wall_entries, 0.0);
 }
 
 std::size_t ContactHistory::bytes() const {
-  return heap_bytes(pairs) + heap_bytes(intruder) + heap_bytes(wall);
+  return heap_bytes(pairs) + heap_bytes(intruder) + heap_bytes(wall) + heap_bytes(held);
 }
 
 namespace {
@@ -68,7 +70,8 @@ HistoryRecords to_records(const ContactHistory& h, const HistoryLists& lists) {
 }
 
 void from_records(const HistoryRecords& r, const HistoryLists& lists, ContactHistory& h) {
-  h.size_for(lists.nl.block_index().size(), lists.intruder_near.size(), lists.wall_index.size());
+  h.size_for(lists.nl.block_index().size(), int(lists.nl.rows()), lists.intruder_near.size(),
+             lists.wall_index.size());
   if (r.size() == 0) return;
   const std::vector<int> slot = slots_by_id(lists.id);
   std::size_t a = 0;

@@ -30,9 +30,14 @@ struct ContactHistory {
   Doubles pairs;     // 3 per slot of NeighborList::block_index() (pair_history_offset())
   Doubles intruder;  // 3 per entry of the intruder's list
   Doubles wall;      // 3 per entry of the bump list (BumpyWall)
+  // Per four grains of a block (grains 4q .. 4q + 3): how many of the block's first slots
+  // may hold a non-zero history of theirs; the slots beyond are 0 and need not be touched
+  // (friction_rows()). After a resize: all.
+  Ints held;
 
-  // Zeroed histories for the lists' sizes.
-  void size_for(std::size_t pair_slots, std::size_t intruder_entries, std::size_t wall_entries);
+  // Zeroed histories for the lists' sizes (pair_slots: of the blocked list of n grains).
+  void size_for(std::size_t pair_slots, int n, std::size_t intruder_entries,
+                std::size_t wall_entries);
   std::size_t bytes() const;
 };
 

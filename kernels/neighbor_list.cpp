@@ -63,10 +63,28 @@ int select_in_range(const Candidates& c, const Cylinder& cyl, double r2max, int 
 #endif
   return k;
 }
+// Row i's k entries by distance from i, ties by slot (insertion sort: rows are short).
+void sort_by_distance(const Cylinder& cyl, const Grains& g, int i, int* row, int k) {
+  double r2[128];
+  if (k > 128) return;  // (never at a contact's range; left in candidate order)
+  for (int a = 0; a < k; ++a) {
+    const int j = row[a];
+    const double dx = cyl.min_image(g.x[i] - g.x[j]), dy = g.y[i] - g.y[j], dz = g.z[i] - g.z[j];
+    r2[a] = dx * dx + dy * dy + dz * dz;
+  }
+  for (int a = 1; a < k; ++a) {
+    const double d = r2[a];
+    const int j = row[a];
+    int b = a;
+    for (; b > 0 && (r2[b - 1] > d || (r2[b - 1] == d && row[b - 1] > j)); --b)
+      r2[b] = r2[b - 1], row[b] = row[b - 1];
+    r2[b] = d, row[b] = j;
+  }
+}
 }  // namespace
 
 void NeighborList::build(double range, const Cylinder& cyl, const CellGrid& grid,
-                         const CellList& cells, const Grains& g) {
+                         const CellList& cells, const Grains& g, bool nearest_first) {
   const int n = int(g.size());
   const double r2max = range * range;
   const int nt = omp_get_max_threads();
@@ -101,6 +119,7 @@ void NeighborList::build(double range, const Cylinder& cyl, const CellGrid& grid
       if (idx.size() < used + cand.j.size() + 8)
         idx.resize(std::max(2 * idx.size(), used + cand.j.size() + 8));
       const int k = select_in_range(cand, cyl, r2max, i, 0, x[i], y[i], z[i], idx.data() + used);
+      if (nearest_first) sort_by_distance(cyl, g, i, idx.data() + used, k);
       used += std::size_t(k);
       cnt[i - lo] = k;
     }

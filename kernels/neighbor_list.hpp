@@ -29,8 +29,11 @@ class NeighborList {
   // Pairs of grains closer than `range`, each twice (i's row holds j and j's row holds
   // i: every grain sums its own row, no pair force is shared). grains must be in the
   // order of `cells`.
+  // With nearest_first each row is in order of distance (ties by slot) rather than in
+  // candidate order: the frictional rows (friction.hpp) find a grain's contacts in its
+  // first slots.
   void build(double range, const Cylinder& cyl, const CellGrid& grid, const CellList& cells,
-             const Grains& g);
+             const Grains& g, bool nearest_first = false);
 
   std::size_t rows() const { return start_.empty() ? 0 : start_.size() - 1; }
   std::size_t pairs() const { return start_.empty() ? 0 : std::size_t(start_.back()); }

@@ -52,7 +52,8 @@ void chunk_forces(const StepContext& ctx, const double* state, int n, int ahead,
   if (ctx.law.frictional()) {
     friction_rows(ctx.law, ctx.cyl, state, ctx.spin_rows, nl.block_start().data(),
                   nl.block_index().data(), n, first, last,
-                  ctx.history->pairs.data(), ctx.update_history, ctx.dt, bx, by, bz, tx, ty, tz);
+                  ctx.history->pairs.data(), ctx.history->held.data(), ctx.update_history, ctx.dt,
+                  bx, by, bz, tx, ty, tz);
   } else {
     full_block_forces(ctx.law, ctx.cyl, state, nl.block_start().data(), nl.block_index().data(), n,
                       first / kGrainBlock, (last + kGrainBlock - 1) / kGrainBlock, ahead, bx, by, bz);

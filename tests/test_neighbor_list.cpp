@@ -73,6 +73,32 @@ TEST_P(ListVsBruteForce, TheListHoldsExactlyThePairsInRangeTwice) {
   EXPECT_EQ(ref_once.size() * 2, full.pairs());
 }
 
+// nearest_first (the frictional rows' order): the same pairs, each row by distance.
+TEST_P(ListVsBruteForce, NearestFirstRowsHoldTheSamePairsByDistance) {
+  const Cylinder cyl{4.0, 9.0};
+  const double range = 1.25;
+  Sorted s = sorted_random(cyl, 700, range, GetParam());
+  NeighborList plain, nearest;
+  plain.build(range, cyl, s.grid, s.cells, s.g);
+  nearest.build(range, cyl, s.grid, s.cells, s.g, true);
+  EXPECT_EQ(listed(nearest, s.g, true), listed(plain, s.g, true));
+  int reordered = 0;
+  for (std::size_t i = 0; i < nearest.rows(); ++i) {
+    double before = -1.0;
+    auto p = plain.row(int(i)).begin();
+    for (int j : nearest.row(int(i))) {
+      const double dx = cyl.min_image(s.g.x[i] - s.g.x[j]), dy = s.g.y[i] - s.g.y[j],
+                   dz = s.g.z[i] - s.g.z[j];
+      const double r2 = dx * dx + dy * dy + dz * dz;
+      EXPECT_GE(r2, before) << "row " << i;
+      before = r2;
+      reordered += *p != j;
+      ++p;
+    }
+  }
+  EXPECT_GT(reordered, 100) << "the candidate order must differ for the test to mean anything";
+}
+
 // reach() against its definition, and the bound the slab numbering gives it: a grain's
 // neighbours lie in its own slab and the two beside it, so no sweep touches a grain more
 // than two slabs (plus a block) ahead.

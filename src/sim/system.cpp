@@ -226,7 +226,7 @@ void System::rebuild() {
   // Rebuilds are rare: the permutation's scratch is freed rather than kept.
   Doubles().swap(scratch_);
   Ints().swap(iscratch_);
-  nl_.build(kGrainDiameter + p_.skin, cyl, grid_, cells_, g_);
+  nl_.build(kGrainDiameter + p_.skin, cyl, grid_, cells_, g_, friction());
   build_intruder_list(in_, intruder_contact_distance(in_.diameter) + p_.skin, cyl, g_,
                       intruder_near_);
   build_wall_list(cyl.radius - kGrainRadius - p_.skin, g_, wall_near_);
