@@ -64,6 +64,9 @@ set_tests_properties(lammps.same_trajectory PROPERTIES SKIP_RETURN_CODE 77 TIMEO
 add_test(NAME lammps.friction_trajectory
          COMMAND ${PROJECT_SOURCE_DIR}/bench/lammps/compare_friction.sh $<TARGET_FILE:granudrag>)
 set_tests_properties(lammps.friction_trajectory PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
+# The sweep workflow's cost estimate with friction (runs/workflow/sweeps.py).
+add_test(NAME sweeps.costs
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/sweep_costs.py $<TARGET_FILE:granudrag> ${PROJECT_SOURCE_DIR})
 # The sweep workflow end to end at scale=small (runs/Snakefile; skipped without snakemake).
 add_test(NAME workflow.small
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/workflow_small.sh $<TARGET_FILE:granudrag> ${PROJECT_SOURCE_DIR})

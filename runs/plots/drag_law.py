@@ -37,30 +37,38 @@ def draw(args):
     shade = {v: plt.cm.viridis(i / max(1, len(by) - 1) * 0.85) for i, v in enumerate(by)}
     colours = {(phi, D): shade[D if len(Ds) > 1 else phi] for phi in phis for D in Ds}
     markers = dict(zip(phis, "osD^v<>ph*"))
-    fit = pl.fits(h5)
-    for phi in phis:
-        for D in Ds:
-            m = ok & (t["phi"] == phi) & (t["D"] == D)
-            if not m.any():
-                continue
-            order = np.argsort(t["V"][m])
-            V, Verr, F = t["V"][m][order], t["V_err"][m][order], t["drag_normalised"][m][order]
-            ax.errorbar(V, F, xerr=Verr, fmt=markers[phi], ms=5, mfc="none", color=colours[(phi, D)],
-                        lw=0.8, capsize=2, label=f"$\\varphi$ = {phi:.3f}, D = {D:g}")
-            g = fit.get(f"phi{phi:g}_D{D:g}") or fit.get(f"phi{phi:.3f}_D{D:g}")
-            vc = g.get("crossover_V") if g else None
-            if vc is not None and np.isfinite(vc) and vc > 0:
-                ax.axvline(vc, color=colours[(phi, D)], lw=0.6, ls=":", alpha=0.7)
-                cA, cB = g.get("crossover_A"), g.get("crossover_B")
-                Vf = np.geomspace(V.min(), V.max(), 60)
-                ax.plot(Vf, Vf**2 / (1 / cB + Vf / cA) / pl.normaliser(phi, D), "-", color=colours[(phi, D)],
-                        lw=0.7, alpha=0.6)
-            for prefix, scale, tag in (("log_", pl.normaliser(phi, D), "F_ex"), ("log_norm_", 1.0, "norm.")):
-                A, b = (g.get(prefix + "A"), g.get(prefix + "b")) if g else (None, None)
-                if args.log_law and A is not None and b is not None and np.isfinite(A) and np.isfinite(b):
-                    Vw = np.geomspace(g[prefix + "V_min"], g[prefix + "V_max"], 30)
-                    ax.plot(Vw, (A + b * np.log(Vw)) / scale, "-.", color=colours[(phi, D)], lw=1,
-                            label=f"fit ({tag}) $A + b\\ln V$: b = {b:.2g} ($\\varphi$ = {phi:.3f}, D = {D:g})")
+    # A table of several models (its variant column: e.g. contact.friction): one series
+    # per model too, coloured by model; the fits are per (phi, D) only, so not drawn then.
+    variant = t["variant"] if "variant" in t else np.array([""] * len(t["V"]))
+    variants = sorted(set(variant[ok]))
+    if len(variants) > 1:
+        shade = {v: plt.cm.plasma(i / max(1, len(variants) - 1) * 0.8) for i, v in enumerate(variants)}
+    fit = pl.fits(h5) if len(variants) == 1 else {}
+    for phi, D, var in ((phi, D, var) for phi in phis for D in Ds for var in variants):
+        m = ok & (t["phi"] == phi) & (t["D"] == D) & (variant == var)
+        if not m.any():
+            continue
+        colour = shade[var] if len(variants) > 1 else colours[(phi, D)]
+        model = f", {var.replace('contact.friction=', 'mu ')}" if var else ""
+        order = np.argsort(t["V"][m])
+        V, Verr, F = t["V"][m][order], t["V_err"][m][order], t["drag_normalised"][m][order]
+        ax.errorbar(V, F, xerr=Verr, fmt=markers[phi] + ("-" if len(variants) > 1 else ""), ms=5,
+                    mfc="none", color=colour,
+                    lw=0.8, capsize=2, label=f"$\\varphi$ = {phi:.3f}, D = {D:g}{model}")
+        g = fit.get(f"phi{phi:g}_D{D:g}") or fit.get(f"phi{phi:.3f}_D{D:g}")
+        vc = g.get("crossover_V") if g else None
+        if vc is not None and np.isfinite(vc) and vc > 0:
+            ax.axvline(vc, color=colours[(phi, D)], lw=0.6, ls=":", alpha=0.7)
+            cA, cB = g.get("crossover_A"), g.get("crossover_B")
+            Vf = np.geomspace(V.min(), V.max(), 60)
+            ax.plot(Vf, Vf**2 / (1 / cB + Vf / cA) / pl.normaliser(phi, D), "-", color=colours[(phi, D)],
+                    lw=0.7, alpha=0.6)
+        for prefix, scale, tag in (("log_", pl.normaliser(phi, D), "F_ex"), ("log_norm_", 1.0, "norm.")):
+            A, b = (g.get(prefix + "A"), g.get(prefix + "b")) if g else (None, None)
+            if args.log_law and A is not None and b is not None and np.isfinite(A) and np.isfinite(b):
+                Vw = np.geomspace(g[prefix + "V_min"], g[prefix + "V_max"], 30)
+                ax.plot(Vw, (A + b * np.log(Vw)) / scale, "-.", color=colours[(phi, D)], lw=1,
+                        label=f"fit ({tag}) $A + b\\ln V$: b = {b:.2g} ($\\varphi$ = {phi:.3f}, D = {D:g})")
     Vmin, Vmax = t["V"][ok].min() / 2, t["V"][ok].max() * 2
     Vl = np.geomspace(Vmin, Vmax, 100)
     laws = sorted({(round(float(z), 6), round(float(e), 3)) for z, e in zip(t["zeta"][ok], t["restitution"][ok])})

@@ -24,7 +24,7 @@ analysis: {pdf: false, spectrum: false, lag: 0.25}
 figures:
   - {name: yield_gravity, plot: yield_force}
 quick:
-  F_ex: [0.05, 0.2, 1.0]
+  F_ex: [0.05, 0.1, 0.2, 0.5, 1.0]
   vary:
     drive.gravity: [[0.0, -0.001, 0.0]]
     system.wall: ["smooth", "bumpy"]

@@ -64,6 +64,21 @@ import yaml
 # particle-step per core (13 ns on one core of the Zen 5 machine of bench/LOG.md,
 # 63 ns on a 2.0 GHz Xeon; docs/validation/VALIDATION.md).
 NS_PER_PARTICLE_STEP = 40.0
+# A frictional particle-step (contact.friction > 0) costs this many frictionless ones
+# (bench/RESULTS.md "Friction": 4.4-4.9x at 12,478 grains). Estimates and Slurm limits
+# scale frictional runs by it, and measured costs of frictional runs are divided by it.
+FRICTION_COST = 4.7
+
+
+def _frictional_file(f) -> bool:
+    """Whether a run file's stored config has contact.friction > 0."""
+    try:
+        import tomllib
+        cfg = f["parameters"].attrs["config"]
+        cfg = cfg.decode() if isinstance(cfg, bytes) else str(cfg)
+        return float(tomllib.loads(cfg).get("contact", {}).get("friction", 0.0)) > 0
+    except (KeyError, ValueError, TypeError, ImportError, AttributeError):
+        return False
 
 
 def measured_costs(outdir: str, limit: int = 200) -> list[tuple[int, float]]:
@@ -79,10 +94,11 @@ def measured_costs(outdir: str, limit: int = 200) -> list[tuple[int, float]]:
             with h5py.File(path, "r") as f:
                 a = f["run"].attrs
                 sps, n, th = float(a["steps_per_second"]), float(a["N"]), float(a["threads"])
+                scale = FRICTION_COST if _frictional_file(f) else 1.0
         except (OSError, KeyError, ValueError):
             continue
         if sps > 0 and n > 0 and th > 0:
-            costs.append((int(th), 1e9 * th / (sps * n)))
+            costs.append((int(th), 1e9 * th / (sps * n) / scale))
     return costs
 
 
@@ -403,6 +419,7 @@ def expand(sw: dict, repo: str, resolve: Resolver, threads_override: int | None 
                                     "args": set_args(run_sets), "work_tag": work_tag(cfg, F, seed, resumable),
                                     "phi": phi, "D": D, "F_ex": F,
                                     "F_norm": Fn, "seed": int(seed), "N": N, "steps": steps,
+                                    "frictional": float(cfg["contact"]["friction"]) > 0,
                                     "threads": threads, "vary": dict(zip(vary_keys, vals))}
     # drag-table refuses runs of different models: those that differ in a key of role model.
     model_keys = resolve.with_role("model")
@@ -475,9 +492,14 @@ def _matches(run: dict, key: str, want) -> bool:
 def core_hours(runs, packs, ns=NS_PER_PARTICLE_STEP) -> tuple[float, float]:
     """Time loop core-hours (N x steps x ns), and an upper bound for the packings
     (every FIRE iteration ~ one step, at most packing.max_iterations)."""
-    run_h = sum(r["N"] * r["steps"] for r in runs) * ns * 1e-9 / 3600.0
+    run_h = sum(particle_steps(r) for r in runs) * ns * 1e-9 / 3600.0
     pack_h = sum(p["N"] * p["max_iterations"] for p in packs) * ns * 1e-9 / 3600.0
     return run_h, pack_h
+
+
+def particle_steps(run: dict) -> float:
+    """N x steps, in frictionless particle-steps (FRICTION_COST for a frictional run)."""
+    return run["N"] * run["steps"] * (FRICTION_COST if run.get("frictional") else 1.0)
 
 
 def run_minutes(run: dict, ns=NS_PER_PARTICLE_STEP, ns_by_threads: dict | None = None) -> float:
@@ -485,8 +507,8 @@ def run_minutes(run: dict, ns=NS_PER_PARTICLE_STEP, ns_by_threads: dict | None =
     core at the run's thread count where there is one (else `ns` with a 50% parallel
     efficiency margin), doubled for a noisy node, plus 10 minutes of set-up."""
     if ns_by_threads and run["threads"] in ns_by_threads:
-        return run["N"] * run["steps"] * ns_by_threads[run["threads"]] * 1e-9 / 60.0 / run["threads"] * 2.0 + 10.0
-    return run["N"] * run["steps"] * ns * 1e-9 / 60.0 / (0.5 * run["threads"]) + 10.0
+        return particle_steps(run) * ns_by_threads[run["threads"]] * 1e-9 / 60.0 / run["threads"] * 2.0 + 10.0
+    return particle_steps(run) * ns * 1e-9 / 60.0 / (0.5 * run["threads"]) + 10.0
 
 
 def sweep_files(selection, sweeps_dir: str) -> list[str]:
@@ -510,7 +532,7 @@ def sweep_files(selection, sweeps_dir: str) -> list[str]:
 
 def estimate_text(expanded: list[dict], cores: int | None, ns=NS_PER_PARTICLE_STEP, scale: str = "full") -> str:
     lines = [f"granudrag sweep: ESTIMATED cost (an estimate: grains x steps x {ns:g} ns per "
-             "particle-step per core, the time loop's measured cost in bench/LOG.md; "
+             f"particle-step per core, x {FRICTION_COST:g} with friction, the time loop's measured cost in bench/LOG.md; "
              "packings bounded by packing.max_iterations FIRE iterations ~ steps)"]
     tot_r = tot_p = 0.0
     for e in expanded:

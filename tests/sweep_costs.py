@@ -1,0 +1,59 @@
+#!/usr/bin/python3
+"""The sweep workflow's cost estimate with friction (runs/workflow/sweeps.py): a frictional
+run counts FRICTION_COST frictionless particle-steps, the expansion marks the runs of a
+`vary` over contact.friction accordingly, and a finished frictional run's measured cost is
+brought back to the frictionless figure the estimates start from.
+
+    sweep_costs.py GRANUDRAG REPO
+"""
+import os
+import sys
+import tempfile
+
+import h5py
+
+repo = sys.argv[2]
+sys.path.insert(0, os.path.join(repo, "runs", "workflow"))
+import sweeps as sw  # noqa: E402
+
+failures = []
+
+
+def check(ok, what):
+    if not ok:
+        failures.append(what)
+
+
+run = {"N": 1000, "steps": 200, "threads": 1}
+check(sw.particle_steps(run) == 2e5, "a frictionless run: N x steps")
+check(sw.particle_steps({**run, "frictional": True}) == 2e5 * sw.FRICTION_COST, "a frictional run: x FRICTION_COST")
+check(sw.run_minutes({**run, "frictional": True}) > sw.run_minutes(run), "Slurm limits follow the cost")
+
+# yield_drag varies contact.friction over 0 and 0.3: its runs are marked by the value.
+e = sw.expand(sw.load(os.path.join(repo, "runs", "sweeps", "yield_drag.yaml"), "small"), repo,
+              sw.Resolver(sys.argv[1]), None)
+marks = {r["vary"]["contact.friction"]: r["frictional"] for r in e["runs"].values()}
+check(marks == {0.0: False, 0.3: True}, f"runs marked frictional by their mu: {marks}")
+frictional = [r for r in e["runs"].values() if r["frictional"]]
+plain = [r for r in e["runs"].values() if not r["frictional"]]
+h_f, _ = sw.core_hours(frictional, [])
+h_p, _ = sw.core_hours(plain, [])
+check(abs(h_f / h_p - sw.FRICTION_COST) < 1e-9, f"the same runs with friction cost FRICTION_COST more: {h_f / h_p}")
+
+# Two finished run files of the same speed, one frictional: the same frictionless cost
+# once the frictional one is divided by FRICTION_COST.
+with tempfile.TemporaryDirectory() as d:
+    runs_dir = os.path.join(d, "full", "s", "runs")
+    os.makedirs(runs_dir)
+    for name, mu, sps in (("a", 0.0, 1000.0), ("b", 0.3, 1000.0 / sw.FRICTION_COST)):
+        with h5py.File(os.path.join(runs_dir, name + ".h5"), "w") as f:
+            f.create_group("run").attrs.update({"steps_per_second": sps, "N": 1000.0, "threads": 1.0})
+            f.create_group("parameters").attrs["config"] = f"[contact]\nfriction = {mu}\n"
+    costs = sw.measured_costs(d)
+    check(len(costs) == 2 and abs(costs[0][1] - costs[1][1]) < 1e-9 * costs[0][1],
+          f"measured costs brought to frictionless: {costs}")
+
+for f in failures:
+    print("FAIL:", f)
+print("sweep costs:", "FAILED" if failures else "ok")
+sys.exit(1 if failures else 0)
