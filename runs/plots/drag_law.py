@@ -79,7 +79,7 @@ def draw(args):
         if e < 1:
             ax.plot(Vl, zeta / (1 - e) * Vl, "--", color=grey, lw=1,
                     label=f"linear law $\\zeta V/(1-e)$, $\\zeta$ = {zeta:g}, e = {e:.2f}")
-    for ei in sorted({round(float(e), 3) for e in t["restitution_intruder"][ok]}):
+    for ei in sorted({round(float(e), 2) for e in t["restitution_intruder"][ok]}):
         if len(laws) == 1 and ei < 1:
             ax.plot(Vl, laws[0][0] / (1 - ei) * Vl, "--", color="0.6", lw=0.5,
                     label=f"linear law, intruder-grain e = {ei:.2f}")

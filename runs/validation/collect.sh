@@ -24,11 +24,14 @@ if [ -d "$base/validation_protocol/runs" ]; then
   "$py" "$here/protocol.py" "$gd" "$base/validation_protocol/runs" --csv "$docs/protocol.csv"
 fi
 if [ -d "$base/validation_fig2/runs" ] && ls "$base"/validation_fig2/runs/*.h5 > /dev/null 2>&1; then
+  # drag_fig2.* from the quick scale, drag_fig2_full.* from the full one (D 1, 3, 5 at
+  # phi 0.60: the collapse by (D + 1)^2).
+  name=drag_fig2$([ "$scale" = quick ] || echo "_$scale")
   tmp=$(mktemp -d)
   trap 'rm -rf "$tmp"' EXIT
-  "$gd" drag-table "$base"/validation_fig2/runs/*.h5 -o "$docs/drag_fig2.csv" --h5 "$tmp/t.h5" --force \
-    > "$docs/drag_fig2.txt"
-  "$py" "$root/runs/plots/drag_law.py" "$docs/drag_fig2.csv" "$tmp/t.h5" -o "$docs/drag_fig2.png" \
+  "$gd" drag-table "$base"/validation_fig2/runs/*.h5 -o "$docs/$name.csv" --h5 "$tmp/t.h5" --force \
+    > "$docs/$name.txt"
+  "$py" "$root/runs/plots/drag_law.py" "$docs/$name.csv" "$tmp/t.h5" -o "$docs/$name.png" \
     --title "Drag below jamming (packing's frame)"
 fi
 if ls "$base"/validation_yield/runs/*.h5 > /dev/null 2>&1; then
