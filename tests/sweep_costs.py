@@ -1,8 +1,9 @@
 #!/usr/bin/python3
-"""The sweep workflow's cost estimate with friction (runs/workflow/sweeps.py): a frictional
+"""The sweep workflow's checks and cost estimate (runs/workflow/sweeps.py): a frictional
 run counts FRICTION_COST frictionless particle-steps, the expansion marks the runs of a
 `vary` over contact.friction accordingly, and a finished frictional run's measured cost is
-brought back to the frictionless figure the estimates start from.
+brought back to the frictionless figure the estimates start from; an analysis lag that is
+not a whole number of sampling intervals is refused when the sweep is read.
 
     sweep_costs.py GRANUDRAG REPO
 """
@@ -52,6 +53,26 @@ with tempfile.TemporaryDirectory() as d:
     costs = sw.measured_costs(d)
     check(len(costs) == 2 and abs(costs[0][1] - costs[1][1]) < 1e-9 * costs[0][1],
           f"measured costs brought to frictionless: {costs}")
+
+# A lag that is not a whole number of sampling intervals is refused when the sweep is
+# read (granudrag analyze would refuse it after the runs).
+with tempfile.TemporaryDirectory() as d:
+    bad = os.path.join(d, "bad.yaml")
+    with open(bad, "w") as f:
+        f.write("cases: [[0.620, 3]]\nF_ex: [0.5]\nseeds: [1]\nthreads: 1\n"
+                "overrides: {run.dt: 0.005, output.sample_every: 20, run.duration: 10.0}\n"
+                "analysis: {pdf: false, spectrum: false, lag: 0.25}\n")
+    try:
+        sw.expand(sw.load(bad, "full"), repo, sw.Resolver(sys.argv[1]), None)
+        failures.append("a lag of 2.5 sampling intervals was accepted")
+    except sw.SweepError as err:
+        check("sampling interval 0.1" in str(err), f"the refusal names the interval: {err}")
+    with open(bad, "w") as f:
+        f.write("cases: [[0.620, 3]]\nF_ex: [0.5]\nseeds: [1]\nthreads: 1\n"
+                "overrides: {run.dt: 0.005, output.sample_every: 20, run.duration: 10.0}\n"
+                "analysis: {pdf: false, spectrum: false, lag: 0.2}\n")
+    check(len(sw.expand(sw.load(bad, "full"), repo, sw.Resolver(sys.argv[1]), None)["runs"]) == 1,
+          "a lag of two sampling intervals is accepted")
 
 for f in failures:
     print("FAIL:", f)

@@ -20,7 +20,7 @@ overrides:
   output.snapshot_every: 0
 force_overrides:
   - {max_F_ex: 0.51, set: {run.duration: 1000.0}}
-analysis: {pdf: false, spectrum: false, lag: 0.25}
+analysis: {pdf: false, spectrum: false, lag: 0.2}
 figures:
   - {name: yield_drag, plot: drag_law}
 small:

@@ -398,6 +398,8 @@ def expand(sw: dict, repo: str, resolve: Resolver, threads_override: int | None 
                           "system.phi": phi, "system.intruder_diameter": D}
                 tag = "".join(f"_{k.split('.')[-1]}{tag_value(v)}" for k, v in zip(vary_keys, vals))
                 cfg = resolve(base, set_args(sorted(common.items())))
+                if "--lag" in analyze_args:
+                    _check_lag(lag, cfg, path)
                 R, Lx = cfg["system"]["radius"], cfg["system"]["length"]
                 steps = cfg["run"]["steps"] or int(round(cfg["run"]["duration"] / cfg["run"]["dt"]))
                 N = grain_count(phi, D, R, Lx)
@@ -487,6 +489,17 @@ def _matches(run: dict, key: str, want) -> bool:
     if key in run["vary"]:
         return _same(run["vary"][key], want)
     raise SweepError(f"select: unknown key '{key}' (F_ex, F_norm, phi, D, seed or a 'vary' key)")
+
+
+def _check_lag(lag: float, cfg: dict, path: str) -> None:
+    """`granudrag analyze` refuses a lag that is not a whole number of sampling intervals
+    (its displacement moments): say so when the sweep is read, not after its runs."""
+    interval = float(cfg["output"]["sample_every"]) * float(cfg["run"]["dt"])
+    ratio = lag / interval
+    if ratio < 1 - 1e-9 or abs(ratio - round(ratio)) > 1e-6 * ratio:
+        raise SweepError(f"{path}: analysis lag {lag:g} is not a whole multiple of the sampling "
+                         f"interval {interval:g} (output.sample_every x run.dt): set analysis.lag "
+                         "or output.sample_every so that it is")
 
 
 def core_hours(runs, packs, ns=NS_PER_PARTICLE_STEP) -> tuple[float, float]:
