@@ -7,7 +7,7 @@ units, the runs' length). F_y is drawn as the bracket [largest at rest, smallest
 against mu, one line per wall; a CSV of the brackets is written beside the PNG.
 Reads the drag table (granudrag drag-table --allow-mixed: CSV).
 
-    yield_force.py TABLE.csv [TABLE.h5] -o FIG.png [--title T]
+    yield_force.py TABLE.csv [TABLE.h5] -o FIG.png [--title T] [--gravity G]
 """
 
 import csv
@@ -22,18 +22,20 @@ from plotlib import plt
 REST_SPEED = 1e-3
 
 
-def model_of(variant: str) -> dict:
+def model_of(variant: str, gravity: str = "[0.0, 0.0, 0.0]") -> dict:
+    """mu, wall and |g| of a drag-table row's variant; a key every row shares is not in the
+    variant, so a sweep of one gravity names it with --gravity."""
     keys = dict(re.findall(r'(\S+)=("[^"]*"|\[[^\]]*\]|\S+)', variant or ""))
-    grav = keys.get("drive.gravity", "[0.0, 0.0, 0.0]").strip("[]").split(",")
+    grav = keys.get("drive.gravity", gravity).strip("[]").split(",")
     return {"mu": float(keys.get("contact.friction", 0.0)),
             "wall": keys.get("system.wall", '"smooth"').strip('"'),
             "g": math.sqrt(sum(float(c) ** 2 for c in grav))}
 
 
-def brackets(t) -> list[dict]:
+def brackets(t, gravity: str = "[0.0, 0.0, 0.0]") -> list[dict]:
     groups = {}
     for i in range(len(t["F_ex"])):
-        m = model_of(str(t["variant"][i]) if "variant" in t else "")
+        m = model_of(str(t["variant"][i]) if "variant" in t else "", gravity)
         key = (float(t["phi"][i]), float(t["D"][i]), m["mu"], m["wall"], m["g"])
         groups.setdefault(key, []).append((float(t["F_ex"][i]), float(t["V"][i]), float(t["V_err"][i])))
     out = []
@@ -51,7 +53,7 @@ def brackets(t) -> list[dict]:
 def draw(args):
     table_csv, _ = pl.split_inputs(args.inputs)
     t = pl.table(table_csv, ["phi", "D", "F_ex", "V", "V_err"])
-    b = brackets(t)
+    b = brackets(t, args.gravity)
     out_csv = args.output[:-4] + ".csv" if args.output.endswith(".png") else args.output + ".csv"
     with open(out_csv, "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(b[0].keys()))
@@ -60,12 +62,19 @@ def draw(args):
     fig, ax = plt.subplots(figsize=(6.4, 4.8))
     styles = {"smooth": ("o", "tab:blue"), "bumpy": ("s", "tab:red")}
     lines = sorted({(r["phi"], r["D"], r["wall"], r["g"]) for r in b})
+    phis = sorted({r["phi"] for r in b})
     for k, (phi, D, wall, g) in enumerate(lines):
         rs = sorted((r for r in b if (r["phi"], r["D"], r["wall"], r["g"]) == (phi, D, wall, g)),
                     key=lambda r: r["mu"])
         marker, colour = styles.get(wall, ("^", "k"))
         shade = 0.55 + 0.45 * (k % 2)
-        shift = 0.008 * (wall == "bumpy")  # side by side where the brackets coincide
+        # Wall by colour and marker; each packing (phi) its own line style and place.
+        p_i = phis.index(phi)
+        if len(phis) > 1:
+            colour = {"smooth": ("tab:blue", "navy"), "bumpy": ("salmon", "darkred")}.get(
+                wall, ("k", "k"))[min(p_i, 1)]
+            shade = 1.0
+        shift = 0.008 * (wall == "bumpy") + 0.016 * p_i  # side by side where the brackets coincide
         label = f"{wall} wall, $\\varphi$ = {phi:.3f}, D = {D:g}" + (f", g = {g:g}" if g else "")
         # A closed bracket as a bar between its ends; F_y below the smallest force tried
         # (nothing at rest) as a downward marker at it; above the largest (nothing moved)
@@ -97,7 +106,9 @@ def draw(args):
 
 
 def main():
-    pl.standard_cli(draw, __doc__)
+    pl.standard_cli(draw, __doc__, lambda ap: ap.add_argument(
+        "--gravity", default="[0.0, 0.0, 0.0]",
+        help="drive.gravity of rows whose variant does not name it, e.g. '[0.0, -0.001, 0.0]'"))
 
 
 if __name__ == "__main__":
