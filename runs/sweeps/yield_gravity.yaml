@@ -22,7 +22,8 @@ overrides:
   output.snapshot_every: 0
 analysis: {pdf: false, spectrum: false, lag: 0.25}
 figures:
-  - {name: yield_gravity, plot: yield_force}
+  # Rows of one gravity do not name it (the drag table lists what differs): given here.
+  - {name: yield_gravity, plot: yield_force, options: {gravity: "[0.0, -0.001, 0.0]"}}
 quick:
   F_ex: [0.05, 0.1, 0.2, 0.5, 1.0]
   vary:
