@@ -63,14 +63,14 @@ int select_in_range(const Candidates& c, const Cylinder& cyl, double r2max, int 
 #endif
   return k;
 }
-// Row i's k entries by distance from i, ties by slot (insertion sort: rows are short).
-void sort_by_distance(const Cylinder& cyl, const Grains& g, int i, int* row, int k) {
-  double r2[128];
-  if (k > 128) return;  // (never at a contact's range; left in candidate order)
+// Row i's k entries by distance from i, ties by slot (insertion sort: rows are short);
+// r2 is scratch.
+void sort_by_distance(const Cylinder& cyl, const Grains& g, int i, int* row, int k,
+                      std::vector<double>& r2) {
+  r2.resize(std::size_t(k));
   for (int a = 0; a < k; ++a) {
     const int j = row[a];
-    const double dx = cyl.min_image(g.x[i] - g.x[j]), dy = g.y[i] - g.y[j], dz = g.z[i] - g.z[j];
-    r2[a] = dx * dx + dy * dy + dz * dz;
+    r2[a] = squared(cyl.min_image(g.x[i] - g.x[j]), g.y[i] - g.y[j], g.z[i] - g.z[j]);
   }
   for (int a = 1; a < k; ++a) {
     const double d = r2[a];
@@ -107,6 +107,7 @@ void NeighborList::build(double range, const Cylinder& cyl, const CellGrid& grid
     const double* y = g.y.data();
     const double* z = g.z.data();
     Candidates cand;
+    std::vector<double> r2;  // nearest_first's scratch
     // The cell holding slot lo, then the next non-empty one whenever i reaches its end:
     // the cells' slot ranges say where each grain was binned, nothing is recomputed.
     const std::span<const int> starts = cells.starts();
@@ -119,7 +120,7 @@ void NeighborList::build(double range, const Cylinder& cyl, const CellGrid& grid
       if (idx.size() < used + cand.j.size() + 8)
         idx.resize(std::max(2 * idx.size(), used + cand.j.size() + 8));
       const int k = select_in_range(cand, cyl, r2max, i, 0, x[i], y[i], z[i], idx.data() + used);
-      if (nearest_first) sort_by_distance(cyl, g, i, idx.data() + used, k);
+      if (nearest_first) sort_by_distance(cyl, g, i, idx.data() + used, k, r2);
       used += std::size_t(k);
       cnt[i - lo] = k;
     }

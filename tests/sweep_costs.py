@@ -56,23 +56,23 @@ with tempfile.TemporaryDirectory() as d:
 
 # A lag that is not a whole number of sampling intervals is refused when the sweep is
 # read (granudrag analyze would refuse it after the runs).
-with tempfile.TemporaryDirectory() as d:
-    bad = os.path.join(d, "bad.yaml")
-    with open(bad, "w") as f:
+def sweep_with_lag(d, lag):
+    """A one-run sweep sampled every 0.1 time units (20 steps of 0.005) analysed at `lag`."""
+    path = os.path.join(d, f"lag{lag}.yaml")
+    with open(path, "w") as f:
         f.write("cases: [[0.620, 3]]\nF_ex: [0.5]\nseeds: [1]\nthreads: 1\n"
                 "overrides: {run.dt: 0.005, output.sample_every: 20, run.duration: 10.0}\n"
-                "analysis: {pdf: false, spectrum: false, lag: 0.25}\n")
+                f"analysis: {{pdf: false, spectrum: false, lag: {lag}}}\n")
+    return sw.expand(sw.load(path, "full"), repo, sw.Resolver(sys.argv[1]), None)
+
+
+with tempfile.TemporaryDirectory() as d:
     try:
-        sw.expand(sw.load(bad, "full"), repo, sw.Resolver(sys.argv[1]), None)
+        sweep_with_lag(d, 0.25)
         failures.append("a lag of 2.5 sampling intervals was accepted")
     except sw.SweepError as err:
         check("sampling interval 0.1" in str(err), f"the refusal names the interval: {err}")
-    with open(bad, "w") as f:
-        f.write("cases: [[0.620, 3]]\nF_ex: [0.5]\nseeds: [1]\nthreads: 1\n"
-                "overrides: {run.dt: 0.005, output.sample_every: 20, run.duration: 10.0}\n"
-                "analysis: {pdf: false, spectrum: false, lag: 0.2}\n")
-    check(len(sw.expand(sw.load(bad, "full"), repo, sw.Resolver(sys.argv[1]), None)["runs"]) == 1,
-          "a lag of two sampling intervals is accepted")
+    check(len(sweep_with_lag(d, 0.2)["runs"]) == 1, "a lag of two sampling intervals is accepted")
 
 for f in failures:
     print("FAIL:", f)

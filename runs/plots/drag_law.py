@@ -41,14 +41,13 @@ def draw(args):
     # per model too, coloured by model; the fits are per (phi, D) only, so not drawn then.
     variant = t["variant"] if "variant" in t else np.array([""] * len(t["V"]))
     variants = sorted(set(variant[ok]))
-    if len(variants) > 1:
-        shade = {v: plt.cm.plasma(i / max(1, len(variants) - 1) * 0.8) for i, v in enumerate(variants)}
+    model_colour = {v: plt.cm.plasma(i / max(1, len(variants) - 1) * 0.8) for i, v in enumerate(variants)}
     fit = pl.fits(h5) if len(variants) == 1 else {}
     for phi, D, var in ((phi, D, var) for phi in phis for D in Ds for var in variants):
         m = ok & (t["phi"] == phi) & (t["D"] == D) & (variant == var)
         if not m.any():
             continue
-        colour = shade[var] if len(variants) > 1 else colours[(phi, D)]
+        colour = model_colour[var] if len(variants) > 1 else colours[(phi, D)]
         model = f", {var.replace('contact.friction=', 'mu ')}" if var else ""
         order = np.argsort(t["V"][m])
         V, Verr, F = t["V"][m][order], t["V_err"][m][order], t["drag_normalised"][m][order]

@@ -60,20 +60,18 @@ def draw(args):
         w.writeheader()
         w.writerows(b)
     fig, ax = plt.subplots(figsize=(6.4, 4.8))
-    styles = {"smooth": ("o", "tab:blue"), "bumpy": ("s", "tab:red")}
+    # Wall by marker and colour; with several packings (phi) each its own shade of it.
+    styles = {"smooth": ("o", "tab:blue", ("tab:blue", "navy")), "bumpy": ("s", "tab:red", ("salmon", "darkred"))}
     lines = sorted({(r["phi"], r["D"], r["wall"], r["g"]) for r in b})
     phis = sorted({r["phi"] for r in b})
     for k, (phi, D, wall, g) in enumerate(lines):
         rs = sorted((r for r in b if (r["phi"], r["D"], r["wall"], r["g"]) == (phi, D, wall, g)),
                     key=lambda r: r["mu"])
-        marker, colour = styles.get(wall, ("^", "k"))
-        shade = 0.55 + 0.45 * (k % 2)
-        # Wall by colour and marker; each packing (phi) its own line style and place.
+        marker, colour, by_phi = styles.get(wall, ("^", "k", ("k", "k")))
         p_i = phis.index(phi)
+        shade = 0.55 + 0.45 * (k % 2)
         if len(phis) > 1:
-            colour = {"smooth": ("tab:blue", "navy"), "bumpy": ("salmon", "darkred")}.get(
-                wall, ("k", "k"))[min(p_i, 1)]
-            shade = 1.0
+            colour, shade = by_phi[min(p_i, 1)], 1.0
         shift = 0.008 * (wall == "bumpy") + 0.016 * p_i  # side by side where the brackets coincide
         label = f"{wall} wall, $\\varphi$ = {phi:.3f}, D = {D:g}" + (f", g = {g:g}" if g else "")
         # A closed bracket as a bar between its ends; F_y below the smallest force tried

@@ -70,14 +70,17 @@ NS_PER_PARTICLE_STEP = 40.0
 FRICTION_COST = 4.7
 
 
+def frictional(cfg: dict) -> bool:
+    """Whether a resolved config (as granudrag writes it) has contact.friction > 0."""
+    return float(cfg.get("contact", {}).get("friction", 0.0)) > 0
+
+
 def _frictional_file(f) -> bool:
-    """Whether a run file's stored config has contact.friction > 0."""
+    """frictional() of the config a run file stores (False where it has none)."""
     try:
-        import tomllib
         cfg = f["parameters"].attrs["config"]
-        cfg = cfg.decode() if isinstance(cfg, bytes) else str(cfg)
-        return float(tomllib.loads(cfg).get("contact", {}).get("friction", 0.0)) > 0
-    except (KeyError, ValueError, TypeError, ImportError, AttributeError):
+        return frictional(tomllib.loads(cfg.decode() if isinstance(cfg, bytes) else str(cfg)))
+    except (KeyError, ValueError, TypeError, AttributeError, tomllib.TOMLDecodeError):
         return False
 
 
@@ -360,7 +363,8 @@ def expand(sw: dict, repo: str, resolve: Resolver, threads_override: int | None 
         analyze_args += ["--pdf"]
     # The lag also sets the displacement moments analyze always computes: given whenever
     # the sweep names one (its default 0.1 must be a multiple of the sampling interval).
-    if analysis.get("pdf", True) or "lag" in analysis:
+    passes_lag = analysis.get("pdf", True) or "lag" in analysis
+    if passes_lag:
         analyze_args += ["--lag", _toml_value(lag)]
     if analysis.get("spectrum", True):
         analyze_args += ["--spectrum"]
@@ -398,7 +402,7 @@ def expand(sw: dict, repo: str, resolve: Resolver, threads_override: int | None 
                           "system.phi": phi, "system.intruder_diameter": D}
                 tag = "".join(f"_{k.split('.')[-1]}{tag_value(v)}" for k, v in zip(vary_keys, vals))
                 cfg = resolve(base, set_args(sorted(common.items())))
-                if "--lag" in analyze_args:
+                if passes_lag:
                     _check_lag(lag, cfg, path)
                 R, Lx = cfg["system"]["radius"], cfg["system"]["length"]
                 steps = cfg["run"]["steps"] or int(round(cfg["run"]["duration"] / cfg["run"]["dt"]))
@@ -421,7 +425,7 @@ def expand(sw: dict, repo: str, resolve: Resolver, threads_override: int | None 
                                     "args": set_args(run_sets), "work_tag": work_tag(cfg, F, seed, resumable),
                                     "phi": phi, "D": D, "F_ex": F,
                                     "F_norm": Fn, "seed": int(seed), "N": N, "steps": steps,
-                                    "frictional": float(cfg["contact"]["friction"]) > 0,
+                                    "frictional": frictional(cfg),
                                     "threads": threads, "vary": dict(zip(vary_keys, vals))}
     # drag-table refuses runs of different models: those that differ in a key of role model.
     model_keys = resolve.with_role("model")
