@@ -34,6 +34,25 @@ if [ -d "$base/validation_fig2/runs" ] && ls "$base"/validation_fig2/runs/*.h5 >
   "$py" "$root/runs/plots/drag_law.py" "$docs/$name.csv" "$tmp/t.h5" -o "$docs/$name.png" \
     --title "Drag below jamming (packing's frame)"
 fi
+if ls "$base"/validation_fig3/runs/*.h5 > /dev/null 2>&1; then
+  # Claims 2a, 2c and 3 at and above jamming: D 3 and 5 at phi 0.635, D 5 at 0.640 and
+  # 0.645 (the drag against phi, and at 0.645 the force that moves the intruder).
+  f3tmp=$(mktemp -d)
+  "$gd" drag-table "$base"/validation_fig3/runs/*.h5 -o "$docs/drag_fig3.csv" --h5 "$f3tmp/t.h5" --force \
+    > "$docs/drag_fig3.txt"
+  "$py" "$root/runs/plots/drag_law.py" "$docs/drag_fig3.csv" "$f3tmp/t.h5" -o "$docs/drag_fig3.png" \
+    --title "Drag at and above jamming (packing's frame)"
+  rm -rf "$f3tmp"
+fi
+if ls "$base"/validation_fig7/runs/*.h5 > /dev/null 2>&1; then
+  # Claim 5 (Fig. 7): zeta 0.1, 1, 10 at phi 0.62, D 5 against each one's linear law.
+  f7tmp=$(mktemp -d)
+  "$gd" drag-table "$base"/validation_fig7/runs/*.h5 -o "$docs/drag_zeta.csv" --h5 "$f7tmp/t.h5" \
+    --allow-mixed --force > "$docs/drag_zeta.txt"
+  "$py" "$root/runs/plots/zeta.py" "$docs/drag_zeta.csv" -o "$docs/drag_zeta.png" \
+    --title "phi 0.62, D 5: the drag at three zeta (packing's frame)"
+  rm -rf "$f7tmp"
+fi
 if ls "$base"/validation_yield/runs/*.h5 > /dev/null 2>&1; then
   # Claim (i) at phi 0.645, D 5: the drag table (V in the packing's frame beside V_lab)
   # and the yield-force bracket of runs/plots/yield_force.py.
