@@ -8,8 +8,11 @@ validation_dt/runs). Each run is summarised by `granudrag analyze --json` (V in 
 packing's frame, its block error); runs of one (phi, D, F_ex) differ only in run.dt and
 start from the same packing. A dt passes when its V agrees with that of dt = 1e-3 within
 two combined errors; the table says which, and the largest dt for which every point passes.
+With --keep OLD.csv the points of an earlier table that RUNS_DIR has no run of are kept
+(a partial rerun, e.g. only the plateau point's runs on a fresh machine).
 """
 import argparse
+import csv
 import glob
 import os
 import sys
@@ -33,12 +36,25 @@ def summary(gd, path):
     return s
 
 
+def kept_rows(path, new_points):
+    """The rows of an earlier table for the points not in new_points."""
+    text = {"passes"}
+    out = []
+    with open(path, newline="") as f:
+        for r in csv.DictReader(f):
+            r = {k: (v if k in text else float(v)) for k, v in r.items()}
+            if (r["phi"], r["D"], r["F_ex"]) not in new_points:
+                out.append(r)
+    return out
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("granudrag")
     ap.add_argument("runs")
     ap.add_argument("--csv", default="")
     ap.add_argument("--png", default="")
+    ap.add_argument("--keep", default="", help="an earlier dt_check.csv whose other points stay")
     a = ap.parse_args()
     runs = [summary(a.granudrag, p) for p in sorted(glob.glob(os.path.join(a.runs, "*.h5")))]
     if not runs:
@@ -60,6 +76,11 @@ def main():
                          "duration": r["steps"] * r["dt"], "steps_per_second": r["steps_per_second"],
                          "sigmas_from_dt_1e-3": z,
                          "passes": "yes" if abs(z) < 2 else ("no" if z == z else "?")})
+    if a.keep:
+        rows += kept_rows(a.keep, set(points))
+        rows.sort(key=lambda r: (r["phi"], r["D"], r["F_ex"], r["dt"]))
+        for r in rows:
+            points.setdefault((r["phi"], r["D"], r["F_ex"]), [])
     for r in rows:
         print(f"phi {r['phi']:.3f} D {r['D']:g} F {r['F_ex']:<7g} dt {r['dt']:<6g} V {r['V']:.5f} +- {r['V_err']:.5f}"
               f"  {r['sigmas_from_dt_1e-3']:+.2f} sigma  {r['steps_per_second']:.0f} steps/s")

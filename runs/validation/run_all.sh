@@ -17,7 +17,7 @@ scale=${1:-full}
 cores=${2:-$(nproc)}
 gd=$root/build/release/granudrag
 [ -x "$gd" ] || { echo "build granudrag first: cmake --preset release && cmake --build --preset release"; exit 2; }
-sweeps=validation_dt,validation_protocol,validation_fig2,validation_plateau
+sweeps=validation_dt,validation_protocol,validation_fig2,validation_fig3,validation_fig7,validation_plateau,validation_yield
 [ "$scale" = quick ] && sweeps=validation_protocol,validation_fig2
 nice snakemake -s "$root/runs/Snakefile" --cores "$cores" --keep-going \
   --config sweep=$sweeps scale=$scale granudrag="$gd"
