@@ -56,13 +56,15 @@ with tempfile.TemporaryDirectory() as d:
 
 # A lag that is not a whole number of sampling intervals is refused when the sweep is
 # read (granudrag analyze would refuse it after the runs).
-def sweep_with_lag(d, lag):
-    """A one-run sweep sampled every 0.1 time units (20 steps of 0.005) analysed at `lag`."""
-    path = os.path.join(d, f"lag{lag}.yaml")
+def sweep_with_lag(d, lag, sample_every=20):
+    """A one-run sweep sampled every sample_every steps of 0.005 (0.1 time units by
+    default) analysed at `lag` (None: no lag given, analyze's default 0.1 applies)."""
+    path = os.path.join(d, f"lag{lag}_{sample_every}.yaml")
+    given = "" if lag is None else f", lag: {lag}"
     with open(path, "w") as f:
         f.write("cases: [[0.620, 3]]\nF_ex: [0.5]\nseeds: [1]\nthreads: 1\n"
-                "overrides: {run.dt: 0.005, output.sample_every: 20, run.duration: 10.0}\n"
-                f"analysis: {{pdf: false, spectrum: false, lag: {lag}}}\n")
+                f"overrides: {{run.dt: 0.005, output.sample_every: {sample_every}, run.duration: 10.0}}\n"
+                f"analysis: {{pdf: false, spectrum: false{given}}}\n")
     return sw.expand(sw.load(path, "full"), repo, sw.Resolver(sys.argv[1]), None)
 
 
@@ -73,6 +75,13 @@ with tempfile.TemporaryDirectory() as d:
     except sw.SweepError as err:
         check("sampling interval 0.1" in str(err), f"the refusal names the interval: {err}")
     check(len(sweep_with_lag(d, 0.2)["runs"]) == 1, "a lag of two sampling intervals is accepted")
+    # No lag given: analyze's default 0.1 is not a multiple of a 0.25 interval either.
+    try:
+        sweep_with_lag(d, None, sample_every=50)
+        failures.append("the default lag 0.1 was accepted with samples every 0.25")
+    except sw.SweepError as err:
+        check("sampling interval 0.25" in str(err), f"the refusal names the interval: {err}")
+    check(len(sweep_with_lag(d, None)["runs"]) == 1, "the default lag with samples every 0.1 is accepted")
 
 for f in failures:
     print("FAIL:", f)

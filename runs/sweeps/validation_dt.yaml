@@ -17,7 +17,7 @@ overrides:
 force_overrides:
   - {max_F_ex: 0.05, set: {run.duration: 2000.0}}
 allow_mixed: true
-analysis: {pdf: false, spectrum: false}  # V only; the sampling interval varies with dt
+analysis: {pdf: false, spectrum: false, lag: 1.0}  # V only; lag 1.0: a whole number of samples at every dt
 figures: []
 small:
   F_norm: [0.05]

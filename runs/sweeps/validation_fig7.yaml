@@ -29,7 +29,7 @@ force_overrides:
   - {where: {contact.zeta: 1.0}, max_F_norm: 0.021, set: {run.duration: 1500.0}}
   - {where: {contact.zeta: 1.0}, set: {run.duration: 400.0}}
   - {max_F_norm: 0.021, set: {run.duration: 800.0}}
-analysis: {pdf: false, spectrum: false}
+analysis: {pdf: false, spectrum: false, lag: 0.5}  # a whole number of samples at every interval
 figures:
   - {name: validation_fig7_zeta, plot: zeta}
 small:

@@ -402,8 +402,8 @@ def expand(sw: dict, repo: str, resolve: Resolver, threads_override: int | None 
                           "system.phi": phi, "system.intruder_diameter": D}
                 tag = "".join(f"_{k.split('.')[-1]}{tag_value(v)}" for k, v in zip(vary_keys, vals))
                 cfg = resolve(base, set_args(sorted(common.items())))
-                if passes_lag:
-                    _check_lag(lag, cfg, path)
+                # analyze applies its default lag when none is passed: checked all the same.
+                _check_lag(lag, cfg, path)
                 R, Lx = cfg["system"]["radius"], cfg["system"]["length"]
                 steps = cfg["run"]["steps"] or int(round(cfg["run"]["duration"] / cfg["run"]["dt"]))
                 N = grain_count(phi, D, R, Lx)
