@@ -91,23 +91,36 @@ def main():
     if a.csv:
         vlib.write_csv(a.csv, rows)
     if a.png:
-        fig, ax = pl.plt.subplots(figsize=(6.0, 4.0))
-        for key in sorted(points):
-            sel = [r for r in rows if (r["phi"], r["D"], r["F_ex"]) == key]
-            ref = next((r for r in sel if abs(r["dt"] - 1e-3) < 1e-12), sel[0])
+        # V / V_ref where the reference moves; where it is at rest (V within 3 errors of 0,
+        # the arrested plateau point) a ratio means nothing: V itself, in its own panel.
+        def reference(sel):
+            return next((r for r in sel if abs(r["dt"] - 1e-3) < 1e-12), sel[0])
+        groups = {key: [r for r in rows if (r["phi"], r["D"], r["F_ex"]) == key] for key in sorted(points)}
+        still = {k for k, sel in groups.items() if abs(reference(sel)["V"]) < 3 * reference(sel)["V_err"]}
+        fig, axes = pl.plt.subplots(1, 2 if still else 1, figsize=(10.0 if still else 6.0, 4.0), squeeze=False)
+        for key, sel in groups.items():
+            ref = reference(sel)
             x = np.array([r["dt"] for r in sel])
+            label = f"phi {key[0]:.3f}, D {key[1]:g}, F_ex {key[2]:g}"
+            if key in still:
+                axes[0][1].errorbar(x, [r["V"] for r in sel], yerr=[r["V_err"] for r in sel], marker="o",
+                                    capsize=3, label=label)
+                continue
             y = np.array([r["V"] / ref["V"] for r in sel])
             e = np.array([r["V_err"] / ref["V"] for r in sel])
-            ax.errorbar(x, y, yerr=e, marker="o", capsize=3,
-                        label=f"phi {key[0]:.3f}, D {key[1]:g}, F_ex {key[2]:g} (V = {ref['V']:.3g})")
-        ax.axhline(1.0, color="0.5", lw=0.8)
-        ax.set_xscale("log")
-        ax.set_xlabel("time step dt")
-        ax.set_ylabel("V / V at the reference dt (0.001, else the smallest run)")
-        ax.set_title("Steady V against the time step (packing's frame)")
-        ax.legend(fontsize=7)
+            axes[0][0].errorbar(x, y, yerr=e, marker="o", capsize=3, label=f"{label} (V = {ref['V']:.3g})")
+        axes[0][0].axhline(1.0, color="0.5", lw=0.8)
+        axes[0][0].set_ylabel("V / V at dt 0.001 (else the smallest dt)")
+        axes[0][0].set_title("Steady V against the time step (packing's frame)")
+        if still:
+            axes[0][1].axhline(0.0, color="0.5", lw=0.8)
+            axes[0][1].set_ylabel("V (packing's frame)")
+            axes[0][1].set_title("Where the reference run is at rest: V itself")
+        for ax in axes[0]:
+            ax.set_xscale("log")
+            ax.set_xlabel("time step dt")
+            ax.legend(fontsize=7)
         pl.save(fig, a.png)
-
 
 if __name__ == "__main__":
     main()
