@@ -25,15 +25,17 @@ def draw(args):
     if len(zetas) < 2:
         pl.warn(f"the table holds one zeta only ({zetas[0]:g}): is it the zeta sweep?")
     fig, ax = plt.subplots(figsize=(6.4, 4.8))
+    cases = sorted({(p, d) for p, d in zip(t["phi"][ok], t["D"][ok])})
+    marker = {case: "osD^v"[k % 5] for k, case in enumerate(cases)}  # colour: zeta; marker: case
     for i, z in enumerate(zetas):
         c = plt.cm.plasma(0.1 + 0.75 * i / max(1, len(zetas) - 1))
-        for (phi, D) in sorted({(p, d) for p, d in zip(t["phi"][ok], t["D"][ok])}):
+        for (phi, D) in cases:
             m = ok & (t["zeta"] == z) & (t["phi"] == phi) & (t["D"] == D)
             if not m.any():
                 continue
             o = np.argsort(t["V"][m])
             V, F, e = t["V"][m][o], t["drag_normalised"][m][o], float(np.mean(t["restitution"][m]))
-            ax.errorbar(V, F, xerr=t["V_err"][m][o], fmt="o", mfc="none", ms=5, color=c, capsize=2,
+            ax.errorbar(V, F, xerr=t["V_err"][m][o], fmt=marker[(phi, D)], mfc="none", ms=5, color=c, capsize=2,
                         lw=0.8, label=f"$\\zeta$ = {z:g} (e = {e:.3f}), $\\varphi$ = {phi:.3f}, D = {D:g}")
             Vl = np.geomspace(V.min() / 2, V.max() * 2, 50)
             if e < 1:

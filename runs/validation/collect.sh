@@ -50,7 +50,7 @@ if ls "$base"/validation_fig7/runs/*.h5 > /dev/null 2>&1; then
   "$gd" drag-table "$base"/validation_fig7/runs/*.h5 -o "$docs/drag_zeta.csv" --h5 "$f7tmp/t.h5" \
     --allow-mixed --force > "$docs/drag_zeta.txt"
   "$py" "$root/runs/plots/zeta.py" "$docs/drag_zeta.csv" -o "$docs/drag_zeta.png" \
-    --title "phi 0.62, D 5: the drag at three zeta (packing's frame)"
+    --title "phi 0.60 and 0.62, D 5: the drag at three zeta (packing's frame)"
   rm -rf "$f7tmp"
 fi
 if ls "$base"/validation_yield/runs/*.h5 > /dev/null 2>&1; then
