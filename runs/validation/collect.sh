@@ -29,7 +29,13 @@ if [ -d "$base/validation_fig2/runs" ] && ls "$base"/validation_fig2/runs/*.h5 >
   name=drag_fig2$([ "$scale" = quick ] || echo "_$scale")
   tmp=$(mktemp -d)
   trap 'rm -rf "$tmp"' EXIT
-  "$gd" drag-table "$base"/validation_fig2/runs/*.h5 -o "$docs/$name.csv" --h5 "$tmp/t.h5" --force \
+  # Normalised drag 0.5 is left out: at D 3 and 5 it pushes grains through the wall, at
+  # D 1 (F_ex 0.6) the intruder runs at V ~ 4, beyond what k = 1 contacts stop.
+  fig2_runs=()
+  for r in "$base"/validation_fig2/runs/*.h5; do
+    case "$r" in *_D1_F0.6_s*.h5) ;; *) fig2_runs+=("$r") ;; esac
+  done
+  "$gd" drag-table "${fig2_runs[@]}" -o "$docs/$name.csv" --h5 "$tmp/t.h5" --force \
     > "$docs/$name.txt"
   "$py" "$root/runs/plots/drag_law.py" "$docs/$name.csv" "$tmp/t.h5" -o "$docs/$name.png" \
     --title "Drag below jamming (packing's frame)"
