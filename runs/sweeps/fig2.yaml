@@ -4,7 +4,7 @@
 # zeta / (1 - e) V (the drag normalised by m_r (D + 1)^2 phi).
 # Forces: the normalised drag F / (m_r (D + 1)^2 phi) from 1e-4 to 0.5, chosen from what
 # the validation measured in the packing's frame (docs/validation/VALIDATION.md, claims
-# 1a-1c): at phi 0.60 F_norm 0.002 already gives V ~ 0.025 and the drag goes as V^1.65,
+# 1a-1c): at phi 0.60 F_norm 0.002 already gives V ~ 0.02 and the drag goes as V^1.7-1.9,
 # so V ~ 4e-3 (the bottom of the paper's range) needs F_norm ~ 1e-4; at phi 0.62 V is
 # 0.003 at F_norm 0.002. Run lengths from the travel: at least ~30 grain diameters after a
 # transient of 10-25 (validation item 8) at the V measured or extrapolated there.
