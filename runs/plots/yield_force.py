@@ -20,9 +20,10 @@ import plotlib as pl
 from plotlib import plt
 
 REST_SPEED = 1e-3
+NO_GRAVITY = "[0.0, 0.0, 0.0]"
 
 
-def model_of(variant: str, gravity: str = "[0.0, 0.0, 0.0]") -> dict:
+def model_of(variant: str, gravity: str = NO_GRAVITY) -> dict:
     """mu, wall and |g| of a drag-table row's variant; a key every row shares is not in the
     variant, so a sweep of one gravity names it with --gravity."""
     keys = dict(re.findall(r'(\S+)=("[^"]*"|\[[^\]]*\]|\S+)', variant or ""))
@@ -32,7 +33,7 @@ def model_of(variant: str, gravity: str = "[0.0, 0.0, 0.0]") -> dict:
             "g": math.sqrt(sum(float(c) ** 2 for c in grav))}
 
 
-def brackets(t, gravity: str = "[0.0, 0.0, 0.0]") -> list[dict]:
+def brackets(t, gravity: str = NO_GRAVITY) -> list[dict]:
     groups = {}
     for i in range(len(t["F_ex"])):
         m = model_of(str(t["variant"][i]) if "variant" in t else "", gravity)
@@ -105,7 +106,7 @@ def draw(args):
 
 def main():
     pl.standard_cli(draw, __doc__, lambda ap: ap.add_argument(
-        "--gravity", default="[0.0, 0.0, 0.0]",
+        "--gravity", default=NO_GRAVITY,
         help="drive.gravity of rows whose variant does not name it, e.g. '[0.0, -0.001, 0.0]'"))
 
 

@@ -17,93 +17,102 @@ docs=${DOCS:-$root/docs/validation}
 py=/usr/bin/python3
 mkdir -p "$docs"
 base=$out/$scale
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+
 if [ -d "$base/validation_dt/runs" ]; then
-  "$py" "$here/dt_check.py" "$gd" "$base/validation_dt/runs" --csv "$docs/dt_check.csv" --png "$docs/dt_check.png"
+  # The points of the earlier table that these runs do not cover stay (a partial rerun).
+  keep=()
+  [ -e "$docs/dt_check.csv" ] && cp "$docs/dt_check.csv" "$work/dt_check_before.csv" && keep=(--keep "$work/dt_check_before.csv")
+  "$py" "$here/dt_check.py" "$gd" "$base/validation_dt/runs" "${keep[@]}" --csv "$docs/dt_check.csv" \
+    --png "$docs/dt_check.png"
 fi
 if [ -d "$base/validation_protocol/runs" ]; then
   "$py" "$here/protocol.py" "$gd" "$base/validation_protocol/runs" --csv "$docs/protocol.csv"
 fi
-if [ -d "$base/validation_fig2/runs" ] && ls "$base"/validation_fig2/runs/*.h5 > /dev/null 2>&1; then
+# runs_of SWEEP [GLOB]: the finished runs of a validation sweep into the array `runs`,
+# leaving out those whose path matches GLOB; returns 1 when there are none.
+runs_of() {
+  runs=()
+  local r
+  for r in "$base/$1"/runs/*.h5; do
+    [ -e "$r" ] || continue
+    # shellcheck disable=SC2254
+    case "$r" in ${2:-/}) ;; *) runs+=("$r") ;; esac
+  done
+  [ ${#runs[@]} -gt 0 ]
+}
+
+# drag_table NAME [OPTION...]: the drag table of `runs` as docs/NAME.csv and NAME.txt, its
+# HDF5 file (which the figures read) as $work/NAME.h5.
+drag_table() {
+  local name=$1
+  shift
+  "$gd" drag-table "${runs[@]}" -o "$docs/$name.csv" --h5 "$work/$name.h5" "$@" --force > "$docs/$name.txt"
+}
+
+# Normalised drag 0.5 is left out: at D 3 and 5 it pushes grains through the wall, at
+# D 1 (F_ex 0.6) the intruder runs at V ~ 4, beyond what k = 1 contacts stop.
+if runs_of validation_fig2 '*_D1_F0.6_s*.h5'; then
   # drag_fig2.* from the quick scale, drag_fig2_full.* from the full one (D 1, 3, 5 at
   # phi 0.60: the collapse by (D + 1)^2).
   name=drag_fig2$([ "$scale" = quick ] || echo "_$scale")
-  tmp=$(mktemp -d)
-  trap 'rm -rf "$tmp"' EXIT
-  # Normalised drag 0.5 is left out: at D 3 and 5 it pushes grains through the wall, at
-  # D 1 (F_ex 0.6) the intruder runs at V ~ 4, beyond what k = 1 contacts stop.
-  fig2_runs=()
-  for r in "$base"/validation_fig2/runs/*.h5; do
-    case "$r" in *_D1_F0.6_s*.h5) ;; *) fig2_runs+=("$r") ;; esac
-  done
-  "$gd" drag-table "${fig2_runs[@]}" -o "$docs/$name.csv" --h5 "$tmp/t.h5" --force \
-    > "$docs/$name.txt"
-  "$py" "$root/runs/plots/drag_law.py" "$docs/$name.csv" "$tmp/t.h5" -o "$docs/$name.png" \
+  drag_table "$name"
+  "$py" "$root/runs/plots/drag_law.py" "$docs/$name.csv" "$work/$name.h5" -o "$docs/$name.png" \
     --title "Drag below jamming (packing's frame)"
 fi
-if ls "$base"/validation_fig3/runs/*.h5 > /dev/null 2>&1; then
+if runs_of validation_fig3; then
   # Claims 2a, 2c and 3 at and above jamming: D 3 and 5 at phi 0.635, D 5 at 0.640 and
   # 0.645 (the drag against phi, and at 0.645 the force that moves the intruder).
-  f3tmp=$(mktemp -d)
-  "$gd" drag-table "$base"/validation_fig3/runs/*.h5 -o "$docs/drag_fig3.csv" --h5 "$f3tmp/t.h5" --force \
-    > "$docs/drag_fig3.txt"
-  "$py" "$root/runs/plots/drag_law.py" "$docs/drag_fig3.csv" "$f3tmp/t.h5" -o "$docs/drag_fig3.png" \
+  drag_table drag_fig3
+  "$py" "$root/runs/plots/drag_law.py" "$docs/drag_fig3.csv" "$work/drag_fig3.h5" -o "$docs/drag_fig3.png" \
     --title "Drag at and above jamming (packing's frame)"
-  rm -rf "$f3tmp"
 fi
-if ls "$base"/validation_fig7/runs/*.h5 > /dev/null 2>&1; then
-  # Claim 5 (Fig. 7): zeta 0.1, 1, 10 at phi 0.62, D 5 against each one's linear law.
-  f7tmp=$(mktemp -d)
-  "$gd" drag-table "$base"/validation_fig7/runs/*.h5 -o "$docs/drag_zeta.csv" --h5 "$f7tmp/t.h5" \
-    --allow-mixed --force > "$docs/drag_zeta.txt"
+if runs_of validation_fig7; then
+  # Claim 5 (Fig. 7): zeta 0.1, 1, 10 at phi 0.60 and 0.62, D 5 against each one's linear law.
+  drag_table drag_zeta --allow-mixed
   "$py" "$root/runs/plots/zeta.py" "$docs/drag_zeta.csv" -o "$docs/drag_zeta.png" \
     --title "phi 0.60 and 0.62, D 5: the drag at three zeta (packing's frame)"
-  rm -rf "$f7tmp"
 fi
-if ls "$base"/validation_yield/runs/*.h5 > /dev/null 2>&1; then
+if runs_of validation_yield; then
   # Claim (i) at phi 0.645, D 5: the drag table (V in the packing's frame beside V_lab)
   # and the yield-force bracket of runs/plots/yield_force.py.
-  ytmp=$(mktemp -d)
-  "$gd" drag-table "$base"/validation_yield/runs/*.h5 -o "$docs/drag_yield.csv" --h5 "$ytmp/t.h5" --force \
-    > "$docs/drag_yield.txt"
-  "$py" "$root/runs/plots/yield_force.py" "$docs/drag_yield.csv" -o "$ytmp/yield.png" \
+  drag_table drag_yield
+  "$py" "$root/runs/plots/yield_force.py" "$docs/drag_yield.csv" -o "$work/yield.png" \
     --title "Yield force, phi 0.645, D 5"
-  cp "$ytmp/yield.csv" "$docs/yield_bracket.csv"
-  rm -rf "$ytmp"
+  cp "$work/yield.csv" "$docs/yield_bracket.csv"
 fi
-if ls "$base"/validation_plateau/runs/*.h5 > /dev/null 2>&1; then
+# F_ex 0.5 is left out: V ~ 4 there, beyond the speeds at which k = 1 contacts stop the
+# intruder (VALIDATION.md, the plateau section).
+if runs_of validation_plateau '*_F0.5_s*.h5'; then
   # The D = 1 plateau at phi 0.635 (Figs. 3-6): the drag with both log-law readings, and
-  # per run the moments of P(dx) at lag 0.1 and the stick-slip intervals (the sweep's
-  # analysis options).
-  # F_ex 0.5 is left out: V ~ 4 there, beyond the speeds at which k = 1 contacts stop
-  # the intruder (VALIDATION.md, the plateau section).
-  ptmp=$(mktemp -d)
-  plateau_runs=()
-  for r in "$base"/validation_plateau/runs/*.h5; do
-    case "$r" in *_F0.5_s*.h5) ;; *) plateau_runs+=("$r") ;; esac
-  done
-  "$gd" drag-table "${plateau_runs[@]}" -o "$docs/drag_plateau.csv" --h5 "$ptmp/t.h5" --force \
-    > "$docs/drag_plateau.txt"
-  "$py" "$root/runs/plots/drag_law.py" "$docs/drag_plateau.csv" "$ptmp/t.h5" -o "$docs/drag_plateau.png" \
+  # per run the moments of P(dx) at lag 0.1 and the stick-slip intervals, from the
+  # analyses the sweep made with its analysis options.
+  drag_table drag_plateau
+  "$py" "$root/runs/plots/drag_law.py" "$docs/drag_plateau.csv" "$work/drag_plateau.h5" -o "$docs/drag_plateau.png" \
     --log-law --title "phi 0.635, D 1: the plateau (packing's frame)"
-  for r in "${plateau_runs[@]}"; do
-    "$gd" analyze "$r" -o "$ptmp/$(basename "$r")" --pdf --lag 0.1 --spectrum --segment-length 100 --segments --scale median \
-      --force > /dev/null 2>> "$ptmp/warnings.txt"
+  analyses=()
+  for r in "${runs[@]}"; do
+    a=$base/validation_plateau/analysis/$(basename "$r")
+    [ -e "$a" ] || { echo "collect.sh: no analysis $a (run the validation_plateau sweep to its end)" >&2; exit 1; }
+    analyses+=("$a")
   done
-  "$py" "$here/plateau.py" "$ptmp"/phi*.h5 --csv "$docs/plateau.csv"
-  "$py" "$root/runs/plots/moments.py" "$ptmp"/phi*.h5 -o "$docs/plateau_moments.png" \
+  "$py" "$here/plateau.py" "${analyses[@]}" --csv "$docs/plateau.csv"
+  "$py" "$root/runs/plots/moments.py" "${analyses[@]}" -o "$docs/plateau_moments.png" \
     --title "phi 0.635, D 1: moments of P(dx) at lag 0.1"
-  pdfs=$(ls "$ptmp"/phi*_F0.02_s1.h5 "$ptmp"/phi*_F0.5_s1.h5 2> /dev/null || true)
-  # shellcheck disable=SC2086
-  [ -n "$pdfs" ] && "$py" "$root/runs/plots/displacement_pdf.py" $pdfs -o "$docs/plateau_pdf.png" \
+  pdfs=() ts=()
+  for a in "${analyses[@]}"; do
+    case "$a" in *_F0.02_s1.h5) pdfs+=("$a") ;; *_F0.036_s1.h5) ts+=("$a") ;; esac
+  done
+  [ ${#pdfs[@]} -gt 0 ] && "$py" "$root/runs/plots/displacement_pdf.py" "${pdfs[@]}" -o "$docs/plateau_pdf.png" \
     --title "phi 0.635, D 1: P(dx) at lag 0.1"
-  ts=$(ls "$ptmp"/phi*_F0.036_s1.h5 2> /dev/null || true)
-  [ -n "$ts" ] && "$py" "$root/runs/plots/time_series.py" "$ts" -o "$docs/plateau_time_series.png" \
+  [ ${#ts[@]} -gt 0 ] && "$py" "$root/runs/plots/time_series.py" "${ts[0]}" -o "$docs/plateau_time_series.png" \
     --title "phi 0.635, D 1, F_ex 0.036"
-  rm -rf "$ptmp"
 fi
-runs=$(ls "$base"/validation_protocol/runs/*.h5 "$base"/validation_fig2/runs/*.h5 2> /dev/null || true)
-if [ -n "$runs" ]; then
-  # shellcheck disable=SC2086
-  "$py" "$here/transients.py" "$gd" $runs --csv "$docs/transients.csv"
+transient_runs=()
+runs_of validation_protocol && transient_runs+=("${runs[@]}")
+runs_of validation_fig2 && transient_runs+=("${runs[@]}")
+if [ ${#transient_runs[@]} -gt 0 ]; then
+  "$py" "$here/transients.py" "$gd" "${transient_runs[@]}" --csv "$docs/transients.csv"
 fi
 echo "collected into $docs"

@@ -48,6 +48,11 @@ def kept_rows(path, new_points):
     return out
 
 
+def at_reference_dt(rows):
+    """The row at dt = 1e-3 of one point's rows, or None."""
+    return next((r for r in rows if abs(r["dt"] - 1e-3) < 1e-12), None)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("granudrag")
@@ -65,7 +70,7 @@ def main():
     rows = []
     for key in sorted(points):
         rs = sorted(points[key], key=lambda r: r["dt"])
-        ref = next((r for r in rs if abs(r["dt"] - 1e-3) < 1e-12), None)
+        ref = at_reference_dt(rs)
         for r in rs:
             z = float("nan")
             if ref is not None:
@@ -79,27 +84,26 @@ def main():
     if a.keep:
         rows += kept_rows(a.keep, set(points))
         rows.sort(key=lambda r: (r["phi"], r["D"], r["F_ex"], r["dt"]))
-        for r in rows:
-            points.setdefault((r["phi"], r["D"], r["F_ex"]), [])
+    groups = {}
+    for r in rows:
+        groups.setdefault((r["phi"], r["D"], r["F_ex"]), []).append(r)
     for r in rows:
         print(f"phi {r['phi']:.3f} D {r['D']:g} F {r['F_ex']:<7g} dt {r['dt']:<6g} V {r['V']:.5f} +- {r['V_err']:.5f}"
               f"  {r['sigmas_from_dt_1e-3']:+.2f} sigma  {r['steps_per_second']:.0f} steps/s")
     dts = sorted({r["dt"] for r in rows})
     ok = [dt for dt in dts if all(r["passes"] == "yes" for r in rows if r["dt"] == dt)
-          and len([r for r in rows if r["dt"] == dt]) == len(points)]
+          and len([r for r in rows if r["dt"] == dt]) == len(groups)]
     print("dt passing at every point:", ", ".join(f"{d:g}" for d in ok) or "none")
     if a.csv:
         vlib.write_csv(a.csv, rows)
     if a.png:
         # V / V_ref where the reference moves; where it is at rest (V within 3 errors of 0,
         # the arrested plateau point) a ratio means nothing: V itself, in its own panel.
-        def reference(sel):
-            return next((r for r in sel if abs(r["dt"] - 1e-3) < 1e-12), sel[0])
-        groups = {key: [r for r in rows if (r["phi"], r["D"], r["F_ex"]) == key] for key in sorted(points)}
-        still = {k for k, sel in groups.items() if abs(reference(sel)["V"]) < 3 * reference(sel)["V_err"]}
+        refs = {k: at_reference_dt(sel) or sel[0] for k, sel in groups.items()}
+        still = {k for k, ref in refs.items() if abs(ref["V"]) < 3 * ref["V_err"]}
         fig, axes = pl.plt.subplots(1, 2 if still else 1, figsize=(10.0 if still else 6.0, 4.0), squeeze=False)
-        for key, sel in groups.items():
-            ref = reference(sel)
+        for key, sel in sorted(groups.items()):
+            ref = refs[key]
             x = np.array([r["dt"] for r in sel])
             label = f"phi {key[0]:.3f}, D {key[1]:g}, F_ex {key[2]:g}"
             if key in still:
@@ -119,8 +123,10 @@ def main():
         for ax in axes[0]:
             ax.set_xscale("log")
             ax.set_xlabel("time step dt")
-            ax.legend(fontsize=7)
+            if ax.get_legend_handles_labels()[0]:
+                ax.legend(fontsize=7)
         pl.save(fig, a.png)
+
 
 if __name__ == "__main__":
     main()

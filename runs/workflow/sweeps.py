@@ -363,8 +363,7 @@ def expand(sw: dict, repo: str, resolve: Resolver, threads_override: int | None 
         analyze_args += ["--pdf"]
     # The lag also sets the displacement moments analyze always computes: given whenever
     # the sweep names one (its default 0.1 must be a multiple of the sampling interval).
-    passes_lag = analysis.get("pdf", True) or "lag" in analysis
-    if passes_lag:
+    if analysis.get("pdf", True) or "lag" in analysis:
         analyze_args += ["--lag", _toml_value(lag)]
     if analysis.get("spectrum", True):
         analyze_args += ["--spectrum"]
