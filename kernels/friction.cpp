@@ -27,6 +27,7 @@ inline bool less(double a, double b) { return a < b; }
 inline bool greater(double a, double b) { return a > b; }
 inline bool nonzero(double a) { return a != 0.0; }
 inline bool both(bool a, bool b) { return a && b; }
+inline bool none(bool m) { return !m; }
 inline double absolute(double a) { return std::abs(a); }
 inline double root(double a) { return std::sqrt(a); }
 inline double constant(double c, double) { return c; }
@@ -45,6 +46,7 @@ inline V4 less(V4 a, V4 b) { return {_mm256_cmp_pd(a.v, b.v, _CMP_LT_OQ)}; }
 inline V4 greater(V4 a, V4 b) { return {_mm256_cmp_pd(a.v, b.v, _CMP_GT_OQ)}; }
 inline V4 nonzero(V4 a) { return {_mm256_cmp_pd(a.v, _mm256_setzero_pd(), _CMP_NEQ_UQ)}; }
 inline V4 both(V4 a, V4 b) { return {_mm256_and_pd(a.v, b.v)}; }
+inline bool none(V4 m) { return _mm256_movemask_pd(m.v) == 0; }
 inline V4 absolute(V4 a) { return {_mm256_andnot_pd(_mm256_set1_pd(-0.0), a.v)}; }
 inline V4 root(V4 a) { return {_mm256_sqrt_pd(a.v)}; }
 inline V4 constant(double c, V4) { return {_mm256_set1_pd(c)}; }
@@ -96,18 +98,25 @@ inline auto law(const ContactLaw& L, T dij, T ai, T aj, const T d[3], const T dv
     for (int c = 0; c < 3; ++c) xi[c] = select(turn, in_plane[c] * keep, xi[c]) + dt * vt[c];
   }
   for (int c = 0; c < 3; ++c) ft[c] = -kt * xi[c] - gt * vt[c];
-  const T ft_mag = root(dot(ft, ft));
-  // Slip: the spring reset to give the capped force; without history no tangential force.
-  const auto slip = greater(ft_mag, f_slip);
-  const auto held = nonzero(dot(xi, xi));
-  const auto reset = both(slip, held);
-  const T inv_kt = constant(-1.0 / L.kt, dij);
-  const T scale = f_slip / ft_mag;
-  for (int c = 0; c < 3; ++c) {
-    // (LAMMPS divides each component by |f_t|: the same to the last bit or two.)
-    const T capped = ft[c] * scale;
-    xi[c] = select(reset, inv_kt * (capped + gt * vt[c]), xi[c]);
-    ft[c] = select(slip, select(held, capped, zero), ft[c]);
+  const T ft2 = dot(ft, ft);
+  // Most contacts stick. Where every lane's |f_t|^2 is below f_slip^2 by a relative 1e-12
+  // (far more than the few roundings between it and the test below) none of them can
+  // slip, and the slip's root and divisions, the law's slowest instructions, are skipped:
+  // the same bits as taking them.
+  if (!none(greater(ft2, f_slip * f_slip * constant(1.0 - 1e-12, dij)))) {
+    const T ft_mag = root(ft2);
+    // Slip: the spring reset to give the capped force; without history no tangential force.
+    const auto slip = greater(ft_mag, f_slip);
+    const auto held = nonzero(dot(xi, xi));
+    const auto reset = both(slip, held);
+    const T inv_kt = constant(-1.0 / L.kt, dij);
+    const T scale = f_slip / ft_mag;
+    for (int c = 0; c < 3; ++c) {
+      // (LAMMPS divides each component by |f_t|: the same to the last bit or two.)
+      const T capped = ft[c] * scale;
+      xi[c] = select(reset, inv_kt * (capped + gt * vt[c]), xi[c]);
+      ft[c] = select(slip, select(held, capped, zero), ft[c]);
+    }
   }
   for (int c = 0; c < 3; ++c) {
     xi[c] = select(touching, xi[c], zero);

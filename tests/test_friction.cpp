@@ -61,6 +61,38 @@ TEST(FrictionLaw, StickThenSlipAtMuTimesTheNormalForce) {
   EXPECT_EQ(f[0], 0.0);
 }
 
+// At the Coulomb bound itself: springs stretched to within a relative 1e-11 of mu |f_n| /
+// kt on either side (no sliding velocity, so f_t = -kt xi). Whatever the law skips for
+// contacts that surely stick, none ends above the bound (beyond the roundings of |f_t|),
+// those clearly below keep their spring, those clearly above slip to the bound.
+TEST(FrictionLaw, NeverAboveTheCoulombBoundNearIt) {
+  ContactLaw law{1.0, 0.1};
+  law.mu = 0.3, law.kt = 2.0 / 7.0, law.gamma_t = 0.05;
+  test::Gauss g(11);
+  const SpinSide a{0.5, {0, 0, 0}}, b{0.5, {0, 0, 0}};
+  for (int trial = 0; trial < 4000; ++trial) {
+    const double delta = 0.02 * std::abs(g()) + 1e-4;
+    const double d[3] = {0, 0, 1.0 - delta}, dv[3] = {0, 0, 0};
+    const double f_slip = law.mu * (law.k * (1.0 - d[2]));  // the law's overlap, rounded alike
+    const double excess = 1e-11 * (2.0 * (trial % 101) / 100.0 - 1.0);  // -1e-11 .. 1e-11
+    const double angle = 0.01 * trial;
+    const double m = f_slip / law.kt * (1.0 + excess);
+    double xi[3] = {m * std::cos(angle), m * std::sin(angle), 0};
+    const double xi0 = xi[0], xi1 = xi[1];
+    double f[3] = {0, 0, 0};
+    ASSERT_TRUE(frictional_contact(law, 1.0, a, b, d, dv, xi, false, 0.005, f, nullptr, nullptr));
+    const double ft = std::hypot(f[0], f[1]);
+    ASSERT_LE(ft, f_slip * (1.0 + 1e-15)) << "trial " << trial << ", excess " << excess;
+    if (excess < -1e-13) {
+      EXPECT_EQ(xi[0], xi0);
+      EXPECT_EQ(xi[1], xi1);
+    }
+    if (excess > 1e-13) {
+      EXPECT_NEAR(ft, f_slip, 1e-15 * f_slip) << "trial " << trial;
+    }
+  }
+}
+
 // Two grains rolling on each other without sliding: the surfaces at the contact move
 // together, so no tangential force builds up.
 TEST(FrictionLaw, RollingWithoutSlidingCarriesNoTangentialForce) {
