@@ -143,6 +143,16 @@ void pack_spins(const Grains& g, Doubles& rows) {
   for (int c = 0; c < kSpinWidth; ++c) out[std::size_t(kSpinWidth) * n + c] = 0.0;
 }
 
+void unpack_spins(const Doubles& rows, Grains& g) {
+  const int n = int(g.size());
+  const double* in = rows.data();
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < n; ++i) {
+    const double* r = in + std::size_t(kSpinWidth) * i;
+    g.wx[i] = r[0], g.wy[i] = r[1], g.wz[i] = r[2];
+  }
+}
+
 bool frictional_contact(const ContactLaw& law_, double dij, const SpinSide& a, const SpinSide& b,
                         const double d[3], const double dv[3], double xi[3], bool update,
                         double dt, double f[3], double* ti, double* tj) {

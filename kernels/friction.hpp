@@ -49,6 +49,8 @@ inline double tangential_energy(const ContactLaw& law, const double xi[3]) {
 // aligned, row n (the list's sentinel) zero: what the frictional rows read.
 inline constexpr int kSpinWidth = 4;
 void pack_spins(const Grains& g, Doubles& rows);
+// The spins of the rows back into the grain arrays.
+void unpack_spins(const Doubles& rows, Grains& g);
 
 // The frictional full-list forces of grains [first, last) (first a whole block) of the
 // packed state (pair_kernel.hpp) with the spin rows (pack_spins()), to

@@ -162,19 +162,40 @@ void close_pass(const StepContext& ctx, IntruderPush& push, bool kick, GrainShar
 
 double close_open_pass(const StepContext& ctx, IntruderPush& push, int n, GrainShares& shares,
                        StepBuffers& buf, bool stream) {
-  if (ctx.law.frictional()) throw std::logic_error("close_open_pass: the fused pass has no spins");
   size_packed(buf.next, n);
   const double* cur = buf.packed.data();
   double* out = buf.next.data();
   const double h = 0.5 * ctx.dt;
+  const bool spin = ctx.law.frictional();
+  StepContext with_rows = ctx;
+  if (spin) {
+    if (buf.spins.size() != std::size_t(kSpinWidth) * (n + 1))
+      throw std::logic_error("close_open_pass: the spin rows are not packed");
+    buf.spins_next.resize(buf.spins.size());
+    for (int c = 0; c < kSpinWidth; ++c) buf.spins_next[std::size_t(kSpinWidth) * n + c] = 0.0;
+    with_rows.spin_rows = buf.spins.data();
+  }
+  const double a = h / sphere_inertia(1.0, kGrainDiameter);  // as kick_spins()
+  const double* w_cur = buf.spins.data();
+  double* w_out = buf.spins_next.data();
   const double worst = force_pass(
-      ctx, push, n, shares, buf,
+      with_rows, push, n, shares, buf,
       [&](int first, int last, const double* fx, const double* fy, const double* fz,
-          const double*, const double*, const double*) {
+          const double* tx, const double* ty, const double* tz) {
+        for (int i = first; spin && i < last; ++i) {
+          const double* w = w_cur + std::size_t(kSpinWidth) * i;
+          double* o = w_out + std::size_t(kSpinWidth) * i;
+          const int k = i - first;
+          double wx = w[0], wy = w[1], wz = w[2];
+          wx += a * tx[k], wy += a * ty[k], wz += a * tz[k];
+          wx += a * tx[k], wy += a * ty[k], wz += a * tz[k];
+          o[0] = wx, o[1] = wy, o[2] = wz, o[3] = 0.0;
+        }
         return kick_kick_drift_rows(cur, fx, fy, fz, first, last, h, ctx.dt, ctx.rx.data(),
                                     ctx.ry.data(), ctx.rz.data(), out, stream);
       });
   std::swap(buf.packed, buf.next);
+  if (spin) std::swap(buf.spins, buf.spins_next);
   return worst;
 }
 

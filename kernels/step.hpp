@@ -10,9 +10,10 @@
 //                 list, then the wall, then the intruder's push), stored in the grain
 //                 arrays, with the closing kick or without;
 //   fused pass    close_open_pass(): the closing pass of one step and the opening pass
-//                 of the next in one sweep, packed state in, packed state out. The grain
-//                 arrays are not touched: between two steps nobody reads them, and one
-//                 sweep moves half the bytes of two (bench/LOG.md).
+//                 of the next in one sweep, packed state in, packed state out (with
+//                 friction the spin rows too). The grain arrays are not touched: between
+//                 two steps nobody reads them, and one sweep moves half the bytes of two
+//                 (bench/LOG.md).
 //
 // Each chunk of grains gets its forces in the same order from the same inputs whichever
 // pass or thread computes it, so the trajectory does not depend on which passes ran, and
@@ -59,6 +60,7 @@ struct StepBuffers {
   Doubles packed;  // the state the next force pass reads
   Doubles next;    // the state close_open_pass() writes; then swapped with packed
   Doubles spins;   // with friction: the spins as rows (friction.hpp: pack_spins())
+  Doubles spins_next;  // the spins close_open_pass() writes; then swapped with spins
 };
 
 // Grains a pass takes at a time: their forces stay in L1 until they are finished.
@@ -84,7 +86,9 @@ void close_pass(const StepContext& ctx, IntruderPush& push, bool kick, GrainShar
 // buf.packed, v' = (v + h f) + h f and x' = x + dt v' go to buf.next, which is then
 // swapped with buf.packed. Returns the largest squared displacement of x' from the
 // reference positions. `push` as in close_pass(). With `stream`, the next state goes to
-// memory past the caches (kick_kick_drift_rows()): the same values.
+// memory past the caches (kick_kick_drift_rows()): the same values. With friction the
+// spins too: buf.spins (rows of the current spins, pack_spins()) in, w' = (w + h t / I) +
+// h t / I out, the operations of close_pass()'s kick and the next opening kick.
 double close_open_pass(const StepContext& ctx, IntruderPush& push, int n, GrainShares& shares,
                        StepBuffers& buf, bool stream);
 

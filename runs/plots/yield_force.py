@@ -5,13 +5,18 @@ largest pull that leaves the intruder at rest relative to the packing and the sm
 that moves it. "At rest": V below 3 V_err or below 1e-3 (one grain diameter in 1,000 time
 units, the runs' length). F_y is drawn as the bracket [largest at rest, smallest moving]
 against mu, one line per wall; a CSV of the brackets is written beside the PNG.
-Reads the drag table (granudrag drag-table --allow-mixed: CSV).
+Reads the drag table (granudrag drag-table --allow-mixed: CSV). With --packings, the
+tables of single packings (drag-table of one seed's runs each) add their own brackets:
+to the CSV (column `packing`: the table's file name, "all" for the ensemble) and to the
+figure as thin grey bars beside the ensemble's, their spread the packings' spread.
 
     yield_force.py TABLE.csv [TABLE.h5] -o FIG.png [--title T] [--gravity G]
+                   [--packings S1.csv S2.csv ...]
 """
 
 import csv
 import math
+import os
 import re
 
 import numpy as np
@@ -53,13 +58,16 @@ def brackets(t, gravity: str = NO_GRAVITY) -> list[dict]:
 
 def draw(args):
     table_csv, _ = pl.split_inputs(args.inputs)
-    t = pl.table(table_csv, ["phi", "D", "F_ex", "V", "V_err"])
-    b = brackets(t, args.gravity)
+    columns = ["phi", "D", "F_ex", "V", "V_err"]
+    b = brackets(pl.table(table_csv, columns), args.gravity)
+    singles = {os.path.splitext(os.path.basename(p))[0]: brackets(pl.table(p, columns), args.gravity)
+               for p in args.packings}
     out_csv = args.output[:-4] + ".csv" if args.output.endswith(".png") else args.output + ".csv"
     with open(out_csv, "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(b[0].keys()))
+        w = csv.DictWriter(f, fieldnames=["packing"] + list(b[0].keys()))
         w.writeheader()
-        w.writerows(b)
+        for name, rows in [("all", b)] + list(singles.items()):
+            w.writerows({"packing": name, **r} for r in rows)
     fig, ax = plt.subplots(figsize=(6.4, 4.8))
     # Wall by marker and colour; with several packings (phi) each its own shade of it.
     styles = {"smooth": ("o", "tab:blue", ("tab:blue", "navy")), "bumpy": ("s", "tab:red", ("salmon", "darkred"))}
@@ -96,6 +104,18 @@ def draw(args):
         if above:
             ax.plot([r["mu"] + shift for r in above], [r["F_rest"] for r in above], "^", color=colour,
                     alpha=shade, ms=8, label=(label + " (above the largest force)") if label else None)
+    # Each single packing's bracket, a thin grey bar right of its line's (F_y beyond the
+    # forces tried: a factor 2 past the last one).
+    label = "single packings"
+    for p_k, rows in enumerate(singles.values()):
+        for r in rows:
+            if (r["phi"], r["D"], r["wall"], r["g"]) not in lines:
+                continue
+            shift = 0.008 * (r["wall"] == "bumpy") + 0.016 * phis.index(r["phi"]) + 0.006 * (p_k + 1)
+            lo = r["F_rest"] if r["F_rest"] > 0 else 0.5 * r["F_move"]
+            hi = r["F_move"] if np.isfinite(r["F_move"]) else 2.0 * r["F_rest"]
+            ax.plot([r["mu"] + shift] * 2, [lo, hi], "-", color="0.55", lw=0.8, label=label)
+            label = None
     ax.set_yscale("log")
     ax.set_xlabel("friction coefficient $\\mu$")
     ax.set_ylabel("yield force $F_y$ (bracket: at rest .. moving)")
@@ -105,9 +125,12 @@ def draw(args):
 
 
 def main():
-    pl.standard_cli(draw, __doc__, lambda ap: ap.add_argument(
-        "--gravity", default=NO_GRAVITY,
-        help="drive.gravity of rows whose variant does not name it, e.g. '[0.0, -0.001, 0.0]'"))
+    def options(ap):
+        ap.add_argument("--gravity", default=NO_GRAVITY,
+                        help="drive.gravity of rows whose variant does not name it, e.g. '[0.0, -0.001, 0.0]'")
+        ap.add_argument("--packings", nargs="+", default=[], metavar="CSV",
+                        help="drag tables of single packings (one seed's runs each)")
+    pl.standard_cli(draw, __doc__, options)
 
 
 if __name__ == "__main__":

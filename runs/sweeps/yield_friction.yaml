@@ -10,7 +10,7 @@
 # dt 0.005 (validation item 6), skin 0.1. Cost: 2 x 4 x 2 x 7 = 112 runs of 200,000 steps
 # of 12,478 grains: ~15 core-hours at 460 frictional steps/s (bench/RESULTS.md); `quick`
 # is both phi, all four mu, both walls, five forces (0.05 .. 1, a factor 2-2.5 apart),
-# 200 t.u., two packings (~3.4 core-hours; phi 0.635 jams the bumpy cylinder, which phi
+# 200 t.u., three packings (~4 core-hours; phi 0.635 jams the bumpy cylinder, which phi
 # 0.62 does not).
 description: "Yield force against friction and wall (phi 0.62, 0.635, D 5)"
 cases: [[0.620, 5], [0.635, 5]]
@@ -32,7 +32,7 @@ figures:
 quick:
   cases: [[0.620, 5], [0.635, 5]]
   F_ex: [0.05, 0.1, 0.2, 0.5, 1.0]
-  seeds: [1, 2]
+  seeds: [1, 2, 3]
   vary:
     contact.friction: [0.0, 0.1, 0.3, 0.5]
     system.wall: ["smooth", "bumpy"]

@@ -6,6 +6,7 @@
 #include <string>
 #include <utility>
 
+#include "friction.hpp"
 #include "integrate.hpp"
 #include "pair_kernel.hpp"
 #include "state_hash.hpp"
@@ -112,25 +113,19 @@ void System::advance(long steps) {
   if (outgrows_caches_ < 0) outgrows_caches_ = memory_bytes() > kStreamFloor;
   // Opening half of the first step: v += h f, x += dt v (grains into the packed state too).
   double worst2 = open_grains();
+  if (friction()) pack_spins(g_, buf_.spins);
   open_intruder();
   for (long s = 1;; ++s) {
     if (needs_rebuild(worst2)) rebuild();
     if (s == steps) break;
-    if (friction()) {
-      // Forces and torques at t + dt, the closing kicks, then the next opening pass: the
-      // spins are kicked only once every contact has read them (step.hpp), so no fusing.
-      compute_forces(true);
-      close_intruder();
-      worst2 = open_grains();
-    } else {
-      // Forces at t + dt, the closing kick, and the next step's opening kick and drift.
-      worst2 = close_open_pass(context(), push_, int(g_.size()), shares_, buf_, stream());
-      stale_ = true;
-      if (stream()) ++streamed_steps_;
-      shares_.rebalance(nl_.block_start());
-      intruder_force();
-      close_intruder();
-    }
+    // Forces (and torques) at t + dt, the closing kicks, and the next step's opening
+    // kicks and drift, in one pass from the packed state (and spin rows) to the next.
+    worst2 = close_open_pass(context(), push_, int(g_.size()), shares_, buf_, stream());
+    stale_ = true;
+    if (stream()) ++streamed_steps_;
+    shares_.rebalance(nl_.block_start());
+    intruder_force();
+    close_intruder();
     open_intruder();
     ++steps_;
   }
@@ -198,7 +193,10 @@ bool System::needs_rebuild(double worst2) const {
 }
 
 void System::sync_grains() {
-  if (stale_) unpack_state(buf_.packed, g_);
+  if (stale_) {
+    unpack_state(buf_.packed, g_);
+    if (friction()) unpack_spins(buf_.spins, g_);
+  }
   stale_ = false;
 }
 
@@ -241,6 +239,7 @@ void System::rebuild() {
   ref_in_[1] = in_.y;
   ref_in_[2] = in_.z;
   pack_state(g_, buf_.packed);
+  if (friction()) pack_spins(g_, buf_.spins);
   ++rebuilds_;
 }
 

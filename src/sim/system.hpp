@@ -147,7 +147,7 @@ class System {
   double ref_in_[3] = {0, 0, 0};
   Doubles scratch_;
   Ints iscratch_;
-  bool stale_ = false;  // the grain arrays' x and v lag buf_.packed
+  bool stale_ = false;  // the grain arrays' x and v lag buf_.packed (and spins buf_.spins)
   long steps_ = 0, rebuilds_ = 0;
   std::int64_t grain_images_ = 0;
   long streamed_steps_ = 0;
