@@ -46,7 +46,8 @@ struct StepContext {
   double dt;
   // With friction (law.frictional()): the contacts' histories, advanced by the pass where
   // update_history (not in the force evaluation of a starting state), and the grains'
-  // spins as rows (StepBuffers::spins, set by close_pass()). Null without friction.
+  // spins as rows (StepBuffers::spins: packed by close_pass(), carried by close_open_pass()).
+  // Null without friction.
   const double* spin_rows = nullptr;
   ContactHistory* history = nullptr;
   bool update_history = true;
