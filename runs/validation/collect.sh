@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # runs/validation/collect.sh: docs/validation/'s tables and figures from the finished
-# validation sweeps (runs/sweeps/validation_*.yaml) under OUTDIR/SCALE.
+# validation sweeps (runs/sweeps/validation_*.yaml) under OUTDIR/SCALE, and docs/yield/'s
+# from the yield-force sweeps (runs/sweeps/yield_*.yaml; YIELD_DOCS overrides the folder).
 #
 #   runs/validation/collect.sh [GRANUDRAG [OUTDIR [SCALE]]]
 #     defaults: build/release/granudrag, runs/out, full
@@ -43,12 +44,13 @@ runs_of() {
   [ ${#runs[@]} -gt 0 ]
 }
 
-# drag_table NAME [OPTION...]: the drag table of `runs` as docs/NAME.csv and NAME.txt, its
-# HDF5 file (which the figures read) as $work/NAME.h5.
+# drag_table NAME [OPTION...]: the drag table of `runs` as DEST/NAME.csv and NAME.txt
+# (DEST: $dest, default docs/validation), its HDF5 file (which the figures read) as
+# $work/NAME.h5.
 drag_table() {
-  local name=$1
+  local name=$1 to=${dest:-$docs}
   shift
-  "$gd" drag-table "${runs[@]}" -o "$docs/$name.csv" --h5 "$work/$name.h5" "$@" --force > "$docs/$name.txt"
+  "$gd" drag-table "${runs[@]}" -o "$to/$name.csv" --h5 "$work/$name.h5" "$@" --force > "$to/$name.txt"
 }
 
 # Normalised drag 0.5 is left out: at D 3 and 5 it pushes grains through the wall, at
@@ -115,4 +117,36 @@ runs_of validation_fig2 && transient_runs+=("${runs[@]}")
 if [ ${#transient_runs[@]} -gt 0 ]; then
   "$py" "$here/transients.py" "$gd" "${transient_runs[@]}" --csv "$docs/transients.csv"
 fi
-echo "collected into $docs"
+
+# Issue 17's yield-force study (docs/yield/YIELD.md): per sweep the drag table over its
+# packings and, with more than one, one table per packing (seed), whose brackets
+# yield_force.py draws beside the ensemble's.
+ydocs=${YIELD_DOCS:-$root/docs/yield}
+mkdir -p "$ydocs"
+for sweep in yield_friction yield_gravity; do
+  runs_of $sweep || continue
+  name=drag_${sweep}_$scale
+  dest=$ydocs drag_table "$name" --allow-mixed
+  all=("${runs[@]}")
+  seeds=$(printf '%s\n' "${all[@]}" | sed -n 's/.*_s\([0-9]*\)\.h5$/\1/p' | sort -un)
+  singles=()
+  if [ "$(echo "$seeds" | wc -l)" -gt 1 ]; then
+    for s in $seeds; do
+      runs=()
+      for r in "${all[@]}"; do case "$r" in *_s$s.h5) runs+=("$r") ;; esac; done
+      dest=$ydocs drag_table "${name}_s$s" --allow-mixed
+      singles+=("$ydocs/${name}_s$s.csv")
+    done
+  fi
+  options=(--title "yield force, D 5 ($scale scale)")
+  # Rows of one gravity do not name it (the sweep's figure gives it too).
+  [ $sweep = yield_gravity ] && options+=(--gravity "[0.0, -0.001, 0.0]")
+  [ ${#singles[@]} -gt 0 ] && options+=(--packings "${singles[@]}")
+  "$py" "$root/runs/plots/yield_force.py" "$ydocs/$name.csv" -o "$ydocs/${sweep}_$scale.png" "${options[@]}"
+done
+if runs_of yield_drag; then
+  dest=$ydocs drag_table drag_yield_drag --allow-mixed
+  "$py" "$root/runs/plots/drag_law.py" "$ydocs/drag_yield_drag.csv" "$work/drag_yield_drag.h5" \
+    -o "$ydocs/yield_drag.png" --title "phi 0.62, D 5: mu 0.3 beside mu 0 (packing's frame)"
+fi
+echo "collected into $docs and $ydocs"
