@@ -156,6 +156,12 @@ void unpack_spins(const Doubles& rows, Grains& g) {
 bool frictional_contact(const ContactLaw& law_, double dij, const SpinSide& a, const SpinSide& b,
                         const double d[3], const double dv[3], double xi[3], bool update,
                         double dt, double f[3], double* ti, double* tj) {
+  // Apart: what the law would give (a zero history, nothing added), without its roots and
+  // divisions; the same test as the law's. Most of the bump list's entries are apart.
+  if (!(dot(d, d) < dij * dij)) {
+    xi[0] = xi[1] = xi[2] = 0.0;
+    return false;
+  }
   double fc[3], ft[3], nrm[3], li, lj;
   const bool touching = law<double>(law_, dij, a.radius, b.radius, d, dv, a.w, b.w, xi, update, dt,
                                     fc, ft, nrm, li, lj);
