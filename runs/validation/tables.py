@@ -1,8 +1,9 @@
 #!/usr/bin/python3
-"""runs/validation/tables.py: the markdown tables of docs/validation/VALIDATION.md from its
-CSV files, so the report's numbers are the files' numbers.
+"""runs/validation/tables.py: the markdown tables of docs/validation/VALIDATION.md and
+docs/yield/YIELD.md from their CSV files, so the reports' numbers are the files' numbers.
 
     /usr/bin/python3 runs/validation/tables.py docs/validation [--fill VALIDATION.md]
+    /usr/bin/python3 runs/validation/tables.py docs/yield [--fill YIELD.md]
 
 Prints each table; with --fill, replaces the report's table blocks (the lines between
 `<!-- table NAME -->` and `<!-- end -->`) with them.
@@ -57,7 +58,67 @@ def transients(d):
                      for r in rows(os.path.join(d, "transients.csv"))])
 
 
-TABLES = {"protocol": protocol, "dt": dt, "transients": transients}
+def bracket(r):
+    lo, hi = float(r["F_rest"]), float(r["F_move"])
+    if lo == 0:
+        return f"< {g(hi)}"
+    return f"> {g(lo)}" if hi == float("inf") else f"{g(lo)} .. {g(hi)}"
+
+
+def yield_brackets(d):
+    """The yield force's bracket per wall, packing and mu: over the packings (the mean V
+    of the seeds, runs/plots/yield_force.py) and, in brackets, each packing's own."""
+    found = [r for name in ("yield_friction_quick.csv", "yield_gravity_quick.csv")
+             if os.path.exists(os.path.join(d, name)) for r in rows(os.path.join(d, name))]
+    if not found:
+        raise FileNotFoundError("yield_*_quick.csv")
+    lines = sorted({(r["wall"], r["phi"], r["g"]) for r in found}, key=lambda k: (k[2], k[1], k[0] == "bumpy"))
+    mus = sorted({r["mu"] for r in found}, key=float)
+    cells = []
+    for wall, phi, grav in lines:
+        row = [f"{wall}, {float(phi):.3f}" + (f", g {g(grav)}" if float(grav) else "")]
+        for mu in mus:
+            mine = [r for r in found if (r["wall"], r["phi"], r["g"], r["mu"]) == (wall, phi, grav, mu)]
+            ens = [bracket(r) for r in mine if r.get("packing", "all") == "all"]
+            each = [bracket(r) for r in mine if r.get("packing", "all") != "all"]
+            row.append((f"**{ens[0]}**" if ens else "") + (f" ({'; '.join(each)})" if each else ""))
+        cells.append(row)
+    return markdown(["wall, phi"] + [f"mu {g(m)}" for m in mus], cells)
+
+
+def yield_speeds(d):
+    """V in the packing's frame (1e-3), mean over the packings +- its standard error (one
+    packing: its block error); bold where the intruder moves by yield_force.py's
+    criterion, "creep" where V is 3 errors above 0 but below the criterion's 1e-3."""
+    out = []
+    for name, grav in (("drag_yield_friction_quick.csv", ""), ("drag_yield_gravity_quick.csv", "1e-3")):
+        path = os.path.join(d, name)
+        if not os.path.exists(path):
+            continue
+        by = {}
+        for r in rows(path):
+            v = dict(re.findall(r'(\S+)=("[^"]*"|\[[^\]]*\]|\S+)', r.get("variant", "")))
+            key = (f"{float(r['phi']):.3f}", v.get("system.wall", '"smooth"').strip('"'),
+                   g(v.get("contact.friction", 0)), grav or "0", r["n_seeds"])
+            by.setdefault(key, {})[float(r["F_ex"])] = (float(r["V"]), float(r["V_err"]))
+        for key in sorted(by):
+            cells = []
+            for F in sorted(by[key]):
+                V, e = by[key][F]
+                cell = f"{1e3 * V:.3g} +- {1e3 * e:.2g}"
+                if V > 3 * e:  # moving, or a creep below the criterion's speed
+                    cell = f"**{cell}**" if V > 1e-3 else cell + " (creep)"
+                cells.append(cell)
+            out.append((list(key), sorted(by[key]), cells))
+    if not out:
+        raise FileNotFoundError("drag_yield_*_quick.csv")
+    forces = sorted({F for _, fs, _ in out for F in fs})
+    return markdown(["phi", "wall", "mu", "g", "packings"] + [f"F_ex {g(F)}" for F in forces],
+                    [key + [c for F, c in zip(fs, cells)] for key, fs, cells in out])
+
+
+TABLES = {"protocol": protocol, "dt": dt, "transients": transients,
+          "yield_brackets": yield_brackets, "yield_speeds": yield_speeds}
 
 
 def main():
