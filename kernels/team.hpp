@@ -12,16 +12,20 @@
 #include <string>
 #include <vector>
 
+#include "placement.hpp"
+
 namespace gd {
 
 // The thread contract of the engine: OpenMP may give fewer threads than asked under
 // OMP_DYNAMIC=true or OMP_THREAD_LIMIT; this turns dynamic adjustment off and lowers the
-// count to the limit, so the team is what the passes count on. Returns the team size.
-// Called where a System starts and before each advance().
+// count to the limit, so the team is what the passes count on, and places its threads
+// (placement.hpp). Returns the team size. Called where a System starts and before each
+// advance().
 inline int settle_team() {
   if (omp_get_dynamic()) omp_set_dynamic(0);
   const int limit = omp_get_thread_limit();
   if (omp_get_max_threads() > limit) omp_set_num_threads(limit);
+  place_team(omp_get_max_threads());
   return omp_get_max_threads();
 }
 

@@ -1,11 +1,17 @@
 // The thread team of kernels/team.hpp: every pass runs body(t) once for each t, on thread
 // t, a barrier inside a body holds all threads and what they wrote before it is seen
 // after it; a pass that OpenMP would give fewer threads is refused rather than run with
-// shares left undone; the maxima of a pass.
+// shares left undone; the maxima of a pass; a team of every owned CPU pinned one thread
+// to a CPU, any other team size not.
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <pthread.h>
+#include <sched.h>
+
 #include <algorithm>
+#include <cstdlib>
+#include <set>
 #include <stdexcept>
 #include <vector>
 
@@ -71,6 +77,37 @@ TEST(Team, MaximaOfThePass) {
     });
     EXPECT_EQ(m.value(), double(nt));
   }
+}
+
+// The affinity mask of each thread of a settled team of nt.
+std::vector<cpu_set_t> masks_of_team(int nt) {
+  omp_set_num_threads(nt);
+  EXPECT_EQ(settle_team(), nt);
+  std::vector<cpu_set_t> masks(nt);
+  run_team(nt, [&](int t) { pthread_getaffinity_np(pthread_self(), sizeof masks[t], &masks[t]); });
+  return masks;
+}
+
+TEST(Team, ATeamOfEveryOwnedCpuRunsOneThreadPerCpu) {
+  const int n = owned_cpus();
+  if (n < 2) GTEST_SKIP() << "fewer than two CPUs";
+  if (std::getenv("OMP_PROC_BIND") || std::getenv("OMP_PLACES") || std::getenv("GOMP_CPU_AFFINITY"))
+    GTEST_SKIP() << "OpenMP places the threads as asked";
+  const auto pinned = [&] {
+    std::set<int> cpus;
+    for (const cpu_set_t& m : masks_of_team(n)) {
+      if (CPU_COUNT(&m) != 1) return false;
+      for (int c = 0; c < CPU_SETSIZE; ++c)
+        if (CPU_ISSET(c, &m)) cpus.insert(c);
+    }
+    return int(cpus.size()) == n;  // each on its own
+  };
+  EXPECT_TRUE(pinned());
+  // One thread more than CPUs: all of them free to run anywhere again.
+  for (const cpu_set_t& m : masks_of_team(n + 1)) EXPECT_EQ(CPU_COUNT(&m), n);
+  EXPECT_TRUE(pinned());
+  // A thread alone runs where it was started.
+  EXPECT_EQ(CPU_COUNT(&masks_of_team(1)[0]), n);
 }
 
 }  // namespace
