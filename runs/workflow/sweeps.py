@@ -65,8 +65,10 @@ import yaml
 # 63 ns on a 2.0 GHz Xeon; docs/validation/VALIDATION.md).
 NS_PER_PARTICLE_STEP = 40.0
 # A frictional particle-step (contact.friction > 0) costs this many frictionless ones
-# (bench/RESULTS.md "Friction": 4.4-4.9x at 12,478 grains). Estimates and Slurm limits
-# scale frictional runs by it, and measured costs of frictional runs are divided by it.
+# (12,478 grains: 3.2-3.4x on the machine of bench/RESULTS.md "Friction", 4.5-5.6x on
+# the faster AVX-512 one of bench/LOG.md 2026-12-19, whose frictionless step gains more).
+# Estimates and Slurm limits scale frictional runs by it, and measured costs of
+# frictional runs are divided by it.
 FRICTION_COST = 4.7
 
 
