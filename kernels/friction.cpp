@@ -1,6 +1,9 @@
+#include "avx512.hpp"  // first: see there
 #include "friction.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstddef>
 
 #include "columns4.hpp"
 #include "history.hpp"
@@ -50,6 +53,58 @@ inline bool none(V4 m) { return _mm256_movemask_pd(m.v) == 0; }
 inline V4 absolute(V4 a) { return {_mm256_andnot_pd(_mm256_set1_pd(-0.0), a.v)}; }
 inline V4 root(V4 a) { return {_mm256_sqrt_pd(a.v)}; }
 inline V4 constant(double c, V4) { return {_mm256_set1_pd(c)}; }
+
+// What the rows' loop needs of a lane type besides the law's operations.
+inline bool any(V4 m) { return _mm256_movemask_pd(m.v) != 0; }
+inline V4 zeros(V4) { return {_mm256_setzero_pd()}; }
+inline V4 load(const double* a, V4) { return {_mm256_loadu_pd(a)}; }
+inline void store(double* a, V4 x) { _mm256_storeu_pd(a, x.v); }
+inline V4 nearest_integer(V4 a) { return {_mm256_round_pd(a.v, _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC)}; }
+inline V4 fnmadd(V4 a, V4 b, V4 c) { return {_mm256_fnmadd_pd(a.v, b.v, c.v)}; }
+// Columns 0, 1, 2 of the rows base + stride ids[l], l = 0..3.
+inline void columns(const double* base, std::size_t stride, const int* ids, V4 out[3]) {
+  load_columns4(base, stride, ids, out[0].v, out[1].v, out[2].v);
+}
+#endif
+
+#if defined(__AVX512F__) && defined(__AVX512DQ__)
+// Eight lanes (AVX-512), lane masks as bit masks: each operation rounds as the scalar lane's.
+struct V8 {
+  __m512d v;
+};
+struct M8 {
+  __mmask8 m;
+};
+inline V8 operator+(V8 a, V8 b) { return {_mm512_add_pd(a.v, b.v)}; }
+inline V8 operator-(V8 a, V8 b) { return {_mm512_sub_pd(a.v, b.v)}; }
+inline V8 operator*(V8 a, V8 b) { return {_mm512_mul_pd(a.v, b.v)}; }
+inline V8 operator/(V8 a, V8 b) { return {_mm512_div_pd(a.v, b.v)}; }
+inline V8 operator-(V8 a) { return {_mm512_xor_pd(a.v, _mm512_set1_pd(-0.0))}; }
+inline V8 select(M8 m, V8 a, V8 b) { return {_mm512_mask_blend_pd(m.m, b.v, a.v)}; }
+inline M8 less(V8 a, V8 b) { return {_mm512_cmp_pd_mask(a.v, b.v, _CMP_LT_OQ)}; }
+inline M8 greater(V8 a, V8 b) { return {_mm512_cmp_pd_mask(a.v, b.v, _CMP_GT_OQ)}; }
+inline M8 nonzero(V8 a) { return {_mm512_cmp_pd_mask(a.v, _mm512_setzero_pd(), _CMP_NEQ_UQ)}; }
+inline M8 both(M8 a, M8 b) { return {__mmask8(a.m & b.m)}; }
+inline bool none(M8 m) { return m.m == 0; }
+inline V8 absolute(V8 a) { return {_mm512_andnot_pd(_mm512_set1_pd(-0.0), a.v)}; }
+inline V8 root(V8 a) { return {_mm512_sqrt_pd(a.v)}; }
+inline V8 constant(double c, V8) { return {_mm512_set1_pd(c)}; }
+
+inline bool any(M8 m) { return m.m != 0; }
+inline V8 zeros(V8) { return {_mm512_setzero_pd()}; }
+inline V8 load(const double* a, V8) { return {_mm512_loadu_pd(a)}; }
+inline void store(double* a, V8 x) { _mm512_storeu_pd(a, x.v); }
+inline V8 nearest_integer(V8 a) {
+  return {_mm512_roundscale_pd(a.v, _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC)};
+}
+inline V8 fnmadd(V8 a, V8 b, V8 c) { return {_mm512_fnmadd_pd(a.v, b.v, c.v)}; }
+// Columns 0, 1, 2 of the rows base + stride ids[l], l = 0..7: two 4x4 transposes.
+inline void columns(const double* base, std::size_t stride, const int* ids, V8 out[3]) {
+  __m256d lo[3], hi[3];
+  load_columns4(base, stride, ids, lo[0], lo[1], lo[2]);
+  load_columns4(base, stride, ids + 4, hi[0], hi[1], hi[2]);
+  for (int c = 0; c < 3; ++c) out[c].v = _mm512_insertf64x4(_mm512_castpd256_pd512(lo[c]), hi[c], 1);
+}
 #endif
 
 template <class T>
@@ -206,19 +261,23 @@ void row_scalar(const ContactLaw& L, const Cylinder& cyl, const double* packed, 
 
 #if defined(__AVX2__) && defined(__FMA__)
 
-// Four grains of a block per vector (its two halves in turn), slot by slot: per lane the
-// operations of row_scalar(), so the same bits, the sums in the same order.
-void friction_rows(const ContactLaw& L, const Cylinder& cyl, const double* packed,
-                   const double* spins, const int* block_start,
-                   const int* block_index, int n, int first, int last, double* xi, int* held,
-                   bool update, double dt, double* fx, double* fy, double* fz, double* tx,
-                   double* ty, double* tz) {
-  const V4 dij{_mm256_set1_pd(kGrainDiameter)}, a{_mm256_set1_pd(kGrainRadius)};
-  const V4 vdt{_mm256_set1_pd(dt)}, zero{_mm256_setzero_pd()};
-  const V4 length{_mm256_set1_pd(cyl.length)}, inv_length{_mm256_set1_pd(1.0 / cyl.length)};
-  for (int i0 = first; i0 < last; i0 += 4) {
+namespace {
+
+// W grains of a block per vector (W = 4: a block's two halves in turn; W = 8: the whole
+// block), slot by slot: per lane the operations of row_scalar(), so the same bits, the sums
+// in the same order.
+template <class V, int W>
+void rows_in_lanes(const ContactLaw& L, const Cylinder& cyl, const double* packed,
+                   const double* spins, const int* block_start, const int* block_index, int n,
+                   int first, int last, double* xi, int* held, bool update, double dt, double* fx,
+                   double* fy, double* fz, double* tx, double* ty, double* tz) {
+  static_assert(W % 4 == 0 && kGrainBlock % W == 0, "lanes: whole fours of a block");
+  const V zero = zeros(V{}), dij = constant(kGrainDiameter, zero), a = constant(kGrainRadius, zero);
+  const V vdt = constant(dt, zero), length = constant(cyl.length, zero);
+  const V inv_length = constant(1.0 / cyl.length, zero);
+  for (int i0 = first; i0 < last; i0 += W) {
     const int b = i0 / kGrainBlock, l0 = i0 % kGrainBlock;
-    if (i0 + 4 > last || i0 + 4 > n) {  // a partial group: one grain at a time
+    if (i0 + W > last || i0 + W > n) {  // a partial group: one grain at a time
       for (int i = i0; i < last; ++i) {
         double f[3], t[3];
         row_scalar(L, cyl, packed, spins, block_start, block_index, n, i, xi, update, dt, f, t);
@@ -227,58 +286,76 @@ void friction_rows(const ContactLaw& L, const Cylinder& cyl, const double* packe
       }
       break;
     }
-    const int self[4] = {i0, i0 + 1, i0 + 2, i0 + 3};
-    V4 p[6], wi[3];
-    load_columns4(packed, kPackedWidth, self, p[0].v, p[1].v, p[2].v);
-    load_columns4(packed + 4, kPackedWidth, self, p[3].v, p[4].v, p[5].v);
-    load_columns4(spins, kSpinWidth, self, wi[0].v, wi[1].v, wi[2].v);
-    V4 f[3] = {zero, zero, zero}, t[3] = {zero, zero, zero};
+    int self[W];
+    for (int q = 0; q < W; ++q) self[q] = i0 + q;
+    V p[6], wi[3];
+    columns(packed, kPackedWidth, self, p);
+    columns(packed + 4, kPackedWidth, self, p + 3);
+    columns(spins, kSpinWidth, self, wi);
+    V f[3] = {zero, zero, zero}, t[3] = {zero, zero, zero};
     // Rows nearest first (NeighborList::build()): the contacts sit in the first slots;
-    // beyond the last slot that had one, the histories are 0 and are left untouched.
-    const int k0 = block_start[b], held_end = k0 + std::min(held[i0 / 4], block_start[b + 1] - k0);
+    // beyond the last slot that had one (held, per four grains), the histories are 0 and
+    // are left untouched.
+    const int k0 = block_start[b];
+    int reach = 0;
+    for (int q = 0; q < W / 4; ++q) reach = std::max(reach, held[i0 / 4 + q]);
+    const int held_end = k0 + std::min(reach, block_start[b + 1] - k0);
     int last_contact = k0 - 1;
     for (int k = k0; k < block_start[b + 1]; ++k) {
       const int* ids = block_index + std::size_t(kGrainBlock) * k + l0;
-      V4 q[6], wj[3];
-      load_columns4(packed, kPackedWidth, ids, q[0].v, q[1].v, q[2].v);
-      const __m256d ux = _mm256_sub_pd(p[0].v, q[0].v);
-      const V4 d[3] = {V4{_mm256_fnmadd_pd(length.v, _mm256_round_pd(_mm256_mul_pd(ux, inv_length.v),
-                                                                     _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC),
-                                           ux)},
-                       p[1] - q[1], p[2] - q[2]};
+      V q[6], wj[3];
+      columns(packed, kPackedWidth, ids, q);
+      const V ux = p[0] - q[0];
+      const V d[3] = {fnmadd(length, nearest_integer(ux * inv_length), ux), p[1] - q[1], p[2] - q[2]};
       double* e = xi + pair_history_offset(k, l0);
       // No lane in contact (the padding of short rows, pairs in the skin): no force, no
       // history (the law would give exactly these zeros).
-      if (_mm256_movemask_pd(less(dot(d, d), dij * dij).v) == 0) {
+      if (!any(less(dot(d, d), dij * dij))) {
         if (k < held_end)
-          for (int c = 0; c < 3; ++c) _mm256_storeu_pd(e + c * kGrainBlock, zero.v);
+          for (int c = 0; c < 3; ++c) store(e + c * kGrainBlock, zero);
         continue;
       }
       last_contact = k;
-      load_columns4(packed + 4, kPackedWidth, ids, q[3].v, q[4].v, q[5].v);
-      load_columns4(spins, kSpinWidth, ids, wj[0].v, wj[1].v, wj[2].v);  // row n: the sentinel's 0
-      const V4 dv[3] = {p[3] - q[3], p[4] - q[4], p[5] - q[5]};
-      V4 h[3] = {V4{_mm256_loadu_pd(e)}, V4{_mm256_loadu_pd(e + kGrainBlock)},
-                 V4{_mm256_loadu_pd(e + 2 * kGrainBlock)}};
-      V4 fc[3], ft[3], nrm[3], li, lj;
-      law<V4>(L, dij, a, a, d, dv, wi, wj, h, update, vdt, fc, ft, nrm, li, lj);
-      V4 nxf[3];
+      columns(packed + 4, kPackedWidth, ids, q + 3);
+      columns(spins, kSpinWidth, ids, wj);  // row n: the sentinel's 0
+      const V dv[3] = {p[3] - q[3], p[4] - q[4], p[5] - q[5]};
+      V h[3] = {load(e, zero), load(e + kGrainBlock, zero), load(e + 2 * kGrainBlock, zero)};
+      V fc[3], ft[3], nrm[3], li, lj;
+      law<V>(L, dij, a, a, d, dv, wi, wj, h, update, vdt, fc, ft, nrm, li, lj);
+      V nxf[3];
       cross(nrm, ft, nxf);
       for (int c = 0; c < 3; ++c) {
         f[c] = f[c] + fc[c];
         t[c] = t[c] + li * nxf[c];
-        _mm256_storeu_pd(e + c * kGrainBlock, h[c].v);
+        store(e + c * kGrainBlock, h[c]);
       }
     }
-    held[i0 / 4] = last_contact + 1 - k0;
-    alignas(32) double out[6][4];
-    for (int c = 0; c < 3; ++c) _mm256_store_pd(out[c], f[c].v), _mm256_store_pd(out[3 + c], t[c].v);
-    for (int q = 0; q < 4; ++q) {
+    for (int q = 0; q < W / 4; ++q) held[i0 / 4 + q] = last_contact + 1 - k0;
+    double out[6][W];
+    for (int c = 0; c < 3; ++c) store(out[c], f[c]), store(out[3 + c], t[c]);
+    for (int q = 0; q < W; ++q) {
       const int o = i0 + q - first;
       fx[o] = out[0][q], fy[o] = out[1][q], fz[o] = out[2][q];
       tx[o] = out[3][q], ty[o] = out[4][q], tz[o] = out[5][q];
     }
   }
+}
+
+}  // namespace
+
+// Eight lanes where AVX-512 is there (bench/LOG.md 2026-12-19), else four.
+void friction_rows(const ContactLaw& L, const Cylinder& cyl, const double* packed,
+                   const double* spins, const int* block_start,
+                   const int* block_index, int n, int first, int last, double* xi, int* held,
+                   bool update, double dt, double* fx, double* fy, double* fz, double* tx,
+                   double* ty, double* tz) {
+#if defined(__AVX512F__) && defined(__AVX512DQ__)
+  rows_in_lanes<V8, 8>(L, cyl, packed, spins, block_start, block_index, n, first, last, xi, held, update,
+                       dt, fx, fy, fz, tx, ty, tz);
+#else
+  rows_in_lanes<V4, 4>(L, cyl, packed, spins, block_start, block_index, n, first, last, xi, held, update,
+                       dt, fx, fy, fz, tx, ty, tz);
+#endif
 }
 
 #else
