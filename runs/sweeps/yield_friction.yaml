@@ -8,10 +8,10 @@
 # 1,000 time units, is below 3 errors or below 1e-3 (one grain diameter in 1,000 t.u.);
 # F_y lies between the largest such force and the smallest force that moves it.
 # dt 0.005 (validation item 6), skin 0.1. Cost: 2 x 4 x 2 x 7 = 112 runs of 200,000 steps
-# of 12,478 grains: ~7 core-hours at 760 frictional steps/s (bench/RESULTS.md); `quick`
-# is both phi, all four mu, both walls, five forces (0.05 .. 1, a factor 2-2.5 apart),
-# 200 t.u., three packings (~3 core-hours; phi 0.635 jams the bumpy cylinder, which phi
-# 0.62 does not).
+# of 12,478 grains: ~10 core-hours at the 500-700 steps/s these runs make on one
+# core (docs/yield/YIELD.md); `quick` is both phi, all four mu, both walls, five forces
+# (0.05 .. 1, a factor 2-2.5 apart), 200 t.u., three packings (240 runs of ~75 s: ~5
+# core-hours; phi 0.635 jams the bumpy cylinder, which phi 0.62 does not).
 description: "Yield force against friction and wall (phi 0.62, 0.635, D 5)"
 cases: [[0.620, 5], [0.635, 5]]
 F_ex: [0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1.0]
