@@ -4,14 +4,22 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 
 #include "columns4.hpp"
 #include "history.hpp"
 #include "neighbor_list.hpp"
 #include "pair_kernel.hpp"
 
-#if defined(__AVX2__) && defined(__FMA__)
+// The lanes of the rows' loop: eight where AVX-512 is there, else four (AVX2 with FMA),
+// as lanes.hpp's (whose min image they share), or one.
+#if defined(__AVX512F__)
+#define GD_FRICTION_LANES 8
+#elif defined(__AVX2__) && defined(__FMA__)
+#define GD_FRICTION_LANES 4
 #include <immintrin.h>
+#else
+#define GD_FRICTION_LANES 1  // one contact at a time
 #endif
 
 namespace gd {
@@ -23,7 +31,7 @@ namespace {
 constexpr double kFrameEpsilon = 1e-10;
 
 // The law is written once, below, in these operations: for one contact (double, bool
-// masks) and for four (V4, all-ones lane masks). Each is one IEEE operation (this file
+// masks) and for a vector of them (V8 with bit masks, V4 with all-ones lane masks). Each is one IEEE operation (this file
 // is compiled without contraction), so the lanes give the scalar contact's bits.
 inline double select(bool m, double a, double b) { return m ? a : b; }
 inline bool less(double a, double b) { return a < b; }
@@ -35,7 +43,7 @@ inline double absolute(double a) { return std::abs(a); }
 inline double root(double a) { return std::sqrt(a); }
 inline double constant(double c, double) { return c; }
 
-#if defined(__AVX2__) && defined(__FMA__)
+#if GD_FRICTION_LANES == 4
 struct V4 {
   __m256d v;
 };
@@ -55,19 +63,18 @@ inline V4 root(V4 a) { return {_mm256_sqrt_pd(a.v)}; }
 inline V4 constant(double c, V4) { return {_mm256_set1_pd(c)}; }
 
 // What the rows' loop needs of a lane type besides the law's operations.
+using Lanes = V4;
 inline bool any(V4 m) { return _mm256_movemask_pd(m.v) != 0; }
-inline V4 zeros(V4) { return {_mm256_setzero_pd()}; }
 inline V4 load(const double* a, V4) { return {_mm256_loadu_pd(a)}; }
 inline void store(double* a, V4 x) { _mm256_storeu_pd(a, x.v); }
-inline V4 nearest_integer(V4 a) { return {_mm256_round_pd(a.v, _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC)}; }
-inline V4 fnmadd(V4 a, V4 b, V4 c) { return {_mm256_fnmadd_pd(a.v, b.v, c.v)}; }
+inline V4 min_image(const Cylinder& cyl, V4 dx) { return {cyl.min_image(lanes::Lanes4{dx.v}).v}; }
 // Columns 0, 1, 2 of the rows base + stride ids[l], l = 0..3.
 inline void columns(const double* base, std::size_t stride, const int* ids, V4 out[3]) {
   load_columns4(base, stride, ids, out[0].v, out[1].v, out[2].v);
 }
 #endif
 
-#if defined(__AVX512F__) && defined(__AVX512DQ__)
+#if GD_FRICTION_LANES == 8
 // Eight lanes (AVX-512), lane masks as bit masks: each operation rounds as the scalar lane's.
 struct V8 {
   __m512d v;
@@ -79,25 +86,24 @@ inline V8 operator+(V8 a, V8 b) { return {_mm512_add_pd(a.v, b.v)}; }
 inline V8 operator-(V8 a, V8 b) { return {_mm512_sub_pd(a.v, b.v)}; }
 inline V8 operator*(V8 a, V8 b) { return {_mm512_mul_pd(a.v, b.v)}; }
 inline V8 operator/(V8 a, V8 b) { return {_mm512_div_pd(a.v, b.v)}; }
-inline V8 operator-(V8 a) { return {_mm512_xor_pd(a.v, _mm512_set1_pd(-0.0))}; }
+inline V8 operator-(V8 a) {  // the sign bit flipped (AVX-512 F alone has no xor_pd)
+  return {_mm512_castsi512_pd(_mm512_xor_si512(_mm512_castpd_si512(a.v), _mm512_set1_epi64(INT64_MIN)))};
+}
 inline V8 select(M8 m, V8 a, V8 b) { return {_mm512_mask_blend_pd(m.m, b.v, a.v)}; }
 inline M8 less(V8 a, V8 b) { return {_mm512_cmp_pd_mask(a.v, b.v, _CMP_LT_OQ)}; }
 inline M8 greater(V8 a, V8 b) { return {_mm512_cmp_pd_mask(a.v, b.v, _CMP_GT_OQ)}; }
 inline M8 nonzero(V8 a) { return {_mm512_cmp_pd_mask(a.v, _mm512_setzero_pd(), _CMP_NEQ_UQ)}; }
 inline M8 both(M8 a, M8 b) { return {__mmask8(a.m & b.m)}; }
 inline bool none(M8 m) { return m.m == 0; }
-inline V8 absolute(V8 a) { return {_mm512_andnot_pd(_mm512_set1_pd(-0.0), a.v)}; }
+inline V8 absolute(V8 a) { return {_mm512_abs_pd(a.v)}; }
 inline V8 root(V8 a) { return {_mm512_sqrt_pd(a.v)}; }
 inline V8 constant(double c, V8) { return {_mm512_set1_pd(c)}; }
 
+using Lanes = V8;
 inline bool any(M8 m) { return m.m != 0; }
-inline V8 zeros(V8) { return {_mm512_setzero_pd()}; }
 inline V8 load(const double* a, V8) { return {_mm512_loadu_pd(a)}; }
 inline void store(double* a, V8 x) { _mm512_storeu_pd(a, x.v); }
-inline V8 nearest_integer(V8 a) {
-  return {_mm512_roundscale_pd(a.v, _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC)};
-}
-inline V8 fnmadd(V8 a, V8 b, V8 c) { return {_mm512_fnmadd_pd(a.v, b.v, c.v)}; }
+inline V8 min_image(const Cylinder& cyl, V8 dx) { return {cyl.min_image(lanes::Lanes8{dx.v}).v}; }
 // Columns 0, 1, 2 of the rows base + stride ids[l], l = 0..7: two 4x4 transposes.
 inline void columns(const double* base, std::size_t stride, const int* ids, V8 out[3]) {
   __m256d lo[3], hi[3];
@@ -259,22 +265,23 @@ void row_scalar(const ContactLaw& L, const Cylinder& cyl, const double* packed, 
 }
 }  // namespace
 
-#if defined(__AVX2__) && defined(__FMA__)
+#if GD_FRICTION_LANES > 1
 
-namespace {
-
-// W grains of a block per vector (W = 4: a block's two halves in turn; W = 8: the whole
-// block), slot by slot: per lane the operations of row_scalar(), so the same bits, the sums
-// in the same order.
-template <class V, int W>
-void rows_in_lanes(const ContactLaw& L, const Cylinder& cyl, const double* packed,
-                   const double* spins, const int* block_start, const int* block_index, int n,
-                   int first, int last, double* xi, int* held, bool update, double dt, double* fx,
-                   double* fy, double* fz, double* tx, double* ty, double* tz) {
+// W grains of a block per vector (W = 8: the whole block; W = 4: its two halves in turn),
+// slot by slot: per lane the operations of row_scalar(), so the same bits, the sums in the
+// same order.
+void friction_rows(const ContactLaw& L, const Cylinder& cyl, const double* packed,
+                   const double* spins, const int* block_start,
+                   const int* block_index, int n, int first, int last, double* xi, int* held,
+                   bool update, double dt, double* fx, double* fy, double* fz, double* tx,
+                   double* ty, double* tz) {
+  using V = Lanes;
+  constexpr int W = GD_FRICTION_LANES;
   static_assert(W % 4 == 0 && kGrainBlock % W == 0, "lanes: whole fours of a block");
-  const V zero = zeros(V{}), dij = constant(kGrainDiameter, zero), a = constant(kGrainRadius, zero);
-  const V vdt = constant(dt, zero), length = constant(cyl.length, zero);
-  const V inv_length = constant(1.0 / cyl.length, zero);
+  const V zero = constant(0.0, V{}), dij = constant(kGrainDiameter, zero);
+  const V a = constant(kGrainRadius, zero), vdt = constant(dt, zero);
+  // A local copy: the history stores below cannot alias it, so its 1 / length is hoisted.
+  const Cylinder box = cyl;
   for (int i0 = first; i0 < last; i0 += W) {
     const int b = i0 / kGrainBlock, l0 = i0 % kGrainBlock;
     if (i0 + W > last || i0 + W > n) {  // a partial group: one grain at a time
@@ -305,8 +312,7 @@ void rows_in_lanes(const ContactLaw& L, const Cylinder& cyl, const double* packe
       const int* ids = block_index + std::size_t(kGrainBlock) * k + l0;
       V q[6], wj[3];
       columns(packed, kPackedWidth, ids, q);
-      const V ux = p[0] - q[0];
-      const V d[3] = {fnmadd(length, nearest_integer(ux * inv_length), ux), p[1] - q[1], p[2] - q[2]};
+      const V d[3] = {min_image(box, p[0] - q[0]), p[1] - q[1], p[2] - q[2]};
       double* e = xi + pair_history_offset(k, l0);
       // No lane in contact (the padding of short rows, pairs in the skin): no force, no
       // history (the law would give exactly these zeros).
@@ -339,23 +345,6 @@ void rows_in_lanes(const ContactLaw& L, const Cylinder& cyl, const double* packe
       tx[o] = out[3][q], ty[o] = out[4][q], tz[o] = out[5][q];
     }
   }
-}
-
-}  // namespace
-
-// Eight lanes where AVX-512 is there (bench/LOG.md 2026-12-19), else four.
-void friction_rows(const ContactLaw& L, const Cylinder& cyl, const double* packed,
-                   const double* spins, const int* block_start,
-                   const int* block_index, int n, int first, int last, double* xi, int* held,
-                   bool update, double dt, double* fx, double* fy, double* fz, double* tx,
-                   double* ty, double* tz) {
-#if defined(__AVX512F__) && defined(__AVX512DQ__)
-  rows_in_lanes<V8, 8>(L, cyl, packed, spins, block_start, block_index, n, first, last, xi, held, update,
-                       dt, fx, fy, fz, tx, ty, tz);
-#else
-  rows_in_lanes<V4, 4>(L, cyl, packed, spins, block_start, block_index, n, first, last, xi, held, update,
-                       dt, fx, fy, fz, tx, ty, tz);
-#endif
 }
 
 #else

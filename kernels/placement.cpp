@@ -33,11 +33,13 @@ int nth_cpu(int k) {
 }
 #endif
 
-bool user_places_threads() {
-  return std::getenv("OMP_PROC_BIND") || std::getenv("OMP_PLACES") || std::getenv("GOMP_CPU_AFFINITY");
-}
-
 }  // namespace
+
+bool user_places_threads() {
+  static const bool set =
+      std::getenv("OMP_PROC_BIND") || std::getenv("OMP_PLACES") || std::getenv("GOMP_CPU_AFFINITY");
+  return set;
+}
 
 int owned_cpus() {
 #ifdef __linux__

@@ -19,6 +19,10 @@ namespace gd {
 // placed for nt, and where the system has no affinity calls.
 void place_team(int nt);
 
+// Whether OMP_PROC_BIND, OMP_PLACES or GOMP_CPU_AFFINITY is set (read once): OpenMP
+// places the threads then.
+bool user_places_threads();
+
 // The CPUs the process was started on (its affinity mask at first use): 0 where unknown.
 int owned_cpus();
 

@@ -10,7 +10,6 @@
 #include <sched.h>
 
 #include <algorithm>
-#include <cstdlib>
 #include <set>
 #include <stdexcept>
 #include <vector>
@@ -91,8 +90,7 @@ std::vector<cpu_set_t> masks_of_team(int nt) {
 TEST(Team, ATeamOfEveryOwnedCpuRunsOneThreadPerCpu) {
   const int n = owned_cpus();
   if (n < 2) GTEST_SKIP() << "fewer than two CPUs";
-  if (std::getenv("OMP_PROC_BIND") || std::getenv("OMP_PLACES") || std::getenv("GOMP_CPU_AFFINITY"))
-    GTEST_SKIP() << "OpenMP places the threads as asked";
+  if (user_places_threads()) GTEST_SKIP() << "OpenMP places the threads as asked";
   const auto pinned = [&] {
     std::set<int> cpus;
     for (const cpu_set_t& m : masks_of_team(n)) {
