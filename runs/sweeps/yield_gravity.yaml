@@ -5,7 +5,8 @@
 # a grain column across the cylinder (15 grains) is 0.15% and 1.5% of a contact's
 # stiffness times a diameter. At 1e-2 (15%) the soft grains are pressed through the bumpy
 # wall's gaps (the health check stops the run: a grain beyond R). Cost: 2 x 2 x 7 = 28
-# runs of 200,000 steps: ~2 core-hours.
+# runs of 200,000 steps: ~2 core-hours; `quick` is g = 1e-3 on both walls, five forces,
+# 200 t.u., three packings (30 runs of 40,000 steps: ~0.5 core-hours).
 description: "Yield force from gravity (mu 0, phi 0.62, D 5)"
 cases: [[0.620, 5]]
 F_ex: [0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1.0]
@@ -26,6 +27,7 @@ figures:
   - {name: yield_gravity, plot: yield_force, options: {gravity: "[0.0, -0.001, 0.0]"}}
 quick:
   F_ex: [0.05, 0.1, 0.2, 0.5, 1.0]
+  seeds: [1, 2, 3]
   vary:
     drive.gravity: [[0.0, -0.001, 0.0]]
     system.wall: ["smooth", "bumpy"]
