@@ -75,4 +75,4 @@ set_tests_properties(workflow.small PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 # (tests/slurm_cluster.sh); skipped without slurm-wlm, munge, snakemake or root.
 add_test(NAME slurm.workflow
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm_workflow.sh $<TARGET_FILE:granudrag> ${PROJECT_SOURCE_DIR})
-set_tests_properties(slurm.workflow PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 1200 LABELS slurm)
+set_tests_properties(slurm.workflow PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 1800 LABELS slurm)

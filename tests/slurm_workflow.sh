@@ -15,6 +15,9 @@ bin=$(realpath "$1") src=$(realpath "$2")
 command -v snakemake > /dev/null || { echo "SKIP: snakemake is not installed"; exit 77; }
 work=$(mktemp -d)
 source "$src/tests/slurm_cluster.sh"
+# Snakemake 7 polls its cluster jobs every 10 s, every 1 s where CI=true (its only use of
+# the variable): a job's end is seen sooner, the dependent job submitted sooner.
+export CI=true
 source "$src/tests/cli_lib.sh"  # fail, field, steps_of
 trap 'slurm_stop; rm -rf "$work"' EXIT
 slurm_start "$work/cluster" || exit $?
@@ -23,7 +26,7 @@ bin=$work/granudrag
 
 # 1. The small workflow, every job through sbatch (SLURM_TEST_CASES=23 skips it).
 if [ "${SLURM_TEST_CASES:-123}" != 23 ]; then
-  echo "== 1. small workflow through the Slurm profile"
+  echo "== 1. small workflow through the Slurm profile (at ${SECONDS} s)"
   bash "$src/tests/workflow_small.sh" "$bin" "$src" "$src/runs/profiles/slurm" || fail "small workflow"
   n=$(squeue -h -t all -o %i | wc -l)
   echo "$n jobs went through Slurm"
@@ -37,7 +40,7 @@ mkdir -p "$work/elsewhere" && cd "$work/elsewhere"
   --set run.steps=5000 > /dev/null
 sps=$(field probe.h5 steps_per_second)
 steps=$(awk -v s="$sps" 'BEGIN { n = int(120 * s / 1000) * 1000; print (n < 20000 ? 20000 : n) }')
-echo "== 2. a run of $steps steps ($sps steps/s on one thread: ~120 s) in jobs of --time=1"
+echo "== 2. a run of $steps steps ($sps steps/s on one thread: ~120 s) in jobs of --time=1 (at ${SECONDS} s)"
 cat > "$work/long.yaml" << EOF
 description: "Slurm test: one run longer than its job's time limit"
 cases: [[0.600, 3]]
@@ -69,7 +72,7 @@ echo "job $timed_out stopped by its time limit; the run file holds step $at of $
 [ "${at:-0}" -gt 0 ] && [ "$at" -lt "$steps" ] || fail "no checkpoint from the stopped job"
 
 # 3. The resubmitted job, cancelled once it has written a checkpoint of its own.
-echo "== 3. the resubmitted job cancelled mid-run"
+echo "== 3. the resubmitted job cancelled mid-run (at ${SECONDS} s)"
 job="" now=0
 for _ in $(seq 1 600); do
   job=$(jobs_of_run | awk '$2 == "RUNNING" {print $1}' | head -1)
@@ -90,7 +93,10 @@ echo "jobs of the run: $(jobs_of_run | tr '\n' ' ')"
 [ "$(field "$out" record_ok)" = true ] || fail "samples missing or repeated"
 [ "$(field "$out" samples)" = $((steps / 100 + 1)) ] || fail "$(field "$out" samples) samples, $((steps / 100 + 1)) expected"
 jobs_of_run | grep -q CANCELLED || fail "no cancelled job recorded"
-# The same run made in one go: verify reruns it from its packing to the last checkpoint.
-"$bin" verify "$out" --to-checkpoint last --threads 2 > verify.txt || { cat verify.txt; fail "verify"; }
+# The same run made in one go: verify reruns it from its packing to the last checkpoint, on
+# the one thread of its jobs (on two, a system of ~700 grains runs 1.4x slower: the threads
+# synchronise more than they compute).
+"$bin" verify "$out" --to-checkpoint last --threads 1 > verify.txt || { cat verify.txt; fail "verify"; }
 tail -1 verify.txt
+echo "done at ${SECONDS} s"
 echo PASS

@@ -3,14 +3,15 @@
 # at the quick scale of yield_friction.yaml) and mu 0, F_ex 0.3 .. 5.
 # Run lengths from the travel: at least ~20 diameters in the steady window. The slowest
 # frictional run (F_ex 0.3, V ~ 1e-2 or less) gets 1,000 time units, the others 400.
-# Cost: 5 frictional runs (~460 steps/s on one core, bench/RESULTS.md "Friction") and 5
-# frictionless: ~35 core-minutes.
+# Three packings (seeds 1-3): the drag's error is the spread between packings, not a block
+# error of one. Cost per packing: 5 frictional runs (~600 steps/s on one core, bench/RESULTS.md
+# "Friction") and 5 frictionless: ~35 core-minutes; ~1.7 core-hours in all.
 description: "Drag law above the yield force: mu 0.3 against mu 0 (phi 0.62, D 5)"
 cases: [[0.620, 5]]
 F_ex: [0.3, 0.5, 1.0, 2.0, 5.0]
 vary:
   contact.friction: [0.0, 0.3]
-seeds: [1]
+seeds: [1, 2, 3]
 threads: 1
 overrides:
   run.dt: 0.005
