@@ -117,8 +117,31 @@ def yield_speeds(d):
                     [key + [c for F, c in zip(fs, cells)] for key, fs, cells in out])
 
 
+def yield_drag(d):
+    """The drag law above the yield force (drag_yield_drag.csv): V without friction and with
+    mu 0.3, V_lab and <F_c> / F_ex with it, per F_ex; a speed at rest by yield_force.py's
+    criterion (below 3 errors or below 1e-3) in units of 1e-5."""
+    def speed(V, e):
+        if V < 1e-3 or V < 3 * e:
+            return f"({1e5 * V:.2g} +- {1e5 * e:.2g}) x 1e-5: at rest"
+        return f"{V:.4f} +- {e:.4f}"
+    by = {}
+    for r in rows(os.path.join(d, "drag_yield_drag.csv")):
+        mu = float(dict(re.findall(r"(\S+)=(\S+)", r.get("variant", ""))).get("contact.friction", 0))
+        by.setdefault(float(r["F_ex"]), {})[mu] = r
+    cells = []
+    for F in sorted(by):
+        plain, fr = by[F].get(0.0), by[F].get(0.3)
+        if plain is None or fr is None:
+            continue
+        cells.append([g(F), speed(float(plain["V"]), float(plain["V_err"])),
+                      speed(float(fr["V"]), float(fr["V_err"])), f"{float(fr['V_lab']):.3g}",
+                      f"{float(fr['F_c']) / F:.2f}", fr["n_seeds"]])
+    return markdown(["F_ex", "V, mu 0", "V, mu 0.3", "V_lab, mu 0.3", "<F_c> / F_ex, mu 0.3", "packings"], cells)
+
+
 TABLES = {"protocol": protocol, "dt": dt, "transients": transients,
-          "yield_brackets": yield_brackets, "yield_speeds": yield_speeds}
+          "yield_brackets": yield_brackets, "yield_speeds": yield_speeds, "yield_drag": yield_drag}
 
 
 def main():
