@@ -15,9 +15,6 @@ bin=$(realpath "$1") src=$(realpath "$2")
 command -v snakemake > /dev/null || { echo "SKIP: snakemake is not installed"; exit 77; }
 work=$(mktemp -d)
 source "$src/tests/slurm_cluster.sh"
-# Snakemake 7 polls its cluster jobs every 10 s, every 1 s where CI=true (its only use of
-# the variable): a job's end is seen sooner, the dependent job submitted sooner.
-export CI=true
 source "$src/tests/cli_lib.sh"  # fail, field, steps_of
 trap 'slurm_stop; rm -rf "$work"' EXIT
 slurm_start "$work/cluster" || exit $?
@@ -33,11 +30,17 @@ if [ "${SLURM_TEST_CASES:-123}" != 23 ]; then
   [ "$n" -gt 10 ] || fail "only $n jobs went through Slurm"
 fi
 
-# 2 and 3. One run of about 120 s on one thread, jobs of 1 minute.
+# 2 and 3. One run of about 120 s on one thread, jobs of 1 minute, sized by a probe of the
+# same model (table case, cylinder, force, outputs). The counterforce keeps the packing's
+# centre of mass at rest: with the plain drive the whole packing speeds up along the
+# smooth wall over the run's ~10,000 t.u., its lists are rebuilt ever more often, and the
+# run took 1.8x the probe's estimate.
 mkdir -p "$work/elsewhere" && cd "$work/elsewhere"
-"$bin" pack "$src/tests/data/small_run.toml" -o probe_pack.h5 > /dev/null
-"$bin" run "$src/tests/data/small_run.toml" -o probe.h5 --set packing.from=probe_pack.h5 --set run.threads=1 \
-  --set run.steps=5000 > /dev/null
+model=(--set system.radius=4.0 --set system.length=12.0)
+"$bin" pack "$src/runs/table/phi0.600_D3.toml" -o probe_pack.h5 "${model[@]}" > /dev/null
+"$bin" run "$src/runs/table/phi0.600_D3.toml" -o probe.h5 --set packing.from=probe_pack.h5 "${model[@]}" \
+  --set drive.force=0.5 --set drive.counterforce=true --set run.threads=1 --set run.duration=100.0 \
+  --set output.sample_every=100 --set output.checkpoint_every=10000 > /dev/null
 sps=$(field probe.h5 steps_per_second)
 steps=$(awk -v s="$sps" 'BEGIN { n = int(120 * s / 1000) * 1000; print (n < 20000 ? 20000 : n) }')
 echo "== 2. a run of $steps steps ($sps steps/s on one thread: ~120 s) in jobs of --time=1 (at ${SECONDS} s)"
@@ -47,8 +50,8 @@ cases: [[0.600, 3]]
 F_ex: [0.5]
 seeds: [1]
 threads: 1
-overrides: {system.radius: 4.0, system.length: 12.0, run.duration: $((steps / 1000)).0,
-            output.sample_every: 100, output.checkpoint_every: 10000}
+overrides: {system.radius: 4.0, system.length: 12.0, drive.counterforce: true,
+            run.duration: $((steps / 1000)).0, output.sample_every: 100, output.checkpoint_every: 10000}
 analysis: {pdf: false, spectrum: false}
 figures: []
 EOF
