@@ -120,10 +120,11 @@ def yield_speeds(d):
 def yield_drag(d):
     """The drag law above the yield force (drag_yield_drag.csv): V without friction and with
     mu 0.3, V_lab and <F_c> / F_ex with it, per F_ex; a speed at rest by yield_force.py's
-    criterion (below 3 errors or below 1e-3) in units of 1e-5."""
+    criterion (below 3 errors or below 1e-3) in units of 1e-5, "creep" where it is more than
+    3 errors above 0."""
     def speed(V, e):
         if V < 1e-3 or V < 3 * e:
-            return f"({1e5 * V:.2g} +- {1e5 * e:.2g}) x 1e-5: at rest"
+            return f"({1e5 * V:.2g} +- {1e5 * e:.2g}) x 1e-5: at rest" + (" (creep)" if V > 3 * e else "")
         return f"{V:.4f} +- {e:.4f}"
     by = {}
     for r in rows(os.path.join(d, "drag_yield_drag.csv")):
