@@ -36,22 +36,25 @@ fi
 # smooth wall over the run's ~10,000 t.u., its lists are rebuilt ever more often, and the
 # run took 1.8x the probe's estimate.
 mkdir -p "$work/elsewhere" && cd "$work/elsewhere"
-model=(--set system.radius=4.0 --set system.length=12.0)
-"$bin" pack "$src/runs/table/phi0.600_D3.toml" -o probe_pack.h5 "${model[@]}" > /dev/null
-"$bin" run "$src/runs/table/phi0.600_D3.toml" -o probe.h5 --set packing.from=probe_pack.h5 "${model[@]}" \
-  --set drive.force=0.5 --set drive.counterforce=true --set run.threads=1 --set run.duration=100.0 \
-  --set output.sample_every=100 --set output.checkpoint_every=10000 > /dev/null
+# The model, written once: the probe's --set options and the sweep's overrides.
+force=0.5
+model=(system.radius=4.0 system.length=12.0 drive.counterforce=true output.sample_every=100
+       output.checkpoint_every=10000)
+sets=() overrides=""
+for kv in "${model[@]}"; do sets+=(--set "$kv"); overrides+="${kv%%=*}: ${kv#*=}, "; done
+"$bin" pack "$src/runs/table/phi0.600_D3.toml" -o probe_pack.h5 "${sets[@]}" > /dev/null
+"$bin" run "$src/runs/table/phi0.600_D3.toml" -o probe.h5 --set packing.from=probe_pack.h5 "${sets[@]}" \
+  --set drive.force=$force --set run.threads=1 --set run.duration=100.0 > /dev/null
 sps=$(field probe.h5 steps_per_second)
 steps=$(awk -v s="$sps" 'BEGIN { n = int(120 * s / 1000) * 1000; print (n < 20000 ? 20000 : n) }')
 echo "== 2. a run of $steps steps ($sps steps/s on one thread: ~120 s) in jobs of --time=1 (at ${SECONDS} s)"
 cat > "$work/long.yaml" << EOF
 description: "Slurm test: one run longer than its job's time limit"
 cases: [[0.600, 3]]
-F_ex: [0.5]
+F_ex: [$force]
 seeds: [1]
 threads: 1
-overrides: {system.radius: 4.0, system.length: 12.0, drive.counterforce: true,
-            run.duration: $((steps / 1000)).0, output.sample_every: 100, output.checkpoint_every: 10000}
+overrides: {${overrides}run.duration: $((steps / 1000)).0}
 analysis: {pdf: false, spectrum: false}
 figures: []
 EOF

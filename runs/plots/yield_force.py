@@ -38,6 +38,11 @@ def model_of(variant: str, gravity: str = NO_GRAVITY) -> dict:
             "g": math.sqrt(sum(float(c) ** 2 for c in grav))}
 
 
+def moving(V: float, err: float) -> bool:
+    """The criterion: the intruder moves where V is above 3 errors and above REST_SPEED."""
+    return V > 3 * err and V > REST_SPEED
+
+
 def brackets(t, gravity: str = NO_GRAVITY) -> list[dict]:
     groups = {}
     for i in range(len(t["F_ex"])):
@@ -47,9 +52,9 @@ def brackets(t, gravity: str = NO_GRAVITY) -> list[dict]:
     out = []
     for (phi, D, mu, wall, g), rows in sorted(groups.items()):
         rows.sort()
-        moving = [F for F, V, e in rows if V > 3 * e and V > REST_SPEED]
-        first_move = min(moving) if moving else math.inf
-        rest = [F for F, V, e in rows if not (V > 3 * e and V > REST_SPEED) and F < first_move]
+        moves = [F for F, V, e in rows if moving(V, e)]
+        first_move = min(moves) if moves else math.inf
+        rest = [F for F, V, e in rows if not moving(V, e) and F < first_move]
         out.append({"phi": phi, "D": D, "mu": mu, "wall": wall, "g": g,
                     "F_rest": max(rest) if rest else 0.0, "F_move": first_move,
                     "forces": len(rows)})

@@ -12,6 +12,10 @@ import argparse
 import csv
 import os
 import re
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "plots"))
+from yield_force import model_of, moving  # noqa: E402  (the yield criterion, written once)
 
 
 def rows(path):
@@ -97,17 +101,18 @@ def yield_speeds(d):
             continue
         by = {}
         for r in rows(path):
-            v = dict(re.findall(r'(\S+)=("[^"]*"|\[[^\]]*\]|\S+)', r.get("variant", "")))
-            key = (f"{float(r['phi']):.3f}", v.get("system.wall", '"smooth"').strip('"'),
-                   g(v.get("contact.friction", 0)), grav or "0", r["n_seeds"])
+            m = model_of(r.get("variant", ""))
+            key = (f"{float(r['phi']):.3f}", m["wall"], g(m["mu"]), grav or "0", r["n_seeds"])
             by.setdefault(key, {})[float(r["F_ex"])] = (float(r["V"]), float(r["V_err"]))
         for key in sorted(by):
             cells = []
             for F in sorted(by[key]):
                 V, e = by[key][F]
                 cell = f"{1e3 * V:.3g} +- {1e3 * e:.2g}"
-                if V > 3 * e:  # moving, or a creep below the criterion's speed
-                    cell = f"**{cell}**" if V > 1e-3 else cell + " (creep)"
+                if moving(V, e):
+                    cell = f"**{cell}**"
+                elif V > 3 * e:  # a creep below the criterion's speed
+                    cell += " (creep)"
                 cells.append(cell)
             out.append((list(key), sorted(by[key]), cells))
     if not out:
@@ -123,13 +128,12 @@ def yield_drag(d):
     criterion (below 3 errors or below 1e-3) in units of 1e-5, "creep" where it is more than
     3 errors above 0."""
     def speed(V, e):
-        if V < 1e-3 or V < 3 * e:
+        if not moving(V, e):
             return f"({1e5 * V:.2g} +- {1e5 * e:.2g}) x 1e-5: at rest" + (" (creep)" if V > 3 * e else "")
         return f"{V:.4f} +- {e:.4f}"
     by = {}
     for r in rows(os.path.join(d, "drag_yield_drag.csv")):
-        mu = float(dict(re.findall(r"(\S+)=(\S+)", r.get("variant", ""))).get("contact.friction", 0))
-        by.setdefault(float(r["F_ex"]), {})[mu] = r
+        by.setdefault(float(r["F_ex"]), {})[model_of(r.get("variant", ""))["mu"]] = r
     cells = []
     for F in sorted(by):
         plain, fr = by[F].get(0.0), by[F].get(0.3)
