@@ -2,9 +2,9 @@
 # A frictional run with the bumpy wall and gravity through the command line: stopped by
 # SIGTERM and resumed, it ends on the bits of the run made in one go (the spins and the
 # contacts' histories travel in the run file's /restart), and `granudrag verify` reproduces
-# its checkpoints from the packing. The run is long enough (20,000 steps: over a second at
-# 15,000 steps/s) that the SIGTERM, sent once the first checkpoint is seen, lands mid-run on
-# a fast machine too; with 3,000 steps a fast CI machine finished before the signal.
+# its checkpoints from the packing. The SIGTERM is sent once the first checkpoint is seen,
+# to the run frozen (signal_mid_run), so it lands mid-run on a fast machine too (with 3,000
+# steps and a plain kill a fast CI machine once finished before the signal).
 set -euo pipefail
 source "$(dirname "$0")/cli_lib.sh"
 cli_setup "$1" "$2"
@@ -19,8 +19,7 @@ whole=$(sed -n 's/^final state hash \([0-9a-f]*\).*/\1/p' out.txt)
 
 "$bin" run "$config" -o parts.h5 --set packing.from=pack.h5 "${args[@]}" > /dev/null 2>&1 &
 pid=$!
-wait_progress parts.h5 0 "$pid" || fail "the run ended before its first checkpoint"
-kill -TERM "$pid"
+signal_mid_run parts.h5 0 "$pid" TERM || fail "the run ended before its first checkpoint"
 wait "$pid" || true
 stopped=$(steps_of parts.h5)
 [ "$stopped" -lt 20000 ] || fail "the run finished before it could be stopped"

@@ -16,14 +16,15 @@ ref=$(field ref.h5 state_hash)
 echo "uninterrupted: $ref"
 
 # Kills and the SIGTERM are triggered by progress (a new checkpoint in the run file), not by
-# wall time, so the test means the same on a fast or a loaded machine.
+# wall time, and land while the run is frozen (signal_mid_run), so the test means the same
+# on a fast or a loaded machine. The moment is random: 0-2 checkpoints past the last kill,
+# then wherever the run is when the poll sees it (in the time loop or in a write).
 kills=0 last=0
 "$bin" run "$config" -o k.h5 "${args[@]}" > /dev/null 2>&1 &
 pid=$!
 while [ "$kills" -lt 4 ]; do
-  wait_progress k.h5 "$last" "$pid" || break
-  sleep "0.0$(( RANDOM % 10 ))"  # a random moment: in the time loop or in the next write
-  if kill -9 "$pid" 2> /dev/null; then kills=$((kills + 1)); fi
+  signal_mid_run k.h5 $((last + 300 * (RANDOM % 3))) "$pid" KILL || break
+  kills=$((kills + 1))
   wait "$pid" 2> /dev/null || true
   last=$(steps_of k.h5)
   [ "$(field k.h5 complete)" = true ] && break
@@ -44,8 +45,7 @@ ls k.h5.tmp* > /dev/null 2>&1 && { echo "FAIL: temporary files left behind"; exi
 rm -f t.h5
 "$bin" run "$config" -o t.h5 "${args[@]}" > term.txt 2>&1 &
 pid=$!
-wait_progress t.h5 0 "$pid" || { echo "FAIL: the run ended before its first checkpoint"; cat term.txt; exit 1; }
-kill -TERM "$pid"
+signal_mid_run t.h5 0 "$pid" TERM || { echo "FAIL: the run ended before its first checkpoint"; cat term.txt; exit 1; }
 rc=0
 wait "$pid" || rc=$?
 [ "$rc" = 143 ] || { echo "FAIL: SIGTERM gave exit code $rc, not 143"; cat term.txt; exit 1; }

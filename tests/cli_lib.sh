@@ -8,6 +8,11 @@
 #   wait_progress RUN STEP PID
 #                          waits until RUN holds a checkpoint beyond STEP; returns 1 if
 #                          process PID ends first (or after 120 s)
+#   signal_mid_run RUN STEP PID SIGNAL
+#                          waits as wait_progress, then freezes PID (SIGSTOP), sends it
+#                          SIGNAL and wakes it (SIGCONT): the signal lands mid-run on any
+#                          machine, however fast, once the run outlasts one poll (~50 ms);
+#                          returns 1 if PID ended first
 
 cli_setup() {
   bin=$(realpath "$1") config=$(realpath "$2")
@@ -36,4 +41,11 @@ wait_progress() {
     sleep 0.02
   done
   return 1
+}
+
+signal_mid_run() {
+  wait_progress "$1" "$2" "$3" || return 1
+  kill -STOP "$3" 2> /dev/null || return 1
+  kill "-$4" "$3"
+  kill -CONT "$3" 2> /dev/null || true
 }

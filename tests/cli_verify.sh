@@ -51,8 +51,7 @@ fi
 # A run stopped by SIGTERM and resumed (at another thread count) verifies to its end.
 "$bin" run "$config" -o t.h5 --set packing.from=pack.h5 "${args[@]}" --set run.steps=40000 > term.txt 2>&1 &
 pid=$!
-wait_progress t.h5 0 "$pid" || true
-kill -TERM "$pid" 2> /dev/null || true
+signal_mid_run t.h5 0 "$pid" TERM || true
 wait "$pid" || true
 "$bin" run "$config" -o t.h5 --set packing.from=pack.h5 "${args[@]}" --set run.steps=6000 --set run.threads=1 --resume > /dev/null
 rc=0; "$bin" verify t.h5 --to-checkpoint last > out.txt || rc=$?
