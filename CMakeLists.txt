@@ -100,7 +100,7 @@ target_link_libraries(granudrag_run PUBLIC granudrag_io granudrag_core PRIVATE f
 add_library(granudrag_analysis STATIC
   src/analysis/blocking.cpp src/analysis/steady_state.cpp src/analysis/summary.cpp
   src/analysis/displacement.cpp src/analysis/spectrum.cpp src/analysis/segments.cpp
-  src/analysis/frame.cpp src/analysis/analysis_file.cpp)
+  src/analysis/frame.cpp src/analysis/analysis_file.cpp src/analysis/structure.cpp)
 target_include_directories(granudrag_analysis PUBLIC src/analysis)
 target_link_libraries(granudrag_analysis PUBLIC granudrag_files granudrag_models nlohmann_json::nlohmann_json
                       PRIVATE PkgConfig::FFTW3 OpenMP::OpenMP_CXX fmt::fmt granudrag_warnings)
@@ -114,7 +114,8 @@ target_link_libraries(granudrag_analysis_config PUBLIC granudrag_analysis granud
                       PRIVATE Eigen3::Eigen fmt::fmt granudrag_warnings)
 
 add_executable(granudrag src/cli/main.cpp src/cli/progress.cpp src/cli/common.cpp
-  src/cli/pack_command.cpp src/cli/run_command.cpp src/cli/analyze_command.cpp src/cli/export_lammps.cpp
+  src/cli/pack_command.cpp src/cli/run_command.cpp src/cli/analyze_command.cpp
+  src/cli/packing_structure.cpp src/cli/export_lammps.cpp
   src/cli/drag_table_command.cpp src/cli/verify_command.cpp src/cli/config_command.cpp)
 target_include_directories(granudrag PRIVATE src/cli)
 target_link_libraries(granudrag PRIVATE granudrag_config granudrag_io granudrag_run granudrag_analysis_config

@@ -22,7 +22,7 @@ endforeach()
 # engine fails their link. (src/setup for the header-only rng.hpp; support.hpp's engine
 # headers want OpenMP to compile, not to link.)
 set(GRANUDRAG_ENGINE_FREE_TEST_SOURCES
-  test_analysis.cpp test_statistics.cpp test_spectrum.cpp test_segments.cpp)
+  test_analysis.cpp test_statistics.cpp test_spectrum.cpp test_segments.cpp test_structure.cpp)
 foreach(src IN LISTS GRANUDRAG_ENGINE_FREE_TEST_SOURCES)
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})

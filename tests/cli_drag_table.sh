@@ -15,13 +15,13 @@ run a2.h5 0.2 2
 run b1.h5 0.4 1
 
 "$bin" drag-table a1.h5 b1.h5 a2.h5 -o table.csv --h5 table.h5 > out 2> err || fail "drag-table: exit $?: $(cat err)"
-header="phi,D,F_ex,n_seeds,V,V_err,F_c,F_c_err,drag_normalised,collision_model_F,linear_law_F,restitution,zeta,k,V_lab,V_lab_err,restitution_intruder,collision_model_F_intruder_e,linear_law_F_intruder_e,variant"
+header="phi,D,F_ex,n_seeds,V,V_err,F_c,F_c_err,drag_normalised,collision_model_F,linear_law_F,restitution,zeta,k,V_lab,V_lab_err,restitution_intruder,collision_model_F_intruder_e,linear_law_F_intruder_e,V_run,V_run_err,V_lab_run,V_lab_run_err,variant"
 [ "$(head -n 1 table.csv)" = "$header" ] || fail "header: $(head -n 1 table.csv)"
 [ "$(wc -l < table.csv)" -eq 3 ] || fail "expected 2 rows: $(cat table.csv)"
 sed -n 2p table.csv | grep -q '^0\.6,2,0\.2,2,' || fail "row 1: $(sed -n 2p table.csv)"
 sed -n 3p table.csv | grep -q '^0\.6,2,0\.4,1,' || fail "row 2: $(sed -n 3p table.csv)"
 # Every field of a row is a number; V > 0 and the zeta, k columns are the config's.
-awk -F, 'NR > 1 { if (NF != 20 || $5 <= 0 || $6 <= 0 || $13 != 0.1 || $14 != 1) exit 1 }' table.csv \
+awk -F, 'NR > 1 { if (NF != 24 || $5 <= 0 || $6 <= 0 || $13 != 0.1 || $14 != 1) exit 1 }' table.csv \
   || fail "row values: $(cat table.csv)"
 grep -q "curve phi0.6_D2" out || fail "no fits printed: $(cat out)"
 grep -q "F = V^2 / (1/B + V/A)" out || fail "no crossover fit printed"

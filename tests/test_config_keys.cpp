@@ -165,21 +165,26 @@ TEST(ConfigKeys, ResumeMayChangeWhatItMayBefore) {
 
 // The keys the drag table compared before (src/analysis/drag_table.cpp: all but
 // system.phi, system.intruder_diameter, drive.force, run.steps, run.duration, run.seed,
-// run.threads, output.*, packing.*, engine.*).
+// run.threads, output.*, packing.*, engine.*), and the readings of the paper's protocol
+// since (docs/validation/READINGS.md): the wall's contact position and the packing
+// protocol, which the drag table keeps apart although packing.* is otherwise not physics.
 TEST(ConfigKeys, ModelKeysAreWhatTheDragTableCompared) {
   EXPECT_EQ(keys_with_role(role::model),
-            (std::vector<std::string>{"system.radius", "system.length", "system.wall", "contact.k",
-                                      "contact.zeta", "contact.friction",
-                                      "contact.tangential_stiffness", "contact.tangential_damping",
-                                      "drive.counterforce", "drive.gravity", "run.dt"}));
+            (std::vector<std::string>{"system.radius", "system.length", "system.wall",
+                                      "system.wall_contact", "contact.k", "contact.zeta",
+                                      "contact.friction", "contact.tangential_stiffness",
+                                      "contact.tangential_damping", "drive.counterforce",
+                                      "drive.gravity", "run.dt", "packing.protocol",
+                                      "packing.start_phi", "packing.stages"}));
 }
 
 TEST(ConfigKeys, PackingKeysAreWhatThePackingIsMadeFrom) {
   EXPECT_EQ(keys_with_role(role::packing),
             (std::vector<std::string>{"system.phi", "system.intruder_diameter", "system.radius",
-                                      "system.length", "system.wall", "run.seed",
-                                      "packing.tolerance", "packing.max_iterations",
-                                      "packing.from"}));
+                                      "system.length", "system.wall", "system.wall_contact",
+                                      "run.seed", "packing.tolerance", "packing.max_iterations",
+                                      "packing.from", "packing.protocol", "packing.start_phi",
+                                      "packing.stages"}));
 }
 
 TEST(ConfigKeys, RolesByName) {

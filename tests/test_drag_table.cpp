@@ -38,6 +38,9 @@ struct Planted {
   double noise = 0;  // standard deviation of the interval velocities and of F_c
   bool complete = true;
   std::vector<std::string> sets;  // extra config overrides
+  // A start-up: the first `startup_intervals` intervals at `startup_V` instead of V.
+  long startup_intervals = 0;
+  double startup_V = 0;
 };
 
 // A run file whose intruder moves at exactly V (plus white noise of the given size on
@@ -62,7 +65,7 @@ std::string write_run(const TempDir& tmp, const std::string& name, const Planted
     Sample s;
     s.step = k * every;
     s.time = double(s.step) * dt;
-    if (k > 0) x += (p.V + p.noise * gauss()) * double(every) * dt;
+    if (k > 0) x += ((k <= p.startup_intervals ? p.startup_V : p.V) + p.noise * gauss()) * double(every) * dt;
     s.pos[0] = x;
     s.vel[0] = p.V;
     s.fc = p.Fc + p.noise * gauss();
@@ -103,6 +106,22 @@ std::string message_of(const std::vector<std::string>& paths, const DragTableOpt
     return e.what();
   }
   return "";
+}
+
+// An intruder that travels at 0.5 for 40 of its 399 intervals and then stops: the steady
+// window (MSER) sees the arrest, V = 0; the whole-run average is the start-up's travel over
+// the run's duration, 0.5 x 40 / 399, in both frames (the planted grains stay at rest).
+TEST(DragTable, WholeRunAverageKeepsTheStartUp) {
+  TempDir tmp;
+  Planted p;
+  p.V = 0, p.noise = 0, p.startup_intervals = 40, p.startup_V = 0.5;
+  const DragTable t = build_drag_table({write_run(tmp, "arrest.h5", p)});
+  ASSERT_EQ(t.rows.size(), 1u);
+  const DragRow& r = t.rows[0];
+  EXPECT_EQ(r.V, 0.0);
+  EXPECT_NEAR(r.V_run.mean, 0.5 * 40 / 399, 1e-12);
+  EXPECT_NEAR(r.V_lab_run.mean, 0.5 * 40 / 399, 1e-12);
+  EXPECT_GT(r.V_run.error, 0.0);
 }
 
 TEST(DragTable, RowsMeansAndStandardErrorsOverSeeds) {
@@ -186,7 +205,7 @@ TEST(DragTable, RowsMeansAndStandardErrorsOverSeeds) {
   EXPECT_EQ(l[0],
             "phi,D,F_ex,n_seeds,V,V_err,F_c,F_c_err,drag_normalised,collision_model_F,linear_law_F,"
             "restitution,zeta,k,V_lab,V_lab_err,restitution_intruder,collision_model_F_intruder_e,"
-            "linear_law_F_intruder_e,variant");
+            "linear_law_F_intruder_e,V_run,V_run_err,V_lab_run,V_lab_run_err,variant");
   EXPECT_EQ(l[1].rfind("0.6,2,0.1,3,0.011,", 0), 0u) << l[1];
   EXPECT_EQ(l[3].rfind("0.6,3,0.1,1,", 0), 0u) << l[3];
   EXPECT_THROW(write_drag_table_csv(t, csv, Overwrite::Refuse), h5::IoError);

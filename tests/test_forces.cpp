@@ -12,6 +12,10 @@
 #include <vector>
 
 #include "reference.hpp"
+#include <fmt/core.h>
+
+#include "config.hpp"
+#include "packing.hpp"
 #include "support.hpp"
 
 namespace gd {
@@ -102,6 +106,48 @@ TEST(WallForce, SpringDashpotAgainstAnInfiniteMass) {
   EXPECT_NEAR(s.grains().fy[0], -f * std::cos(angle), 1e-15);
   EXPECT_NEAR(s.grains().fz[0], -f * std::sin(angle), 1e-15);
   EXPECT_EQ(s.grains().fx[0], 0.0);  // smooth: no axial force
+}
+
+// system.wall_contact by hand: with the contact at the surface a particle of radius a at
+// distance rho from the axis overlaps the wall by rho + a - R; with it at the centre the
+// wall's surface is half a grain further out, rho + a - (R + 1/2), a grain's centre meeting
+// R. Grains at rest: the force is k times the overlap along the inward normal, or none.
+TEST(WallForce, ContactAtTheSurfaceOrAtTheCentre) {
+  auto config = [](const char* where) {
+    return parse_config(fmt::format("[system]\nphi = 0.6\nintruder_diameter = 3\nradius = 7.5\n"
+                                    "length = 12\nwall_contact = \"{}\"\n[drive]\nforce = 0\n"
+                                    "[run]\nsteps = 1\n", where), "t");
+  };
+  const double angle = 0.4;
+  auto radial_force = [&](const Config& c, double grain_rho, double intruder_rho) {
+    Grains g = test::make_grains({{3.0, grain_rho * std::cos(angle), grain_rho * std::sin(angle), 0, 0, 0}});
+    const Intruder in = test::make_intruder(3.0, 9.0, -intruder_rho * std::cos(angle), -intruder_rho * std::sin(angle));
+    const System s(c.engine_params(), std::move(g), in);
+    // Outward components: the grain's along (cos, sin), the intruder's along -(cos, sin).
+    return std::pair{s.grains().fy[0] * std::cos(angle) + s.grains().fz[0] * std::sin(angle),
+                     -(s.intruder().fy * std::cos(angle) + s.intruder().fz * std::sin(angle))};
+  };
+  const Config surface = config("surface"), centre = config("centre");
+  EXPECT_EQ(surface.cylinder().radius, 7.5);
+  EXPECT_EQ(centre.cylinder().radius, 8.0);
+  // Grain at 7.3, intruder (D 3) at 6.2: overlaps 0.3 and 0.2 at the surface, none at the centre.
+  auto [g1, i1] = radial_force(surface, 7.3, 6.2);
+  EXPECT_NEAR(g1, -0.3, 1e-12);
+  EXPECT_NEAR(i1, -0.2, 1e-12);
+  auto [g2, i2] = radial_force(centre, 7.3, 6.2);
+  EXPECT_EQ(g2, 0.0);
+  EXPECT_EQ(i2, 0.0);
+  // Grain at 7.7, intruder at 6.6: at the centre overlaps 0.2 and 0.1.
+  auto [g3, i3] = radial_force(centre, 7.7, 6.6);
+  EXPECT_NEAR(g3, -0.2, 1e-12);
+  EXPECT_NEAR(i3, -0.1, 1e-12);
+  // N counts from R either way.
+  EXPECT_EQ(grain_count(centre.system.phi, centre.system.radius, 12, 3),
+            grain_count(surface.system.phi, 7.5, 12, 3));
+  // The bumpy wall has no centre reading.
+  EXPECT_THROW(parse_config("[system]\nphi = 0.6\nwall = \"bumpy\"\nwall_contact = \"centre\"\n"
+                            "[drive]\nforce = 0\n[run]\nsteps = 1\n", "t"),
+               ConfigError);
 }
 
 }  // namespace

@@ -51,10 +51,20 @@ TEST(Fire, BelowJammingEndsOverlapFreeAtRest) {
   EXPECT_DOUBLE_EQ(again.max_overlap, r.max_overlap);
 }
 
+PackingSpec spec_of(const Cylinder& cyl, double phi, double d, long seed) {
+  PackingSpec s;
+  s.cylinder = cyl;
+  s.n = grain_count(phi, cyl.radius, cyl.length, d);
+  s.phi = phi;
+  s.intruder_diameter = d;
+  s.seed = seed;
+  return s;
+}
+
 TEST(MakePacking, HasTheFormulasGrainCountAndPhi) {
   const Cylinder cyl{4.0, 16};
   FireParams fp;
-  const Packing p = make_packing(cyl, 0.55, 2.0, 5, fp);
+  const Packing p = make_packing(spec_of(cyl, 0.55, 2.0, 5), fp);
   const double n = double(p.grains.size());
   EXPECT_EQ(long(n), grain_count(0.55, 4.0, 16, 2.0));
   // phi of SPEC.md from N: the target to within the rounding of N (half a grain).
@@ -92,6 +102,42 @@ TEST(Fire, SameSeedSamePackingAtAnyThreadCount) {
   omp_set_num_threads(omp_get_num_procs());
   EXPECT_EQ(a.x, b.x);
   EXPECT_EQ(a.id, b.id);
+}
+
+// The compression protocol ends in the target cylinder with the exact N, every grain inside
+// it and off the intruder (overlaps below FIRE's tolerance under jamming), the intruder on
+// the axis at Lx / 2, and the same bits at 1 and 2 threads.
+TEST(MakePacking, CompressionEndsInTheTargetCylinderDeterministically) {
+  const Cylinder cyl{4.0, 12};
+  PackingSpec s = spec_of(cyl, 0.55, 2.0, 7);
+  s.protocol = PackingSpec::Protocol::Compress;
+  s.start_phi = 0.35;
+  s.stages = 5;
+  FireParams fp;
+  fp.force_tolerance = 1e-8;
+  auto make = [&](int threads) {
+    omp_set_num_threads(threads);
+    return make_packing(s, fp);
+  };
+  const Packing a = make(1), b = make(2);
+  omp_set_num_threads(omp_get_num_procs());
+  EXPECT_EQ(long(a.grains.size()), s.n);
+  EXPECT_EQ(a.cylinder.radius, cyl.radius);
+  EXPECT_EQ(a.cylinder.length, cyl.length);
+  EXPECT_EQ(a.intruder.x, 0.5 * cyl.length);
+  EXPECT_EQ(a.intruder.y, 0.0);
+  EXPECT_TRUE(a.report.converged);
+  EXPECT_LT(a.report.max_overlap, 1e-6);
+  // Five minimisations, each at least one iteration.
+  EXPECT_GE(a.report.iterations, 5);
+  for (std::size_t i = 0; i < a.grains.size(); ++i)
+    EXPECT_LT(std::hypot(a.grains.y[i], a.grains.z[i]) + 0.5, cyl.radius + 1e-6);
+  EXPECT_EQ(a.grains.x, b.grains.x);
+  EXPECT_EQ(a.grains.y, b.grains.y);
+  EXPECT_EQ(a.grains.id, b.grains.id);
+  // Not the quench's packing: the protocol is applied, not ignored.
+  s.protocol = PackingSpec::Protocol::Quench;
+  EXPECT_NE(make_packing(s, fp).grains.x, a.grains.x);
 }
 
 }  // namespace

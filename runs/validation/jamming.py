@@ -1,18 +1,28 @@
 #!/usr/bin/python3
-"""runs/validation/jamming.py: where this packing protocol jams in the cylinder
-(validation item 7): FIRE packings (granudrag pack) of the D = 5 system (R 7.5, Lx 60) at
-a range of phi, each reporting its mean contact number z and elastic energy per grain e.
-Below jamming FIRE finds an overlap-free state (e ~ 0, z ~ 0); above it the grains hold
-each other with residual overlaps (e > 0, z near the isostatic 6 of frictionless spheres).
+"""runs/validation/jamming.py: where a packing protocol jams in the cylinder (validation
+item 7, and the readings of docs/validation/READINGS.md): packings (granudrag pack) of the
+D = 5 system (R 7.5, Lx 60) at a range of phi, each reporting its mean contact number z,
+elastic energy per grain e and its structure (granudrag analyze --profile: phi over the
+whole cylinder and over the core rho < R - 2, the bond order Q6 and the fraction of
+crystal-like grains). Below jamming FIRE finds an overlap-free state (e ~ 0, z ~ 0); above
+it the grains hold each other with residual overlaps (e > 0, z near the isostatic 6).
 
     /usr/bin/python3 runs/validation/jamming.py GRANUDRAG [--phi 0.60,0.62,...] [--seeds 1,2]
-        [--max-iterations 200000] [--csv OUT.csv] [--png OUT.png]
+        [--reading NAME --set KEY=VALUE ...] [--max-iterations 200000] [--csv OUT.csv]
+        [--png OUT.png] [--profiles OUT.csv]
 
-phi_J is read off as the lowest phi whose packings all carry an energy above 1e-12 per
-grain (the FIRE tolerance 1e-9 on forces leaves overlaps of order 1e-9 below jamming).
-Unconverged packings are reported as such: near phi_J FIRE slows down.
+With --phi "" nothing is made: the CSV is drawn (--png) as it stands.
+A reading is a name for a set of --set options (the wall, its contact position, the packing
+protocol); with --csv the rows of every reading go into the one file, each written as soon
+as its packing is made, and a row already there (same reading, phi, seed) is not made
+again: the CSV is the scan's checkpoint. --profiles collects the radial profiles phi(rho).
+phi_J is read off per reading as the lowest phi whose packings all carry an energy above
+1e-12 per grain (the FIRE tolerance 1e-9 on forces leaves overlaps of order 1e-9 below
+jamming). Unconverged packings are reported as such: near phi_J FIRE slows down.
 """
 import argparse
+import csv
+import json
 import os
 import re
 import subprocess
@@ -29,10 +39,11 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 BASE = os.path.join(ROOT, "runs/table/phi0.635_D5.toml")
 
 
-def pack(gd, phi, seed, iters, work):
+def pack(gd, phi, seed, iters, sets, work):
     out = os.path.join(work, f"p{phi}_{seed}.h5")
+    extra = [x for kv in sets for x in ("--set", kv)]
     r = subprocess.run([gd, "pack", BASE, "-o", out, "--force", "--set", f"system.phi={phi}",
-                        "--set", f"run.seed={seed}", "--set", f"packing.max_iterations={iters}"],
+                        "--set", f"run.seed={seed}", "--set", f"packing.max_iterations={iters}"] + extra,
                        capture_output=True, text=True)
     if r.returncode != 0:
         sys.exit(f"jamming.py: granudrag pack failed at phi {phi}: {r.stderr}")
@@ -42,9 +53,20 @@ def pack(gd, phi, seed, iters, work):
     it = int(re.search(r"FIRE: (\d+) iterations", text).group(1))
     conv = "NOT converged" not in text.split("FIRE:")[1].splitlines()[0]
     n = int(re.search(r"N = (\d+) grains", text).group(1))
+    st = json.loads(subprocess.run([gd, "analyze", out, "--profile", "--json"], capture_output=True,
+                                   text=True, check=True).stdout)
     os.remove(out)
-    return {"phi": phi, "seed": seed, "N": n, "contact_number": z, "energy_per_grain": e,
-            "fire_iterations": it, "converged": int(conv)}
+    row = {"phi": phi, "seed": seed, "N": n, "contact_number": z, "energy_per_grain": e,
+           "fire_iterations": it, "converged": int(conv)}
+    row.update({k: st[k] for k in ("phi_measured", "phi_core", "q6_global", "q6_mean", "crystal_fraction")})
+    return row, st["profile"]
+
+
+def read_rows(path):
+    if not path or not os.path.exists(path):
+        return []
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
 
 
 def main():
@@ -52,36 +74,64 @@ def main():
     ap.add_argument("granudrag")
     ap.add_argument("--phi", default="0.60,0.61,0.62,0.625,0.63,0.635,0.64,0.645")
     ap.add_argument("--seeds", default="1")
+    ap.add_argument("--reading", default="", help="the reading's name, a column of the CSV")
+    ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                    help="a config key of the reading (repeatable)")
     ap.add_argument("--max-iterations", type=int, default=200000)
     ap.add_argument("--csv", default="")
+    ap.add_argument("--profiles", default="", help="append the radial profiles to this CSV")
     ap.add_argument("--png", default="")
     a = ap.parse_args()
-    rows = []
+    done = read_rows(a.csv)
+    have = {(r.get("reading", ""), float(r["phi"]), int(r["seed"])) for r in done}
     with tempfile.TemporaryDirectory(prefix="granudrag_jamming.") as w:
-        for phi in [float(p) for p in a.phi.split(",")]:
+        for phi in [float(p) for p in a.phi.split(",") if p]:
             for seed in [int(s) for s in a.seeds.split(",")]:
-                r = pack(os.path.abspath(a.granudrag), phi, seed, a.max_iterations, w)
-                rows.append(r)
-                print(f"phi {phi:.3f} seed {seed}: z = {r['contact_number']:.3f}, e = {r['energy_per_grain']:.3e}, "
-                      f"{r['fire_iterations']} FIRE iterations{'' if r['converged'] else ' (not converged)'}", flush=True)
-    jammed = sorted({r["phi"] for r in rows if all(q["energy_per_grain"] > 1e-12 for q in rows if q["phi"] == r["phi"])})
-    print("lowest jammed phi:", jammed[0] if jammed else "none in the range")
-    if a.csv:
-        vlib.write_csv(a.csv, rows)
+                if (a.reading, phi, seed) in have:
+                    continue
+                r, prof = pack(os.path.abspath(a.granudrag), phi, seed, a.max_iterations, a.set, w)
+                r = {"reading": a.reading, "sets": " ".join(a.set), **r}
+                print(f"{a.reading} phi {phi:.3f} seed {seed}: z = {r['contact_number']:.3f}, "
+                      f"e = {r['energy_per_grain']:.3e}, phi_core {r['phi_core']:.4f}, "
+                      f"Q6 {r['q6_global']:.3f}, crystal {r['crystal_fraction']:.3f}, "
+                      f"{r['fire_iterations']} FIRE iterations{'' if r['converged'] else ' (not converged)'}",
+                      flush=True)
+                # The profile first: a row in the CSV is a packing whose profile is stored.
+                if a.profiles:
+                    new = not os.path.exists(a.profiles)
+                    with open(a.profiles, "a", newline="") as f:
+                        cw = csv.writer(f)
+                        if new:
+                            cw.writerow(["reading", "phi", "seed", "rho_lo", "rho_hi", "phi_shell"])
+                        for lo, hi, ph in zip(prof["rho_lo"], prof["rho_hi"], prof["phi"]):
+                            cw.writerow([a.reading, phi, seed, f"{lo:.4g}", f"{hi:.4g}", f"{ph:.6g}"])
+                done.append(r)
+                if a.csv:
+                    vlib.write_csv(a.csv, done)
+    rows = [r for r in done if r.get("reading", "") == a.reading]
+    energy = lambda r: float(r["energy_per_grain"])
+    jammed = sorted({float(r["phi"]) for r in rows
+                     if all(energy(q) > 1e-12 for q in rows if float(q["phi"]) == float(r["phi"]))})
+    print(f"{a.reading or 'this protocol'}: lowest jammed phi:", jammed[0] if jammed else "none in the range")
     if a.png:
-        fig, (a1, a2) = pl.plt.subplots(1, 2, figsize=(8.0, 3.4))
-        phis = [r["phi"] for r in rows]
-        a1.plot(phis, [r["contact_number"] for r in rows], "o")
+        fig, (a1, a2, a3) = pl.plt.subplots(1, 3, figsize=(11.0, 3.4))
+        readings = sorted({r.get("reading", "") for r in done})
+        for i, name in enumerate(readings):
+            rs = [r for r in done if r.get("reading", "") == name]
+            phis = [float(r["phi"]) for r in rs]
+            a1.plot(phis, [float(r["contact_number"]) for r in rs], "o", color=f"C{i}", ms=4, label=name or "default")
+            a2.semilogy(phis, [max(energy(r), 1e-20) for r in rs], "o", color=f"C{i}", ms=4)
+            if rs and "phi_core" in rs[0]:
+                a3.plot(phis, [float(r["phi_core"]) for r in rs], "o", color=f"C{i}", ms=4)
         a1.axhline(6.0, color="0.6", lw=0.8, ls="--")
-        a1.set_xlabel("phi")
         a1.set_ylabel("mean contact number z")
-        a2.semilogy(phis, [max(r["energy_per_grain"], 1e-20) for r in rows], "o")
-        a2.set_xlabel("phi")
         a2.set_ylabel("elastic energy per grain")
-        for ax in (a1, a2):
+        a3.set_ylabel("phi of the core (rho < R - 2)")
+        for ax in (a1, a2, a3):
+            ax.set_xlabel("nominal phi")
             ax.axvline(0.639, color="C3", lw=0.8, ls=":", label="paper's phi_J ~ 0.639 (bulk)")
-        a2.legend(fontsize=7)
-        fig.suptitle("FIRE packings, R = 7.5, Lx = 60, D = 5")
+        a1.legend(fontsize=7)
+        fig.suptitle("packings, R = 7.5, Lx = 60, D = 5")
         fig.tight_layout()
         pl.save(fig, a.png)
 

@@ -4,6 +4,7 @@ docs/yield/YIELD.md from their CSV files, so the reports' numbers are the files'
 
     /usr/bin/python3 runs/validation/tables.py docs/validation [--fill VALIDATION.md]
     /usr/bin/python3 runs/validation/tables.py docs/yield [--fill YIELD.md]
+    /usr/bin/python3 runs/validation/tables.py docs/validation --fill docs/validation/READINGS.md
 
 Prints each table; with --fill, replaces the report's table blocks (the lines between
 `<!-- table NAME -->` and `<!-- end -->`) with them.
@@ -145,8 +146,54 @@ def yield_drag(d):
     return markdown(["F_ex", "V, mu 0", "V, mu 0.3", "V_lab, mu 0.3", "<F_c> / F_ex, mu 0.3", "packings"], cells)
 
 
+JAMMED_ENERGY = 1e-12  # energy per grain above which a packing is jammed (jamming.py)
+
+
+def readings_scan(d):
+    """readings_jamming.csv grouped by (reading, phi): the packings' means and spreads."""
+    groups = {}
+    for r in rows(os.path.join(d, "readings_jamming.csv")):
+        groups.setdefault((r["reading"], float(r["phi"])), []).append(r)
+    return groups
+
+
+def readings_jamming(d):
+    cells = []
+    for (name, phi), rs in sorted(readings_scan(d).items()):
+        col = lambda k: [float(r[k]) for r in rs]  # noqa: E731
+        z, e = col("contact_number"), col("energy_per_grain")
+        jammed = sum(x > JAMMED_ENERGY for x in e)
+        cells.append([name, f"{phi:.3f}", f"{sum(z) / len(z):.3f} ({min(z):.2f}-{max(z):.2f})",
+                      f"{max(e):.1e}", f"{jammed} of {len(rs)}",
+                      f"{sum(col('phi_core')) / len(rs):.4f}", f"{sum(col('q6_global')) / len(rs):.3f}",
+                      f"{sum(col('crystal_fraction')) / len(rs):.3f}",
+                      f"{sum(int(r['converged']) for r in rs)} of {len(rs)}"])
+    return markdown(["reading", "phi", "z mean (range)", "largest e per grain", "jammed",
+                     "phi of the core", "Q6", "crystal-like", "FIRE converged"], cells)
+
+
+def readings_jamming_point(d):
+    by = {}
+    for (name, phi), rs in readings_scan(d).items():
+        by.setdefault(name, []).append((phi, [float(r["energy_per_grain"]) > JAMMED_ENERGY for r in rs], rs))
+    cells = []
+    for name, pts in sorted(by.items()):
+        pts.sort(key=lambda p: p[0])
+        below = [p for p, j, _ in pts if not any(j)]
+        above = [p for p, j, _ in pts if all(j)]
+        lo = max([p for p in below if not above or p < min(above)], default=None)
+        hi = min(above, default=None)
+        core = {p: sum(float(r["phi_core"]) for r in rs) / len(rs) for p, _, rs in pts}
+        cells.append([name, "-" if lo is None else f"{lo:.3f}", "-" if hi is None else f"{hi:.3f}",
+                      "-" if hi is None else f"{core[hi]:.4f}",
+                      "yes" if hi is not None and 0.632 <= hi <= 0.645 else "no"])
+    return markdown(["reading", "largest phi with no packing jammed", "lowest phi with every packing jammed",
+                     "phi of the core there", "phi_J in 0.632-0.645 (claim 7)"], cells)
+
+
 TABLES = {"protocol": protocol, "dt": dt, "transients": transients,
-          "yield_brackets": yield_brackets, "yield_speeds": yield_speeds, "yield_drag": yield_drag}
+          "yield_brackets": yield_brackets, "yield_speeds": yield_speeds, "yield_drag": yield_drag,
+          "readings_jamming": readings_jamming, "readings_jamming_point": readings_jamming_point}
 
 
 def main():

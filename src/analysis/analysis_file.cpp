@@ -32,6 +32,10 @@ void write_summary(hid_t f, const RunSummary& s, const std::string& run_file) {
   h5::set_attr(g, "V_err_converged", i64(s.V.converged));
   h5::set_attr(g, "V_lab", s.V_lab.mean);
   h5::set_attr(g, "V_lab_err", s.V_lab.error);
+  h5::set_attr(g, "V_run", s.V_run.mean);
+  h5::set_attr(g, "V_run_err", s.V_run.error);
+  h5::set_attr(g, "V_lab_run", s.V_lab_run.mean);
+  h5::set_attr(g, "V_lab_run_err", s.V_lab_run.error);
   h5::set_attr(g, "frame", std::string("packing (V relative to the grains' centre of mass)"));
   h5::set_attr(g, "com_source", s.com_source);
   h5::set_attr(g, "F_c", s.Fc.mean);

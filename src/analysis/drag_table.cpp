@@ -39,7 +39,11 @@ const char* const kDragTableColumns[kDragTableColumnCount] = {"phi",
                                            "V_lab_err",
                                            "restitution_intruder",
                                            "collision_model_F_intruder_e",
-                                           "linear_law_F_intruder_e"};
+                                           "linear_law_F_intruder_e",
+                                           "V_run",
+                                           "V_run_err",
+                                           "V_lab_run",
+                                           "V_lab_run_err"};
 
 double normalised_drag(double F, double D, double phi) {
   const double m0 = D * D * D;
@@ -83,6 +87,19 @@ double standard_error(const std::vector<double>& x) {
   return std::sqrt(ss / (n - 1) / n);
 }
 
+// One speed of a row: the mean over its runs, with the run's own block error for one run
+// and the seeds' standard error for several.
+MeanError over_seeds(const std::vector<DragInput>& in, const std::vector<std::size_t>& idx,
+                     MeanError DragInput::*speed) {
+  std::vector<double> v;
+  for (std::size_t i : idx) v.push_back((in[i].*speed).mean);
+  MeanError m;
+  m.mean = mean(v);
+  m.error = idx.size() == 1 ? (in[idx[0]].*speed).error : standard_error(v);
+  m.converged = idx.size() > 1 || (in[idx[0]].*speed).converged;
+  return m;
+}
+
 std::string g10(double v) { return fmt::format("{:.10g}", v); }
 
 }  // namespace
@@ -123,6 +140,7 @@ DragTable build_drag_table(const std::vector<std::string>& paths, const DragTabl
     in.complete = r.status.complete;
     in.V = s.V.mean, in.V_err = s.V.error, in.V_err_converged = s.V.converged;
     in.V_lab = s.V_lab.mean, in.V_lab_err = s.V_lab.error;
+    in.V_run = s.V_run, in.V_lab_run = s.V_lab_run;
     in.Fc = s.Fc.mean, in.Fc_err = s.Fc.error;
     if (!r.status.complete)
       t.notes.push_back(fmt::format("{}: incomplete run ({} of {} steps) included", path,
@@ -236,6 +254,8 @@ DragTable build_drag_table(const std::vector<std::string>& paths, const DragTabl
       row.V_lab_err = standard_error(V_lab);
       row.Fc_err = standard_error(Fc);
     }
+    row.V_run = over_seeds(t.inputs, idx, &DragInput::V_run);
+    row.V_lab_run = over_seeds(t.inputs, idx, &DragInput::V_lab_run);
     row.drag_normalised = normalised_drag(F, D, phi);
     row.models = drag_models(ContactLaw{k, zeta}, D, phi, row.V);
     t.rows.push_back(std::move(row));
@@ -271,7 +291,11 @@ std::vector<double> row_values(const DragRow& r) {
           r.V_lab_err,
           r.models.restitution_intruder,
           r.models.collision_intruder,
-          r.models.linear_intruder};
+          r.models.linear_intruder,
+          r.V_run.mean,
+          r.V_run.error,
+          r.V_lab_run.mean,
+          r.V_lab_run.error};
 }
 
 }  // namespace

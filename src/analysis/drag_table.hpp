@@ -17,7 +17,9 @@
 //   d = m = 1 (grain diameter and mass), m0 = D^3, m_r = m0 m / (m0 + m): the collision
 //   model is then (1 + e) V^2 and the linear law zeta / (1 - e) V.
 // - V is the intruder's speed relative to the grains' centre of mass (frame.hpp); V_lab,
-//   V_lab_err the same for the lab frame.
+//   V_lab_err the same for the lab frame. V_run and V_lab_run (with errors) are the two
+//   frames averaged over the whole run from t = 0 instead of the steady window, over
+//   seeds as V.
 // - Model predictions (models.hpp) at the row's V with e the grain-pair restitution (the
 //   paper's), and with the intruder-grain e in the *_intruder_e columns.
 // - One model: runs go into one table only when their resolved configs
@@ -38,6 +40,7 @@
 #include <vector>
 
 #include "atomic_file.hpp"
+#include "blocking.hpp"
 #include "config.hpp"
 #include "models.hpp"
 #include "provenance.hpp"
@@ -64,6 +67,7 @@ struct DragInput {
   bool complete = false;
   double V = 0, V_err = 0, Fc = 0, Fc_err = 0;
   double V_lab = 0, V_lab_err = 0;
+  MeanError V_run, V_lab_run;  // the whole run from t = 0 (summary.hpp)
   bool V_err_converged = false;
   std::string variant;  // the accepted model differences, "key=value ..." (DragRow::variant)
   std::size_t row = 0;  // the table row it went into
@@ -76,6 +80,7 @@ struct DragRow {
   bool from_blocking = false;  // one seed: the errors are the run's block-averaging errors
   bool converged = true;       // every run's block error reached its plateau
   double V_lab = 0, V_lab_err = 0;
+  MeanError V_run, V_lab_run;  // over the ensemble, as V
   double drag_normalised = 0;
   DragModels models;  // at V
   double zeta = 0, k = 0;
@@ -104,7 +109,7 @@ std::vector<std::string> model_differences(const Config& a, const Config& b);
 DragTable build_drag_table(const std::vector<std::string>& paths, const DragTableOptions& opt = {});
 
 // The CSV columns, in order.
-inline constexpr int kDragTableColumnCount = 19;
+inline constexpr int kDragTableColumnCount = 23;
 extern const char* const kDragTableColumns[kDragTableColumnCount];
 
 // CSV: a header line with kDragTableColumns and `variant`, one line per row (%.10g; the

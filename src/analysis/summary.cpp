@@ -42,6 +42,8 @@ RunSummary summarize(const RunRecord& r, const Frames& f, long sample_every, dou
   s.steady_samples = long(u.size() - start);
   s.V = block_average(std::span<const double>(u).subspan(start));
   s.V_lab = block_average(std::span<const double>(u_lab).subspan(start));
+  s.V_run = block_average(u);
+  s.V_lab_run = block_average(u_lab);
   s.Fc = block_average(std::span<const double>(r.fc).subspan(start + 1));
   s.models = drag_models(ContactLaw{k, zeta}, r.status.diameter, r.status.phi, s.V.mean);
   return s;
@@ -59,9 +61,14 @@ nlohmann::ordered_json summary_json(const RunSummary& s) {
   j["V_err_converged"] = s.V.converged;
   j["V_lab"] = s.V_lab.mean;
   j["V_lab_err"] = s.V_lab.error;
+  j["V_run"] = s.V_run.mean;
+  j["V_run_err"] = s.V_run.error;
+  j["V_lab_run"] = s.V_lab_run.mean;
+  j["V_lab_run_err"] = s.V_lab_run.error;
   j["frame"] = "packing";
   j["frame_definition"] = "V and V_err: the intruder relative to the grains' centre of mass; V_lab "
-                          "and V_lab_err: the lab frame, same window";
+                          "and V_lab_err: the lab frame, same window; V_run, V_lab_run: the two frames over the "
+                          "whole run from t = 0";
   j["com_source"] = s.com_source;
   j["F_c"] = s.Fc.mean;
   j["F_c_err"] = s.Fc.error;
@@ -105,6 +112,8 @@ std::string to_text(const RunSummary& s) {
                    "mass, {})\n", s.V.mean, s.V.error,
                    s.V.converged ? "" : "  (error not converged: run longer)", s.com_source);
   o += fmt::format("V_lab = {:.6g} +- {:.2g}  (lab frame)\n", s.V_lab.mean, s.V_lab.error);
+  o += fmt::format("over the whole run from t = 0: V {:.6g} +- {:.2g}, V_lab {:.6g} +- {:.2g}\n", s.V_run.mean,
+                   s.V_run.error, s.V_lab_run.mean, s.V_lab_run.error);
   o += fmt::format("<F_c> = {:.6g} +- {:.2g}\n", s.Fc.mean, s.Fc.error);
   const DragModels& m = s.models;
   o += fmt::format("drag F_ex = {}; at this V collision model {:.4g}, linear law {:.4g} (grain-pair e = "

@@ -24,6 +24,9 @@ struct RunSummary {
   long steady_samples = 0;
   MeanError V, Fc;  // V in the packing's frame (frame.hpp)
   MeanError V_lab;  // the same window in the lab frame
+  // The whole run from t = 0 in both frames: the displacement over the run / its duration
+  // (start-up included; an intruder arrested after a start-up travel still reads V > 0).
+  MeanError V_run, V_lab_run;
   std::string com_source;  // how the packing's frame was found (Frames::com_source)
   DragModels models;  // at the measured V
   bool record_ok = false;      // sample steps 0, s, 2s, ... each exactly once
@@ -33,7 +36,8 @@ struct RunSummary {
 // samples after the steady state starts (MSER-5 on that series), which is the
 // displacement over the window divided by its duration; its error by block averaging.
 // x is the intruder's position relative to the grains' centre of mass (f.packing);
-// V_lab is the same average over the same window of the lab track.
+// V_lab is the same average over the same window of the lab track; V_run and V_lab_run the
+// same averages over every interval of the run.
 RunSummary summarize(const RunRecord& r, const Frames& f, long sample_every, double k, double zeta);
 // The summary as the JSON object that `granudrag analyze --json` prints (its keys in order;
 // non-finite numbers are null).

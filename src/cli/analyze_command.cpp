@@ -8,6 +8,7 @@
 
 #include "analysis_file.hpp"
 #include "atomic_file.hpp"
+#include "packing_structure.hpp"
 #include "run_file.hpp"
 #include "run_settings.hpp"
 #include "xdmf.hpp"
@@ -55,6 +56,16 @@ CLI::App* add_analyze_subcommand(CLI::App& app, AnalyzeArgs& a) {
                 "analysis file to write (HDF5): the summary, the series and everything computed; "
                 "without --pdf/--spectrum/--segments all three are computed");
   c->add_flag("--force", a.force, "replace output files that exist");
+  c->add_flag("--profile", a.profile,
+              "RUN is a packing file (granudrag pack): its radial profile phi(rho), the core's and the "
+              "whole cylinder's phi, contact number, energy and bond-orientational order (Q6)");
+  c->add_option("--bin-width", a.bin_width, "--profile: width of the radial shells, grain diameters")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  c->add_option("--core-margin", a.core_margin,
+                "--profile: the core is rho < (wall's surface - this), grain diameters")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   return c;
 }
 
@@ -98,6 +109,7 @@ int run_analysis(const AnalyzeArgs& a) {
 
 int analyze_command(const AnalyzeArgs& a) {
   try {
+    if (a.profile) return packing_structure_command(a.run_file, a.bin_width, a.core_margin, a.json);
     return run_analysis(a);
   } catch (const std::invalid_argument& e) {
     // A lag, segment or rule that does not fit the run, or a frame that cannot be found: bad input.

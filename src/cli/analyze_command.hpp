@@ -6,6 +6,8 @@
 //
 // The analysis itself and the layout of ANALYSIS.h5 are in src/analysis/analysis_file.hpp;
 // -o alone (none of --pdf, --spectrum, --segments) computes and writes all three.
+// `granudrag analyze PACK.h5 --profile [--bin-width W] [--core-margin M] [--json]`: the
+// structure of a packing instead (packing_structure.hpp).
 #pragma once
 #include <CLI/CLI.hpp>
 
@@ -31,6 +33,10 @@ struct AnalyzeArgs {
   std::string output;
   std::string frame = "packing";  // of P(dx), the spectrum and the segments
   bool force = false;
+  // --profile: the structure of a packing file (packing_structure.hpp) instead of a run.
+  bool profile = false;
+  double bin_width = 0.1;
+  double core_margin = 2.0;
 };
 
 // Declares the subcommand and its options on `app`, filling `args`.

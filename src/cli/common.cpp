@@ -32,13 +32,26 @@ FireParams fire_params(const Config& c) {
   return fp;
 }
 
+PackingSpec packing_spec(const Config& c) {
+  PackingSpec s;
+  s.cylinder = c.cylinder();
+  s.n = grain_count(c.system.phi, c.system.radius, c.system.length, c.system.intruder_diameter);
+  s.phi = c.system.phi;
+  s.intruder_diameter = c.system.intruder_diameter;
+  s.seed = c.run.seed;
+  s.protocol = c.packing.protocol == "compress" ? PackingSpec::Protocol::Compress : PackingSpec::Protocol::Quench;
+  s.start_phi = c.packing.start_phi;
+  s.stages = c.packing.stages;
+  return s;
+}
+
 Packing prepare_packing(const Config& c) {
-  const Cylinder cyl{c.system.radius, c.system.length};
+  const PackingSpec spec = packing_spec(c);
   const FireParams fp = fire_params(c);
-  Progress bar("FIRE", fp.max_iterations);
+  const bool compress = spec.protocol == PackingSpec::Protocol::Compress;
+  Progress bar(compress ? fmt::format("FIRE x{}", spec.stages) : "FIRE", fp.max_iterations * (compress ? spec.stages : 1));
   bar.update(0);
-  Packing p = make_packing(cyl, c.system.phi, c.system.intruder_diameter, c.run.seed, fp,
-                           [&](long it, double fmax) { bar.update(it, fmt::format("max |f| {:.2e}", fmax)); });
+  Packing p = make_packing(spec, fp, [&](long it, double fmax) { bar.update(it, fmt::format("max |f| {:.2e}", fmax)); });
   bar.finish();
   p.config_toml = c.to_toml();
   return p;
@@ -52,7 +65,9 @@ void check_matches(const Packing& p, const Config& c) {
     throw ConfigError(fmt::format("{}: key 'packing.from': {} has {} = {}, the config {}", c.source,
                                   p.source, key, file, cfg));
   };
-  if (differ(p.cylinder.radius, c.system.radius)) mismatch("system.radius", p.cylinder.radius, c.system.radius);
+  // The file holds the engine's radius (the wall's surface; system.wall_contact).
+  if (differ(p.cylinder.radius, c.cylinder().radius))
+    mismatch("system.radius (the wall's surface, with system.wall_contact)", p.cylinder.radius, c.cylinder().radius);
   if (differ(p.cylinder.length, c.system.length)) mismatch("system.length", p.cylinder.length, c.system.length);
   if (differ(p.intruder.diameter, c.system.intruder_diameter))
     mismatch("system.intruder_diameter", p.intruder.diameter, c.system.intruder_diameter);

@@ -79,6 +79,10 @@ void check(const Config& c, const std::vector<std::string>& overridden) {
   const auto& sy = c.system;
   require(sy.radius >= 0.5 * sy.intruder_diameter + 1.0, "system.radius",
           "must be at least intruder_diameter / 2 + 1 (the intruder and a grain beside it)");
+  require(sy.wall_contact == "surface" || sy.wall == "smooth", "system.wall_contact",
+          "centre is a reading of the smooth wall; the bumpy wall's grains sit outside R");
+  require(c.packing.protocol != "compress" || c.packing.start_phi < sy.phi, "packing.start_phi",
+          "must be below system.phi: the compression starts looser than its target");
   require(sy.length >= 3.0 * (1.0 + c.engine.skin) && sy.length >= sy.intruder_diameter + 1.0,
           "system.length", "must be at least 3 (1 + skin) and intruder_diameter + 1");
   // The shortest contact is an undamped grain pair (mu = 1/2): damping only lengthens it.
@@ -155,9 +159,16 @@ long Config::total_steps() const {
   return run.steps > 0 ? run.steps : std::lround(run.duration / run.dt);
 }
 
+Cylinder Config::cylinder() const {
+  // The engine's radius is that of the surface the particles touch; with the contact at the
+  // centre it lies half a grain beyond R. N (grain_count) always counts from R.
+  const double surface = system.wall_contact == "centre" ? system.radius + kGrainRadius : system.radius;
+  return Cylinder{surface, system.length};
+}
+
 EngineParams Config::engine_params() const {
   EngineParams p;
-  p.cylinder = Cylinder{system.radius, system.length};
+  p.cylinder = cylinder();
   p.law = ContactLaw{contact.k, contact.zeta};
   p.law.mu = contact.friction;
   p.law.kt = contact.tangential_stiffness * contact.k;

@@ -29,7 +29,8 @@ struct Config {
     double intruder_diameter{};
     double radius{};
     double length{};
-    std::string wall;  // "smooth" or "bumpy"
+    std::string wall;          // "smooth" or "bumpy"
+    std::string wall_contact;  // "surface" (grains touch the wall at R) or "centre"
   } system;
   struct Contact {
     double k{};
@@ -61,6 +62,9 @@ struct Config {
     double tolerance{};  // largest residual force on a grain
     long max_iterations{};
     std::string from;  // a packing HDF5 file or a LAMMPS data file
+    std::string protocol;  // "quench" (FIRE from random positions) or "compress"
+    double start_phi{};    // compress: the packing fraction it starts from
+    long stages{};         // compress: affine steps from start_phi to phi, FIRE after each
   } packing;
   struct Engine {
     double skin{};
@@ -77,6 +81,7 @@ struct Config {
 
   long total_steps() const;
   EngineParams engine_params() const;
+  Cylinder cylinder() const;  // the engine's cylinder: the radius of the surface particles touch
   std::string to_toml() const;  // every key, resolved
 };
 

@@ -52,6 +52,14 @@ const std::vector<ConfigKey>& table() {
        .description = "the cylinder's wall: smooth (radial forces only) or bumpy (lined with fixed "
                       "grains, which take axial momentum; ARCHITECTURE.md \"Friction, the bumpy wall, gravity\")",
        .bind = member<&Config::system, &Config::System::wall>},
+      {.section = "system", .name = "wall_contact", .def = std::string_view("surface"),
+       .choices = {"surface", "centre"},
+       .roles = model | packing,
+       .description = "where the smooth wall at R meets a particle: surface (a grain touches it when "
+                      "its surface reaches R) or centre (when its centre does: the wall's surface "
+                      "sits at R + 1/2 for every particle, and N still counts from R)",
+       .relation = "centre only with system.wall = smooth",
+       .bind = member<&Config::system, &Config::System::wall_contact>},
       {.section = "contact", .name = "k", .def = 1.0,
        .min = 0.0, .min_open = true,
        .roles = model,
@@ -152,6 +160,26 @@ const std::vector<ConfigKey>& table() {
        .description = "start from this packing (HDF5 from granudrag pack, or a LAMMPS data file) "
                       "instead of making one (\"\": make one)",
        .bind = member<&Config::packing, &Config::Packing::from>},
+      {.section = "packing", .name = "protocol", .def = std::string_view("quench"),
+       .choices = {"quench", "compress"},
+       .roles = model | packing,
+       .description = "how a packing is made: quench (random positions at phi, FIRE) or compress "
+                      "(random positions at start_phi in a cylinder scaled up, then `stages` "
+                      "affine compressions to phi, FIRE after each: a slower protocol, which "
+                      "jams at a higher phi)",
+       .bind = member<&Config::packing, &Config::Packing::protocol>},
+      {.section = "packing", .name = "start_phi", .def = 0.5,
+       .min = 0.0, .max = 0.74, .min_open = true, .max_open = true,
+       .roles = model | packing,
+       .description = "compress: the packing fraction of the first placement",
+       .relation = "below system.phi when packing.protocol = compress",
+       .bind = member<&Config::packing, &Config::Packing::start_phi>},
+      {.section = "packing", .name = "stages", .def = 20L,
+       .min = 1.0,
+       .roles = model | packing,
+       .description = "compress: the affine compressions from start_phi to phi (equal ratios of "
+                      "phi), each followed by FIRE; more stages, a slower compression",
+       .bind = member<&Config::packing, &Config::Packing::stages>},
       {.section = "engine", .name = "skin", .def = 0.05,
        .min = 0.0, .max = 1.0, .min_open = true,
        .roles = tuning,

@@ -35,8 +35,24 @@ struct Packing {
   std::string source;       // the file it was read from, for messages
 };
 
-// The jamming protocol of SPEC.md: N from phi, random placement from `seed`, FIRE.
-Packing make_packing(const Cylinder& cyl, double phi, double intruder_diameter, long seed,
-                     const FireParams& fp, const std::function<void(long, double)>& progress = {});
+// What a packing is made of, and how.
+struct PackingSpec {
+  Cylinder cylinder;  // the engine's: its radius is the surface the particles touch
+  long n = 0;         // grains (grain_count from the nominal radius)
+  double phi = 0;     // nominal, recorded with the packing
+  double intruder_diameter = 1;
+  long seed = 1;
+  // quench: random positions in `cylinder`, FIRE. compress: random positions in the cylinder
+  // scaled by s0 = (phi / start_phi)^(1/3) (radius and length; the particles keep their
+  // size), then `stages` affine compressions by equal ratios of s down to 1, FIRE after each.
+  enum class Protocol { Quench, Compress } protocol = Protocol::Quench;
+  double start_phi = 0.5;
+  long stages = 20;
+};
+
+// A packing by its protocol; FIRE's report is the last minimisation's, with the iterations
+// and list builds of all of them. `progress` gets (iterations so far, max |f|).
+Packing make_packing(const PackingSpec& spec, const FireParams& fp,
+                     const std::function<void(long, double)>& progress = {});
 
 }  // namespace gd
