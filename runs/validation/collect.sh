@@ -118,6 +118,34 @@ if [ ${#transient_runs[@]} -gt 0 ]; then
   "$py" "$here/transients.py" "$gd" "${transient_runs[@]}" --csv "$docs/transients.csv"
 fi
 
+# per_packing_tables NAME [OPTION...]: the drag table of `runs` as NAME and, with more than
+# one packing (seed), one table per packing as NAME_sS, listed in `singles`.
+per_packing_tables() {
+  local name=$1 s r
+  shift
+  drag_table "$name" "$@"
+  local all=("${runs[@]}")
+  local seeds
+  seeds=$(printf '%s\n' "${all[@]}" | sed -n 's/.*_s\([0-9]*\)\.h5$/\1/p' | sort -un)
+  singles=()
+  if [ "$(echo "$seeds" | wc -l)" -gt 1 ]; then
+    for s in $seeds; do
+      runs=()
+      for r in "${all[@]}"; do case "$r" in *_s$s.h5) runs+=("$r") ;; esac; done
+      drag_table "${name}_s$s" "$@"
+      singles+=("${dest:-$docs}/${name}_s$s.csv")
+    done
+  fi
+  runs=("${all[@]}")
+}
+
+# docs/validation/READINGS.md: the readings' drag runs, over their packings and per packing.
+if runs_of readings_plateau; then
+  per_packing_tables readings_plateau
+  "$py" "$root/runs/plots/drag_law.py" "$docs/readings_plateau.csv" "$work/readings_plateau.h5" \
+    -o "$docs/readings_plateau.png" --log-law --title "phi 0.635, D 1, bumpy wall (packing's frame)"
+fi
+
 # Issue 17's yield-force study (docs/yield/YIELD.md): per sweep the drag table over its
 # packings and, with more than one, one table per packing (seed), whose brackets
 # yield_force.py draws beside the ensemble's.
@@ -126,18 +154,7 @@ mkdir -p "$ydocs"
 for sweep in yield_friction yield_gravity; do
   runs_of $sweep || continue
   name=drag_${sweep}_$scale
-  dest=$ydocs drag_table "$name" --allow-mixed
-  all=("${runs[@]}")
-  seeds=$(printf '%s\n' "${all[@]}" | sed -n 's/.*_s\([0-9]*\)\.h5$/\1/p' | sort -un)
-  singles=()
-  if [ "$(echo "$seeds" | wc -l)" -gt 1 ]; then
-    for s in $seeds; do
-      runs=()
-      for r in "${all[@]}"; do case "$r" in *_s$s.h5) runs+=("$r") ;; esac; done
-      dest=$ydocs drag_table "${name}_s$s" --allow-mixed
-      singles+=("$ydocs/${name}_s$s.csv")
-    done
-  fi
+  dest=$ydocs per_packing_tables "$name" --allow-mixed
   options=(--title "yield force, D 5 ($scale scale)")
   # Rows of one gravity do not name it (the sweep's figure gives it too).
   [ $sweep = yield_gravity ] && options+=(--gravity "[0.0, -0.001, 0.0]")

@@ -81,6 +81,10 @@ def main():
     ap.add_argument("--csv", default="")
     ap.add_argument("--profiles", default="", help="append the radial profiles to this CSV")
     ap.add_argument("--png", default="")
+    ap.add_argument("--profile-png", default="",
+                    help="draw the --profiles CSV: phi against the distance from the wall's surface, "
+                         "each reading at the phi of --profile-phi, averaged over seeds")
+    ap.add_argument("--profile-phi", default="0.62,0.635")
     a = ap.parse_args()
     done = read_rows(a.csv)
     have = {(r.get("reading", ""), float(r["phi"]), int(r["seed"])) for r in done}
@@ -134,6 +138,32 @@ def main():
         fig.suptitle("packings, R = 7.5, Lx = 60, D = 5")
         fig.tight_layout()
         pl.save(fig, a.png)
+    if a.profile_png:
+        draw_profiles(a.profiles, [float(p) for p in a.profile_phi.split(",")], a.profile_png)
+
+
+def draw_profiles(path, phis, png):
+    prof = {}
+    for r in read_rows(path):
+        key = (r["reading"], float(r["phi"]))
+        prof.setdefault(key, {}).setdefault((float(r["rho_lo"]), float(r["rho_hi"])), []).append(float(r["phi_shell"]))
+    fig, axes = pl.plt.subplots(1, len(phis), figsize=(5.0 * len(phis), 3.4), squeeze=False)
+    for ax, phi in zip(axes[0], phis):
+        for i, name in enumerate(sorted({k[0] for k in prof})):
+            shells = prof.get((name, phi))
+            if not shells:
+                continue
+            surface = max(hi for _, hi in shells)
+            pts = sorted((surface - 0.5 * (lo + hi), sum(v) / len(v)) for (lo, hi), v in shells.items())
+            ax.plot([p[0] for p in pts], [p[1] for p in pts], "-", color=f"C{i}", lw=1,
+                    label=f"{name} ({len(next(iter(shells.values())))} packings)")
+        ax.set_xlabel("distance from the wall's surface (grain diameters)")
+        ax.set_ylabel("phi of the shell")
+        ax.set_title(f"nominal phi {phi}")
+        ax.set_xlim(0, 7.5)
+        ax.legend(fontsize=7)
+    fig.tight_layout()
+    pl.save(fig, png)
 
 
 if __name__ == "__main__":

@@ -191,9 +191,43 @@ def readings_jamming_point(d):
                      "phi of the core there", "phi_J in 0.632-0.645 (claim 7)"], cells)
 
 
+def readings_duration(F):
+    """The run length of readings_plateau.yaml at a force (its force_overrides)."""
+    return 5000.0 if F < 0.0149 else 2000.0
+
+
+def readings_plateau(d):
+    """Claim 3 (i) and 2b under the bumpy wall: per force, each packing's V (steady window,
+    packing's frame) with the criterion of READINGS.md (V > 3 errors and travel >= 1 d),
+    the whole-run lab-frame V beside it, and how many packings move."""
+    per = {}
+    for s in (1, 2, 3):
+        path = os.path.join(d, f"readings_plateau_s{s}.csv")
+        if os.path.exists(path):
+            for r in rows(path):
+                per.setdefault(float(r["F_ex"]), {})[s] = r
+    if not per:  # one packing so far: the ensemble table is that packing's
+        for r in rows(os.path.join(d, "readings_plateau.csv")):
+            per.setdefault(float(r["F_ex"]), {})[1] = r
+    cells = []
+    for F, by in sorted(per.items()):
+        moving, texts, labs = 0, [], []
+        for s, r in sorted(by.items()):
+            V, e, Vr = float(r["V"]), float(r["V_err"]), float(r["V_run"])
+            travel = Vr * readings_duration(F)
+            ok = V > 3 * e and travel >= 1.0
+            moving += ok
+            texts.append(f"{V:.3g} +- {e:.2g} ({travel:.1f} d){'' if ok else ' held'}")
+            labs.append(f"{float(r['V_lab_run']):.3g}")
+        cells.append([g(F), "; ".join(texts), " / ".join(labs), f"{moving} of {len(by)}"])
+    return markdown(["F_ex", "V per packing (travel over the run)", "V_lab over the whole run",
+                     "packings moving"], cells)
+
+
 TABLES = {"protocol": protocol, "dt": dt, "transients": transients,
           "yield_brackets": yield_brackets, "yield_speeds": yield_speeds, "yield_drag": yield_drag,
-          "readings_jamming": readings_jamming, "readings_jamming_point": readings_jamming_point}
+          "readings_jamming": readings_jamming, "readings_jamming_point": readings_jamming_point,
+          "readings_plateau": readings_plateau}
 
 
 def main():
