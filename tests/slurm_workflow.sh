@@ -16,7 +16,18 @@ command -v snakemake > /dev/null || { echo "SKIP: snakemake is not installed"; e
 work=$(mktemp -d)
 source "$src/tests/slurm_cluster.sh"
 source "$src/tests/cli_lib.sh"  # fail, field, steps_of
-trap 'slurm_stop; rm -rf "$work"' EXIT
+# Processes the test stopped (part 2) are not left stopped behind a failure: at exit each one
+# that is still a stopped granudrag is killed (a pid of a process that ended may be reused).
+frozen=()
+unfreeze() {
+  local p
+  for p in "${frozen[@]}"; do
+    [ "$(cat "/proc/$p/comm" 2> /dev/null)" = granudrag ] &&
+      [ "$(awk '{print $3}' "/proc/$p/stat" 2> /dev/null)" = T ] && kill -KILL "$p"
+  done
+  return 0
+}
+trap 'unfreeze; slurm_stop; rm -rf "$work"' EXIT
 slurm_start "$work/cluster" || exit $?
 cp "$bin" "$work/granudrag"
 bin=$work/granudrag
@@ -92,6 +103,7 @@ freeze_run() {
       p=$(run_pid)
       [ -n "$p" ] || fail "the run file is at step $now but the run's process is gone"
       kill -STOP $p
+      frozen+=($p)
       now=$(steps_of "$f")
       [ "$now" -lt "$steps" ] || fail "the run finished (step $now) before it could be frozen"
       frozen_at=$now
