@@ -118,7 +118,7 @@ def main():
                      if all(energy(q) > 1e-12 for q in rows if float(q["phi"]) == float(r["phi"]))})
     print(f"{a.reading or 'this protocol'}: lowest jammed phi:", jammed[0] if jammed else "none in the range")
     if a.png:
-        fig, (a1, a2, a3) = pl.plt.subplots(1, 3, figsize=(11.0, 3.4))
+        fig, (a1, a2, a3, a4) = pl.plt.subplots(1, 4, figsize=(14.5, 3.4))
         readings = sorted({r.get("reading", "") for r in done})
         for i, name in enumerate(readings):
             rs = [r for r in done if r.get("reading", "") == name]
@@ -127,6 +127,9 @@ def main():
             a2.semilogy(phis, [max(energy(r), 1e-20) for r in rs], "o", color=f"C{i}", ms=4)
             if rs and "phi_core" in rs[0]:
                 a3.plot(phis, [float(r["phi_core"]) for r in rs], "o", color=f"C{i}", ms=4)
+                # z against the core's phi: does the core's density collapse the readings?
+                a4.plot([float(r["phi_core"]) for r in rs], [float(r["contact_number"]) for r in rs], "o",
+                        color=f"C{i}", ms=4)
         a1.axhline(6.0, color="0.6", lw=0.8, ls="--")
         a1.set_ylabel("mean contact number z")
         a2.set_ylabel("elastic energy per grain")
@@ -134,6 +137,10 @@ def main():
         for ax in (a1, a2, a3):
             ax.set_xlabel("nominal phi")
             ax.axvline(0.639, color="C3", lw=0.8, ls=":", label="paper's phi_J ~ 0.639 (bulk)")
+        a4.set_xlabel("phi of the core (rho < R - 2)")
+        a4.set_ylabel("mean contact number z")
+        a4.axhline(6.0, color="0.6", lw=0.8, ls="--")
+        a4.axvline(0.639, color="C3", lw=0.8, ls=":")
         a1.legend(fontsize=7)
         fig.suptitle("packings, R = 7.5, Lx = 60, D = 5")
         fig.tight_layout()

@@ -16,11 +16,12 @@ scan() {
     --csv "$out/readings_jamming.csv" --profiles "$out/readings_profiles.csv"
 }
 scan default 0.600,0.605,0.610,0.615,0.620,0.625,0.630,0.635,0.640,0.645
-scan compress 0.610,0.615,0.620,0.625,0.630,0.635,0.640,0.645 --set packing.protocol=compress
+# Above 0.625 every packing is jammed by then (as the quench's): the compressions stop there.
+scan compress 0.610,0.615,0.620,0.625 --set packing.protocol=compress
 # The bumpy wall's packings at 0.635 are known to be jammed (docs/yield: z 5.6-5.8).
 scan bumpy 0.615,0.620,0.625,0.630,0.635,0.640,0.645 --set system.wall=bumpy
 # The centre reading's wall surface is half a grain further out: its phi over the cylinder
 # it fills is 0.879x nominal (R 7.5), so it jams at a higher nominal phi.
-scan centre 0.645,0.66,0.68,0.70 --set system.wall_contact=centre
+scan centre 0.645,0.66,0.68,0.70,0.705,0.71 --set system.wall_contact=centre
 /usr/bin/python3 "$here/jamming.py" "$gd" --phi "" --csv "$out/readings_jamming.csv" --png "$out/readings_jamming.png" \
   --profiles "$out/readings_profiles.csv" --profile-png "$out/readings_profiles.png"
