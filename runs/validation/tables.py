@@ -217,7 +217,7 @@ def readings_plateau(d):
             travel = Vr * readings_duration(F)
             ok = V > 3 * e and travel >= 1.0
             moving += ok
-            texts.append(f"{V:.3g} +- {e:.2g} ({travel:.1f} d){'' if ok else ' held'}")
+            texts.append(f"s{s}: {V:.3g} +- {e:.2g} ({travel:.0f} d){'' if ok else ' held'}")
             labs.append(f"{float(r['V_lab_run']):.3g}")
         cells.append([g(F), "; ".join(texts), " / ".join(labs), f"{moving} of {len(by)}"])
     return markdown(["F_ex", "V per packing (travel over the run)", "V_lab over the whole run",
