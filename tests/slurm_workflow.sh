@@ -90,28 +90,27 @@ run_pid() {
     tr '\0' ' ' < "/proc/$p/cmdline" 2> /dev/null | grep -q " run .* -o full/long/work/" && echo "$p"
   done
 }
-# freeze_run STEP: waits until the run file holds a checkpoint beyond STEP, stops the run's
-# process (SIGSTOP) and sets frozen_at to the step the file holds then.
+# freeze_run STEP: waits until the run file holds a checkpoint beyond STEP (wait_progress,
+# while snakemake lives), stops the run's process (SIGSTOP) and sets frozen_at to the step
+# the file holds then.
 freeze_run() {
-  local f now p
-  for _ in $(seq 1 1200); do
-    kill -0 "$smpid" 2> /dev/null || fail "snakemake ended before the run passed step $1: $(tail -5 long1.log)"
+  local f="" now p
+  for _ in $(seq 1 1200); do  # the run file appears when its first job starts
     f=$(run_file)
-    now=0
-    [ -n "$f" ] && now=$(steps_of "$f")
-    if [ "${now:-0}" -gt "$1" ]; then
-      p=$(run_pid)
-      [ -n "$p" ] || fail "the run file is at step $now but the run's process is gone"
-      kill -STOP $p
-      frozen+=($p)
-      now=$(steps_of "$f")
-      [ "$now" -lt "$steps" ] || fail "the run finished (step $now) before it could be frozen"
-      frozen_at=$now
-      return 0
-    fi
+    [ -n "$f" ] && break
+    kill -0 "$smpid" 2> /dev/null || fail "snakemake ended before the run started: $(tail -5 long1.log)"
     sleep 0.1
   done
-  fail "the run file did not pass step $1 within 120 s"
+  [ -n "$f" ] || fail "no run file within 120 s"
+  wait_progress "$f" "$1" "$smpid" ||
+    fail "the run file did not pass step $1 (snakemake ended or 120 s passed): $(tail -5 long1.log)"
+  p=$(run_pid)
+  [ -n "$p" ] || fail "the run file is past step $1 but the run's process is gone"
+  kill -STOP $p
+  frozen+=($p)
+  now=$(steps_of "$f")
+  [ "$now" -lt "$steps" ] || fail "the run finished (step $now) before it could be frozen"
+  frozen_at=$now
 }
 freeze_run 0
 at=$frozen_at f=$(run_file)

@@ -15,8 +15,11 @@ import os
 import re
 import sys
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "plots"))
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "plots"))
 from yield_force import model_of, moving  # noqa: E402  (the yield criterion, written once)
+sys.path.insert(0, os.path.join(HERE, "..", "workflow"))
+import sweeps  # noqa: E402  (a sweep file's run length per force, as the workflow reads it)
 
 
 def rows(path):
@@ -191,9 +194,15 @@ def readings_jamming_point(d):
                      "phi of the core there", "phi_J in 0.632-0.645 (claim 7)"], cells)
 
 
-def readings_duration(F):
-    """The run length of readings_plateau.yaml at a force (its force_overrides)."""
-    return 5000.0 if F < 0.0149 else 2000.0
+def sweep_duration(name, F):
+    """The run length of runs/sweeps/NAME.yaml at the force F_ex: its overrides' run.duration,
+    or that of the first force_overrides entry that holds (by F_ex; F_norm is not used)."""
+    path = os.path.join(HERE, "..", "sweeps", f"{name}.yaml")
+    with open(path) as f:
+        sw = sweeps.yaml.safe_load(f)
+    sets = {**(sw.get("overrides") or {}),
+            **sweeps._force_override(sw.get("force_overrides") or [], F, float("nan"), {}, path)}
+    return float(sets["run.duration"])
 
 
 def readings_plateau(d):
@@ -214,7 +223,7 @@ def readings_plateau(d):
         moving, texts, labs = 0, [], []
         for s, r in sorted(by.items()):
             V, e, Vr = float(r["V"]), float(r["V_err"]), float(r["V_run"])
-            travel = Vr * readings_duration(F)
+            travel = Vr * sweep_duration("readings_plateau", F)
             ok = V > 3 * e and travel >= 1.0
             moving += ok
             texts.append(f"s{s}: {V:.3g} +- {e:.2g} ({travel:.0f} d){'' if ok else ' held'}")

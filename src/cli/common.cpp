@@ -66,15 +66,15 @@ void check_matches(const Packing& p, const Config& c) {
                                   p.source, key, file, cfg));
   };
   // The file holds the engine's radius (the wall's surface; system.wall_contact).
-  if (differ(p.cylinder.radius, c.cylinder().radius))
-    mismatch("system.radius (the wall's surface, with system.wall_contact)", p.cylinder.radius, c.cylinder().radius);
+  const PackingSpec spec = packing_spec(c);
+  if (differ(p.cylinder.radius, spec.cylinder.radius))
+    mismatch("system.radius (the wall's surface, with system.wall_contact)", p.cylinder.radius, spec.cylinder.radius);
   if (differ(p.cylinder.length, c.system.length)) mismatch("system.length", p.cylinder.length, c.system.length);
   if (differ(p.intruder.diameter, c.system.intruder_diameter))
     mismatch("system.intruder_diameter", p.intruder.diameter, c.system.intruder_diameter);
-  const long n = grain_count(c.system.phi, c.system.radius, c.system.length, c.system.intruder_diameter);
-  if (long(p.grains.size()) != n)
+  if (long(p.grains.size()) != spec.n)
     throw ConfigError(fmt::format("{}: key 'packing.from': {} has {} grains; phi = {} needs {}", c.source,
-                                  p.source, p.grains.size(), c.system.phi, n));
+                                  p.source, p.grains.size(), c.system.phi, spec.n));
 }
 
 // A packing is made against its own wall (FIRE sees the bumpy wall's grains); one made

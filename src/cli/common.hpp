@@ -11,6 +11,8 @@ namespace gd {
 int apply_threads(const Config& c);
 
 FireParams fire_params(const Config& c);
+// What the config's packing is made of (N from phi and R, the engine's cylinder) and how.
+PackingSpec packing_spec(const Config& c);
 
 // Makes the config's packing with FIRE, showing progress.
 Packing prepare_packing(const Config& c);

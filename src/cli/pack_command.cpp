@@ -11,14 +11,14 @@ int pack_command(const Config& c, const std::string& out, bool force, int argc, 
   const int threads = apply_threads(c);
   // Refuse before minimising, not after: the check is repeated when the file is written.
   { AtomicFile probe(out, force ? Overwrite::Allow : Overwrite::Refuse); }
-  const long n = grain_count(c.system.phi, c.system.radius, c.system.length, c.system.intruder_diameter);
+  const PackingSpec spec = packing_spec(c);
   fmt::print("granudrag pack ({}): N = {} grains from phi = {} (SPEC.md: N = round(phi (6 R^2 Lx - D^3))), "
-             "{} threads\n", c.source, n, c.system.phi, threads);
-  if (c.packing.protocol == "compress")
-    fmt::print("compression from phi {} in {} stages, FIRE after each\n", c.packing.start_phi, c.packing.stages);
-  if (c.system.wall_contact == "centre")
+             "{} threads\n", c.source, spec.n, c.system.phi, threads);
+  if (spec.protocol == PackingSpec::Protocol::Compress)
+    fmt::print("compression from phi {} in {} stages, FIRE after each\n", spec.start_phi, spec.stages);
+  if (spec.cylinder.radius != c.system.radius)
     fmt::print("the wall meets the grains' centres at R = {}: its surface at {}\n", c.system.radius,
-               c.cylinder().radius);
+               spec.cylinder.radius);
   const Packing p = prepare_packing(c);
   Provenance prov = current_provenance(threads, argc, argv);
   prov.inputs.emplace_back(c.source, file_hash(c.source));
