@@ -1,5 +1,9 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
+# The interpreter of the Python tools and their tests: Debian's, where python3-numpy,
+# python3-h5py, python3-matplotlib and python3-pytest install (another python3 first on
+# PATH may lack them).
+set(GRANUDRAG_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with numpy, h5py, matplotlib, pytest")
 
 set(GRANUDRAG_TEST_SOURCES
   test_cell_list.cpp test_neighbor_list.cpp test_forces.cpp test_collisions.cpp
@@ -65,9 +69,12 @@ set_tests_properties(lammps.same_trajectory PROPERTIES SKIP_RETURN_CODE 77 TIMEO
 add_test(NAME lammps.friction_trajectory
          COMMAND ${PROJECT_SOURCE_DIR}/bench/lammps/compare_friction.sh $<TARGET_FILE:granudrag>)
 set_tests_properties(lammps.friction_trajectory PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
-# The sweep workflow's cost estimate with friction (runs/workflow/sweeps.py).
-add_test(NAME sweeps.costs
-         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/sweep_costs.py $<TARGET_FILE:granudrag> ${PROJECT_SOURCE_DIR})
+# The Python tools (python/granudrag_tools): their physics against this binary's, the
+# report tables on a committed fixture, the sweep expansion (pytest, python/tests).
+add_test(NAME python.tools
+         COMMAND ${GRANUDRAG_PYTHON} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/python/tests)
+set_tests_properties(python.tools PROPERTIES LABELS python TIMEOUT 300
+  ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/python;GRANUDRAG_BIN=$<TARGET_FILE:granudrag>")
 # The sweep workflow end to end at scale=small (runs/Snakefile; skipped without snakemake).
 add_test(NAME workflow.small
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/workflow_small.sh $<TARGET_FILE:granudrag> ${PROJECT_SOURCE_DIR})

@@ -11,7 +11,7 @@
 # dt 0.005 and skin 0.1: validation item 6 finds V unchanged from dt 1e-3 within 1.4
 # errors in both regimes at phi 0.60, D 5 (5x fewer steps).
 # Expected cost: 700 runs, about 71 core-hours (print it with
-#   /usr/bin/python3 runs/workflow/sweeps.py fig2).
+#   python/run sweeps fig2).
 description: "Fig. 2: drag law, phi 0.550-0.620, D 1, 3, 5"
 cases: [[0.550, 5], [0.600, 1], [0.600, 3], [0.600, 5], [0.620, 1], [0.620, 3], [0.620, 5]]
 F_norm: [0.0001, 0.0003, 0.001, 0.002, 0.005, 0.01, 0.02, 0.05, 0.1, 0.2]  # 0.5: grains pushed through the k = 1 wall (VALIDATION.md)

@@ -11,7 +11,7 @@
 # from creep at V ~ 1e-4 (half a diameter).
 # Expected cost: 900 runs, about 200 core-hours, 120 of them the D = 10 cylinder
 # (R 15, Lx 120: 102,235 grains); print it with
-#   /usr/bin/python3 runs/workflow/sweeps.py fig3.
+#   python/run sweeps fig3.
 description: "Fig. 3: drag law, phi 0.635-0.645, D 1-10"
 cases: [[0.635, 1], [0.635, 3], [0.635, 5], [0.635, 10], [0.640, 5], [0.645, 5]]
 F_norm: [0.002, 0.005, 0.01, 0.015, 0.02, 0.022, 0.024, 0.026, 0.028, 0.03, 0.035, 0.04, 0.05, 0.1, 0.2]

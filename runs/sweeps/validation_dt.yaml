@@ -4,7 +4,7 @@
 # phi 0.635, D 1 (the plateau, 0.016, F_ex 0.020; above it, 0.1), sampled every 100
 # steps. Runs of 400 time units (30 to 200 grain diameters of
 # travel), the plateau 2,000 (V ~ 10^-2: 20 diameters).
-# Compared by runs/validation/dt_check.py, not by a drag table (dt varies within a row).
+# Compared by python/granudrag_tools/validation/dt_check.py, not by a drag table (dt varies within a row).
 description: "Validation: V against the time step"
 cases: [[0.600, 5], [0.635, 1]]
 F_norm: [0.016, 0.1]

@@ -3,7 +3,7 @@
 # between all particles, along the smooth wall (the packing can slide as a whole) and the
 # bumpy one (lined with fixed grains: it cannot). Packings are made frictionless (FIRE)
 # against their own wall; friction is switched on when the pull starts.
-# Criterion for the yield force F_y (runs/plots/yield_force.py): the intruder "does not
+# Criterion for the yield force F_y (python/granudrag_tools/plots/yield_force.py): the intruder "does not
 # advance" when its speed relative to the packing, over the steady window of a run of
 # 1,000 time units, is below 3 errors or below 1e-3 (one grain diameter in 1,000 t.u.);
 # F_y lies between the largest such force and the smallest force that moves it.

@@ -7,7 +7,7 @@
 #     defaults: build/release/granudrag, runs/out, full
 #
 # The LAMMPS comparison and the jamming scan run their codes themselves
-# (runs/validation/lammps_drag.py, jamming.py); run_all.sh calls all of it.
+# (granudrag_tools.validation.lammps_drag, jamming.py); run_all.sh calls all of it.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
@@ -15,7 +15,7 @@ gd=$(realpath "${1:-$root/build/release/granudrag}")
 out=$(realpath "${2:-$root/runs/out}")
 scale=${3:-full}
 docs=${DOCS:-$root/docs/validation}
-py=/usr/bin/python3
+py=$root/python/run  # granudrag_tools with the interpreter that has numpy, h5py, matplotlib
 mkdir -p "$docs"
 base=$out/$scale
 work=$(mktemp -d)
@@ -25,11 +25,11 @@ if [ -d "$base/validation_dt/runs" ]; then
   # The points of the earlier table that these runs do not cover stay (a partial rerun).
   keep=()
   [ -e "$docs/dt_check.csv" ] && cp "$docs/dt_check.csv" "$work/dt_check_before.csv" && keep=(--keep "$work/dt_check_before.csv")
-  "$py" "$here/dt_check.py" "$gd" "$base/validation_dt/runs" "${keep[@]}" --csv "$docs/dt_check.csv" \
+  "$py" validation.dt_check "$gd" "$base/validation_dt/runs" "${keep[@]}" --csv "$docs/dt_check.csv" \
     --png "$docs/dt_check.png"
 fi
 if [ -d "$base/validation_protocol/runs" ]; then
-  "$py" "$here/protocol.py" "$gd" "$base/validation_protocol/runs" --csv "$docs/protocol.csv"
+  "$py" validation.protocol "$gd" "$base/validation_protocol/runs" --csv "$docs/protocol.csv"
 fi
 # runs_of SWEEP [GLOB]: the finished runs of a validation sweep into the array `runs`,
 # leaving out those whose path matches GLOB; returns 1 when there are none.
@@ -50,7 +50,7 @@ runs_of() {
 drag_table() {
   local name=$1 to=${dest:-$docs}
   shift
-  "$gd" drag-table "${runs[@]}" -o "$to/$name.csv" --h5 "$work/$name.h5" "$@" --force > "$to/$name.txt"
+  "$gd" drag-table "${runs[@]}" -o "$to/$name.csv" --h5 "$work/$name.h5" "$@" --force | grep -v "^wrote " > "$to/$name.txt"
 }
 
 # Normalised drag 0.5 is left out: at D 3 and 5 it pushes grains through the wall, at
@@ -60,27 +60,27 @@ if runs_of validation_fig2 '*_D1_F0.6_s*.h5'; then
   # phi 0.60: the collapse by (D + 1)^2).
   name=drag_fig2$([ "$scale" = quick ] || echo "_$scale")
   drag_table "$name"
-  "$py" "$root/runs/plots/drag_law.py" "$docs/$name.csv" "$work/$name.h5" -o "$docs/$name.png" \
+  "$py" plots.drag_law "$docs/$name.csv" "$work/$name.h5" -o "$docs/$name.png" \
     --title "Drag below jamming (packing's frame)"
 fi
 if runs_of validation_fig3; then
   # Claims 2a, 2c and 3 at and above jamming: D 3 and 5 at phi 0.635, D 5 at 0.640 and
   # 0.645 (the drag against phi, and at 0.645 the force that moves the intruder).
   drag_table drag_fig3
-  "$py" "$root/runs/plots/drag_law.py" "$docs/drag_fig3.csv" "$work/drag_fig3.h5" -o "$docs/drag_fig3.png" \
+  "$py" plots.drag_law "$docs/drag_fig3.csv" "$work/drag_fig3.h5" -o "$docs/drag_fig3.png" \
     --title "Drag at and above jamming (packing's frame)"
 fi
 if runs_of validation_fig7; then
   # Claim 5 (Fig. 7): zeta 0.1, 1, 10 at phi 0.60 and 0.62, D 5 against each one's linear law.
   drag_table drag_zeta --allow-mixed
-  "$py" "$root/runs/plots/zeta.py" "$docs/drag_zeta.csv" -o "$docs/drag_zeta.png" \
+  "$py" plots.zeta "$docs/drag_zeta.csv" -o "$docs/drag_zeta.png" \
     --title "phi 0.60 and 0.62, D 5: the drag at three zeta (packing's frame)"
 fi
 if runs_of validation_yield; then
   # Claim (i) at phi 0.645, D 5: the drag table (V in the packing's frame beside V_lab)
-  # and the yield-force bracket of runs/plots/yield_force.py.
+  # and the yield-force bracket of granudrag_tools.plots.yield_force.
   drag_table drag_yield
-  "$py" "$root/runs/plots/yield_force.py" "$docs/drag_yield.csv" -o "$work/yield.png" \
+  "$py" plots.yield_force "$docs/drag_yield.csv" -o "$work/yield.png" \
     --title "Yield force, phi 0.645, D 5"
   cp "$work/yield.csv" "$docs/yield_bracket.csv"
 fi
@@ -91,7 +91,7 @@ if runs_of validation_plateau '*_F0.5_s*.h5'; then
   # per run the moments of P(dx) at lag 0.1 and the stick-slip intervals, from the
   # analyses the sweep made with its analysis options.
   drag_table drag_plateau
-  "$py" "$root/runs/plots/drag_law.py" "$docs/drag_plateau.csv" "$work/drag_plateau.h5" -o "$docs/drag_plateau.png" \
+  "$py" plots.drag_law "$docs/drag_plateau.csv" "$work/drag_plateau.h5" -o "$docs/drag_plateau.png" \
     --log-law --title "phi 0.635, D 1: the plateau (packing's frame)"
   analyses=()
   for r in "${runs[@]}"; do
@@ -99,23 +99,23 @@ if runs_of validation_plateau '*_F0.5_s*.h5'; then
     [ -e "$a" ] || { echo "collect.sh: no analysis $a (run the validation_plateau sweep to its end)" >&2; exit 1; }
     analyses+=("$a")
   done
-  "$py" "$here/plateau.py" "${analyses[@]}" --csv "$docs/plateau.csv"
-  "$py" "$root/runs/plots/moments.py" "${analyses[@]}" -o "$docs/plateau_moments.png" \
+  "$py" validation.plateau "${analyses[@]}" --csv "$docs/plateau.csv"
+  "$py" plots.moments "${analyses[@]}" -o "$docs/plateau_moments.png" \
     --title "phi 0.635, D 1: moments of P(dx) at lag 0.1"
   pdfs=() ts=()
   for a in "${analyses[@]}"; do
     case "$a" in *_F0.02_s1.h5) pdfs+=("$a") ;; *_F0.036_s1.h5) ts+=("$a") ;; esac
   done
-  [ ${#pdfs[@]} -gt 0 ] && "$py" "$root/runs/plots/displacement_pdf.py" "${pdfs[@]}" -o "$docs/plateau_pdf.png" \
+  [ ${#pdfs[@]} -gt 0 ] && "$py" plots.displacement_pdf "${pdfs[@]}" -o "$docs/plateau_pdf.png" \
     --title "phi 0.635, D 1: P(dx) at lag 0.1"
-  [ ${#ts[@]} -gt 0 ] && "$py" "$root/runs/plots/time_series.py" "${ts[0]}" -o "$docs/plateau_time_series.png" \
+  [ ${#ts[@]} -gt 0 ] && "$py" plots.time_series "${ts[0]}" -o "$docs/plateau_time_series.png" \
     --title "phi 0.635, D 1, F_ex 0.036"
 fi
 transient_runs=()
 runs_of validation_protocol && transient_runs+=("${runs[@]}")
 runs_of validation_fig2 && transient_runs+=("${runs[@]}")
 if [ ${#transient_runs[@]} -gt 0 ]; then
-  "$py" "$here/transients.py" "$gd" "${transient_runs[@]}" --csv "$docs/transients.csv"
+  "$py" validation.transients "$gd" "${transient_runs[@]}" --csv "$docs/transients.csv"
 fi
 
 # per_packing_tables NAME [OPTION...]: the drag table of `runs` as NAME and, with more than
@@ -142,7 +142,7 @@ per_packing_tables() {
 # docs/validation/READINGS.md: the readings' drag runs, over their packings and per packing.
 if runs_of readings_plateau; then
   per_packing_tables readings_plateau
-  "$py" "$root/runs/plots/drag_law.py" "$docs/readings_plateau.csv" "$work/readings_plateau.h5" \
+  "$py" plots.drag_law "$docs/readings_plateau.csv" "$work/readings_plateau.h5" \
     -o "$docs/readings_plateau.png" --log-law --title "phi 0.635, D 1, bumpy wall (packing's frame)"
 fi
 
@@ -159,11 +159,11 @@ for sweep in yield_friction yield_gravity; do
   # Rows of one gravity do not name it (the sweep's figure gives it too).
   [ $sweep = yield_gravity ] && options+=(--gravity "[0.0, -0.001, 0.0]")
   [ ${#singles[@]} -gt 0 ] && options+=(--packings "${singles[@]}")
-  "$py" "$root/runs/plots/yield_force.py" "$ydocs/$name.csv" -o "$ydocs/${sweep}_$scale.png" "${options[@]}"
+  "$py" plots.yield_force "$ydocs/$name.csv" -o "$ydocs/${sweep}_$scale.png" "${options[@]}"
 done
 if runs_of yield_drag; then
   dest=$ydocs drag_table drag_yield_drag --allow-mixed
-  "$py" "$root/runs/plots/drag_law.py" "$ydocs/drag_yield_drag.csv" "$work/drag_yield_drag.h5" \
+  "$py" plots.drag_law "$ydocs/drag_yield_drag.csv" "$work/drag_yield_drag.h5" \
     -o "$ydocs/yield_drag.png" --title "phi 0.62, D 5: mu 0.3 beside mu 0 (packing's frame)"
 fi
 echo "collected into $docs and $ydocs"

@@ -2,17 +2,18 @@
 # runs/validation/readings.sh GRANUDRAG [OUTDIR]: item 1 of docs/validation/READINGS.md, the
 # jamming point of every reading of the paper's protocol: packings of the D = 5 system at
 # phi around each reading's jamming point, three seeds, with z, energy, the radial profile
-# and the bond order (runs/validation/jamming.py). OUTDIR (default docs/validation) gets
+# and the bond order (granudrag_tools.validation.jamming). OUTDIR (default docs/validation) gets
 # readings_jamming.csv, readings_profiles.csv and readings_jamming.png. Resumable: a
 # packing already in the CSV is not made again, so the script can be stopped and started.
 set -euo pipefail
 gd=$(realpath "$1")
 here=$(dirname "$(realpath "$0")")
-out=$(realpath "${2:-$here/../../docs/validation}")
+root=$(realpath "$here/../..")
+out=$(realpath "${2:-$root/docs/validation}")
 scan() {
   local name=$1 phis=$2
   shift 2
-  /usr/bin/python3 "$here/jamming.py" "$gd" --reading "$name" "$@" --phi "$phis" --seeds 1,2,3 \
+  "$root/python/run" validation.jamming "$gd" --reading "$name" "$@" --phi "$phis" --seeds 1,2,3 \
     --csv "$out/readings_jamming.csv" --profiles "$out/readings_profiles.csv"
 }
 scan default 0.600,0.605,0.610,0.615,0.620,0.625,0.630,0.635,0.640,0.645
@@ -23,5 +24,5 @@ scan bumpy 0.615,0.620,0.625,0.630,0.635,0.640,0.645 --set system.wall=bumpy
 # The centre reading's wall surface is half a grain further out: its phi over the cylinder
 # it fills is 0.879x nominal (R 7.5), so it jams at a higher nominal phi.
 scan centre 0.645,0.66,0.68,0.70,0.705,0.71 --set system.wall_contact=centre
-/usr/bin/python3 "$here/jamming.py" "$gd" --phi "" --csv "$out/readings_jamming.csv" --png "$out/readings_jamming.png" \
+"$root/python/run" validation.jamming "$gd" --phi "" --csv "$out/readings_jamming.csv" --png "$out/readings_jamming.png" \
   --profiles "$out/readings_profiles.csv" --profile-png "$out/readings_profiles.png"

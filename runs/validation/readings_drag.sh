@@ -20,4 +20,4 @@ for s in "${sweeps[@]}"; do
   snakemake -s runs/Snakefile --cores "$cores" --config sweep="$s" granudrag="$gd" --keep-going
 done
 runs/validation/collect.sh "$gd"
-/usr/bin/python3 runs/validation/tables.py docs/validation --fill docs/validation/READINGS.md
+python/run validation.tables docs/validation --fill docs/validation/READINGS.md

@@ -25,11 +25,11 @@ docs=$root/docs/validation
 if [ "$scale" = quick ]; then
   docs=$root/runs/out/quick/docs
   mkdir -p "$docs"
-  /usr/bin/python3 "$here/lammps_drag.py" "$gd" --forces 2.0 --duration 30 --from 10 --csv "$docs/lammps_drag.csv"
+  "$root/python/run" validation.lammps_drag "$gd" --forces 2.0 --duration 30 --from 10 --csv "$docs/lammps_drag.csv"
 else
-  /usr/bin/python3 "$here/lammps_drag.py" "$gd" --forces 0.5,2.0 --duration 80 --from 25 \
+  "$root/python/run" validation.lammps_drag "$gd" --forces 0.5,2.0 --duration 80 --from 25 \
     --csv "$docs/lammps_drag.csv"
-  /usr/bin/python3 "$here/jamming.py" "$gd" --phi 0.60,0.62,0.63,0.635,0.64,0.645 --max-iterations 100000 \
+  "$root/python/run" validation.jamming "$gd" --phi 0.60,0.62,0.63,0.635,0.64,0.645 --max-iterations 100000 \
     --csv "$docs/jamming.csv" --png "$docs/jamming.png"
 fi
 DOCS="$docs" "$here/collect.sh" "$gd" "$root/runs/out" "$scale"

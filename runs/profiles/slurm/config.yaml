@@ -9,7 +9,7 @@
 # submits and watches the jobs; nothing is lost if it dies, start it again). Put
 # account/partition into SBATCH_ACCOUNT / SBATCH_PARTITION (sbatch reads them), or add
 # --account=... --partition=... to `cluster:` below. --time comes from
-# runs/workflow/sweeps.py: grains x steps x the measured cost per particle-step per core
+# python/granudrag_tools/sweeps.py: grains x steps x the measured cost per particle-step per core
 # at the run's thread count (the median of the finished runs under the output folder at
 # that count) / threads x 2 + 10 min, or with none measured 40 ns / (0.5 x threads) + 10
 # min; capped at --config max_runtime=MINUTES (default 2880 = 2 days; set it to your

@@ -1,7 +1,6 @@
-#!/usr/bin/python3
-"""runs/validation/dt_check.py: V against the time step (validation item 6).
+"""granudrag_tools.validation.dt_check: V against the time step (validation item 6).
 
-    /usr/bin/python3 runs/validation/dt_check.py GRANUDRAG RUNS_DIR [--csv OUT.csv] [--png OUT.png]
+    python/run validation.dt_check GRANUDRAG RUNS_DIR [--csv OUT.csv] [--png OUT.png]
 
 RUNS_DIR holds the finished runs of runs/sweeps/validation_dt.yaml (OUTDIR/full/
 validation_dt/runs). Each run is summarised by `granudrag analyze --json` (V in the
@@ -20,17 +19,15 @@ import sys
 import h5py
 import numpy as np
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "plots"))
-import plotlib as pl  # noqa: E402
+from .. import plotting as pl
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import vlib  # noqa: E402
+from .. import files as gf, physics
 
 
 def summary(gd, path):
-    s = vlib.analyze_json(gd, path)
+    s = gf.analyze_json(gd, path)
     with h5py.File(path, "r") as f:
-        cfg = pl.run_config(f)
+        cfg = gf.run_config(f)
     s["dt"] = float(cfg["run"]["dt"])
     s["path"] = path
     return s
@@ -95,7 +92,7 @@ def main():
           and len([r for r in rows if r["dt"] == dt]) == len(groups)]
     print("dt passing at every point:", ", ".join(f"{d:g}" for d in ok) or "none")
     if a.csv:
-        vlib.write_csv(a.csv, rows)
+        gf.write_csv(a.csv, rows)
     if a.png:
         # V / V_ref where the reference moves; where it is at rest (V within 3 errors of 0,
         # the arrested plateau point) a ratio means nothing: V itself, in its own panel.

@@ -1,7 +1,7 @@
-"""runs/workflow/sweeps.py: reads the sweep files of runs/sweeps/ and expands them into
+"""granudrag_tools.sweeps: reads the sweep files of runs/sweeps/ and expands them into
 the packings, runs, analyses, drag tables and figures that runs/Snakefile builds, and
 estimates their cost. Plain Python (PyYAML, tomllib): the Snakefile imports it, and
-`/usr/bin/python3 runs/workflow/sweeps.py SWEEP.yaml [--scale small]` prints the
+`python/run sweeps SWEEP.yaml [--scale small]` prints the
 expansion and the estimate without snakemake.
 
 A sweep file (YAML; every key but the lists of forces optional):
@@ -30,7 +30,7 @@ A sweep file (YAML; every key but the lists of forces optional):
                                         # leave --pdf or --spectrum out (default true)
     allow_mixed: false                  # drag-table --allow-mixed (default: true when
                                         # `vary` changes the model)
-    figures:                            # what runs/plots/ draws from this sweep
+    figures:                            # what granudrag_tools.plots draws from this sweep
       - {name: fig2_drag_law, plot: drag_law, options: {log-law: true}}
       - {name: fig4_time_series, plot: time_series, select: {F_ex: 0.036, seed: 1}}
     quick: {...}                        # keys replacing the above at --config scale=quick
@@ -60,16 +60,8 @@ import tomllib
 
 import yaml
 
-# The cost of the time loop where no finished run says better (measured_ns): ~40 ns per
-# particle-step per core (13 ns on one core of the Zen 5 machine of bench/LOG.md,
-# 63 ns on a 2.0 GHz Xeon; docs/validation/VALIDATION.md).
-NS_PER_PARTICLE_STEP = 40.0
-# A frictional particle-step (contact.friction > 0) costs this many frictionless ones
-# (12,478 grains: 3.2-3.4x on the machine of bench/RESULTS.md "Friction", 4.5-5.6x on
-# the faster AVX-512 one of bench/LOG.md 2026-12-19, whose frictionless step gains more).
-# Estimates and Slurm limits scale frictional runs by it, and measured costs of
-# frictional runs are divided by it.
-FRICTION_COST = 4.7
+from . import physics
+from .measured import FRICTION_COST, NS_PER_PARTICLE_STEP
 
 
 def frictional(cfg: dict) -> bool:
@@ -175,20 +167,6 @@ def tag_value(v) -> str:
     if isinstance(v, (list, tuple)):
         return "x".join(fmt_num(float(c)) for c in v)
     return str(v)
-
-
-def mass_ratio(D: float) -> float:
-    return D**3 / (D**3 + 1.0)
-
-
-def normaliser(phi: float, D: float) -> float:
-    """F_drag / normaliser is the drag axis of Figs. 2, 3 and 7: m_r (D + 1)^2 phi."""
-    return mass_ratio(D) * (D + 1.0) ** 2 * phi
-
-
-def grain_count(phi: float, D: float, R: float, Lx: float) -> int:
-    """SPEC.md: N = round(phi (6 R^2 Lx - D^3))."""
-    return int(round(phi * (6.0 * R * R * Lx - D**3)))
 
 
 def _toml_value(v) -> str:
@@ -394,9 +372,9 @@ def expand(sw: dict, repo: str, resolve: Resolver, threads_override: int | None 
         if "F_ex" in sw:
             forces = [float(f) for f in _as_list(sw["F_ex"], "F_ex", path)]
         else:
-            forces = [float(f"{float(f) * normaliser(phi, D):.3g}") for f in _as_list(sw["F_norm"], "F_norm", path)]
+            forces = [float(f"{float(f) * physics.normaliser(phi, D):.3g}") for f in _as_list(sw["F_norm"], "F_norm", path)]
         for F in forces:
-            Fn = F / normaliser(phi, D)
+            Fn = F / physics.normaliser(phi, D)
             for vals in vary_values:
                 extra = _force_override(force_overrides, F, Fn, dict(zip(vary_keys, vals)), path)
                 common = {**overrides, **extra, **dict(zip(vary_keys, vals)),
@@ -407,7 +385,7 @@ def expand(sw: dict, repo: str, resolve: Resolver, threads_override: int | None 
                 _check_lag(lag, cfg, path)
                 R, Lx = cfg["system"]["radius"], cfg["system"]["length"]
                 steps = cfg["run"]["steps"] or int(round(cfg["run"]["duration"] / cfg["run"]["dt"]))
-                N = grain_count(phi, D, R, Lx)
+                N = physics.grain_count(phi, D, R, Lx)
                 for seed in seeds:
                     pack_sets = {k: v for k, v in common.items() if k in for_packing}
                     pack_tag = "".join(f"_{k.split('.')[-1]}{tag_value(v)}" for k, v in zip(vary_keys, vals)

@@ -1,29 +1,29 @@
-#!/usr/bin/python3
 """Fig. 5: the distribution P(dx) of the intruder's displacement over the lag (0.1 time
 units in the paper), one panel per analysis file (granudrag analyze -o, with --pdf:
 /pdf/{bin_edges, density, gaussian} and its attributes lag, skewness, excess_kurtosis),
 ordered by F_ex, with the Gaussian of the same mean and variance (dashed), on a log
 density axis.
 
-    displacement_pdf.py ANALYSIS.h5... -o FIG.png [--linear] [--title T]
+    python/run plots.displacement_pdf ANALYSIS.h5... -o FIG.png [--linear] [--title T]
 """
 
 import numpy as np
 from matplotlib.ticker import MaxNLocator
 
-import plotlib as pl
-from plotlib import plt
+from .. import files as gf, physics
+from .. import plotting as pl
+from ..plotting import plt
 
 
 def draw(args):
-    items = pl.each_with(args.inputs, "pdf", ["bin_edges", "density", "gaussian"])
+    items = gf.each_with(args.inputs, "pdf", ["bin_edges", "density", "gaussian"])
     items.sort(key=lambda it: (it[1]["F_ex"], it[0]))
     n = len(items)
     fig, axes = plt.subplots(1, n, figsize=(3.2 * n, 3.4), squeeze=False)
     for k, (ax, (path, s, d, a)) in enumerate(zip(axes[0], items)):
         e, p, g = d["bin_edges"], d["density"], d["gaussian"]
         if e.size != p.size + 1 or g.size != p.size:
-            pl.warn(f"{path}: /pdf has {e.size} edges for {p.size} bins; skipped")
+            gf.warn(f"{path}: /pdf has {e.size} edges for {p.size} bins; skipped")
             continue
         c = 0.5 * (e[1:] + e[:-1])
         ax.step(c, np.where(p > 0, p, np.nan), where="mid", color="C0", lw=1, label="$P(\\Delta x)$")

@@ -1,4 +1,3 @@
-#!/usr/bin/python3
 """Figs. 2 and 3: the drag against V on log-log axes, one symbol series per (phi, D),
 with the collision model (1 + e) V^2 (solid) and the linear law zeta / (1 - e) V
 (dashed), the drag normalised by m_r (D + 1)^2 phi (so both models are one line per
@@ -11,24 +10,25 @@ its two readings: F_ex itself (dotted black, as the text says) and the normalise
 (dotted grey, the axis of its Fig. 3), and the table's own fits in both readings
 (dash-dotted) where they exist.
 
-    drag_law.py TABLE.csv [TABLE.h5] -o FIG.png [--log-law] [--title T]
+    python/run plots.drag_law TABLE.csv [TABLE.h5] -o FIG.png [--log-law] [--title T]
 """
 
 import numpy as np
 
-import plotlib as pl
-from plotlib import plt
+from .. import files as gf, physics
+from .. import plotting as pl
+from ..plotting import plt
 
 
 def draw(args):
-    csv, h5 = pl.split_inputs(args.inputs)
-    t = pl.table(csv, ["phi", "D", "F_ex", "V", "V_err", "drag_normalised", "restitution", "zeta",
+    csv, h5 = gf.split_inputs(args.inputs)
+    t = gf.table(csv, ["phi", "D", "F_ex", "V", "V_err", "drag_normalised", "restitution", "zeta",
                        "restitution_intruder"])
     ok = (t["V"] > 0) & (t["drag_normalised"] > 0)
     if not ok.all():
-        pl.warn(f"{int((~ok).sum())} row(s) with V <= 0 left out of the log-log plot")
+        gf.warn(f"{int((~ok).sum())} row(s) with V <= 0 left out of the log-log plot")
     if not ok.any():
-        raise pl.PlotError(f"{csv}: no row with V > 0 to plot")
+        raise gf.InputError(f"{csv}: no row with V > 0 to plot")
     fig, ax = plt.subplots(figsize=(6.4, 4.8))
     Ds = sorted(set(t["D"][ok]))
     phis = sorted(set(t["phi"][ok]))
@@ -42,7 +42,7 @@ def draw(args):
     variant = t["variant"] if "variant" in t else np.array([""] * len(t["V"]))
     variants = sorted(set(variant[ok]))
     model_colour = {v: plt.cm.plasma(i / max(1, len(variants) - 1) * 0.8) for i, v in enumerate(variants)}
-    fit = pl.fits(h5) if len(variants) == 1 else {}
+    fit = gf.fits(h5) if len(variants) == 1 else {}
     for phi, D, var in ((phi, D, var) for phi in phis for D in Ds for var in variants):
         m = ok & (t["phi"] == phi) & (t["D"] == D) & (variant == var)
         if not m.any():
@@ -60,9 +60,9 @@ def draw(args):
             ax.axvline(vc, color=colours[(phi, D)], lw=0.6, ls=":", alpha=0.7)
             cA, cB = g.get("crossover_A"), g.get("crossover_B")
             Vf = np.geomspace(V.min(), V.max(), 60)
-            ax.plot(Vf, Vf**2 / (1 / cB + Vf / cA) / pl.normaliser(phi, D), "-", color=colours[(phi, D)],
+            ax.plot(Vf, Vf**2 / (1 / cB + Vf / cA) / physics.normaliser(phi, D), "-", color=colours[(phi, D)],
                     lw=0.7, alpha=0.6)
-        for prefix, scale, tag in (("log_", pl.normaliser(phi, D), "F_ex"), ("log_norm_", 1.0, "norm.")):
+        for prefix, scale, tag in (("log_", physics.normaliser(phi, D), "F_ex"), ("log_norm_", 1.0, "norm.")):
             A, b = (g.get(prefix + "A"), g.get(prefix + "b")) if g else (None, None)
             if args.log_law and A is not None and b is not None and np.isfinite(A) and np.isfinite(b):
                 Vw = np.geomspace(g[prefix + "V_min"], g[prefix + "V_max"], 30)
@@ -83,11 +83,10 @@ def draw(args):
             ax.plot(Vl, laws[0][0] / (1 - ei) * Vl, "--", color="0.6", lw=0.5,
                     label=f"linear law, intruder-grain e = {ei:.2f}")
     if args.log_law:
-        a, b, c = 0.021, 0.0020, 0.80
-        Vp = np.geomspace(10**-2.5, 10**-1.5, 50)
-        ax.plot(Vp, (a + b * np.log(c * Vp)) / pl.normaliser(0.635, 1.0), ":", color="k", lw=1.5,
+        Vp = np.geomspace(physics.LOG_LAW["V_min"], physics.LOG_LAW["V_max"], 50)
+        ax.plot(Vp, physics.log_law(Vp) / physics.normaliser(0.635, 1.0), ":", color="k", lw=1.5,
                 label="paper $a + b\\ln(cV)$ read as F_ex (D = 1, $\\varphi$ = 0.635)")
-        ax.plot(Vp, a + b * np.log(c * Vp), ":", color="0.5", lw=1.5,
+        ax.plot(Vp, physics.log_law(Vp), ":", color="0.5", lw=1.5,
                 label="paper $a + b\\ln(cV)$ read as the normalised drag")
     pl.drag_axes(ax)
     lo = t["drag_normalised"][ok].min() / 3

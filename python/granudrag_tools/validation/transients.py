@@ -1,11 +1,10 @@
-#!/usr/bin/python3
-"""runs/validation/transients.py: how far the intruder travels before its V is steady
+"""granudrag_tools.validation.transients: how far the intruder travels before its V is steady
 (validation item 8). For each run: the steady state's start as the analysis finds it
 (MSER-5, `steady_from_time`), the intruder's travel relative to the grains' centre of mass
 up to then, in grain diameters, and V in windows of a tenth of the run (to see the
 approach: an overshoot, a slow creep).
 
-    /usr/bin/python3 runs/validation/transients.py GRANUDRAG RUN.h5... [--csv OUT.csv]
+    python/run validation.transients GRANUDRAG RUN.h5... [--csv OUT.csv]
 """
 import argparse
 import os
@@ -14,8 +13,7 @@ import sys
 import h5py
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import vlib  # noqa: E402
+from .. import files as gf, physics
 
 
 def main():
@@ -26,7 +24,7 @@ def main():
     a = ap.parse_args()
     rows = []
     for p in a.runs:
-        s = vlib.analyze_json(a.granudrag, p)
+        s = gf.analyze_json(a.granudrag, p)
         with h5py.File(p, "r") as f:
             t = f["observables/intruder/position/time"][:]
             x = f["observables/intruder/position/value"][:, 0]
@@ -45,7 +43,7 @@ def main():
               f"{q['travel_before_steady']:.1f} d of {q['travel_total']:.1f}; V {q['V']:.4g}, first tenth "
               f"{q['V_first_tenth']:.4g}, largest tenth {q['V_max_tenth']:.4g}")
     if a.csv and rows:
-        vlib.write_csv(a.csv, rows)
+        gf.write_csv(a.csv, rows)
 
 
 if __name__ == "__main__":

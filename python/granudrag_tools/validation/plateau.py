@@ -1,5 +1,4 @@
-#!/usr/bin/python3
-"""runs/validation/plateau.py ANALYSIS.h5... --csv OUT.csv
+"""granudrag_tools.validation.plateau ANALYSIS.h5... --csv OUT.csv
 
 The plateau study's per-run table (docs/validation/VALIDATION.md, items 2 and 4): for each
 analysis file (granudrag analyze -o) of the phi 0.635, D 1 sweep, F_ex, V and V_lab with

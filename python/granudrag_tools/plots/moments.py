@@ -1,4 +1,3 @@
-#!/usr/bin/python3
 """Fig. 6: (a) the skewness k3 / k2^(3/2) and (b) the excess kurtosis k4 / k2^2 - 3 of
 P(dx) against F_drag = F_ex (the paper's printed definitions are garbled; these are the
 standard ones, 0 for a Gaussian). Reads analysis files (granudrag analyze -o, with
@@ -6,26 +5,27 @@ standard ones, 0 for a Gaussian). Reads analysis files (granudrag analyze -o, wi
 with the standard error over seeds as error bar, or the run's own block-jackknife error
 for a single seed.
 
-    moments.py ANALYSIS.h5... -o FIG.png [--title T]
+    python/run plots.moments ANALYSIS.h5... -o FIG.png [--title T]
 """
 from collections import defaultdict
 
 import numpy as np
 
-import plotlib as pl
-from plotlib import plt
+from .. import files as gf, physics
+from .. import plotting as pl
+from ..plotting import plt
 
 
 def draw(args):
-    items = pl.each_with(args.inputs, "pdf", [])
+    items = gf.each_with(args.inputs, "pdf", [])
     groups = defaultdict(list)
     for path, s, _, a in items:
         if "skewness" not in a or "excess_kurtosis" not in a:
-            pl.warn(f"{path}: /pdf lacks the skewness or excess_kurtosis attribute; skipped")
+            gf.warn(f"{path}: /pdf lacks the skewness or excess_kurtosis attribute; skipped")
             continue
         groups[(s["phi"], s["D"])].append((s["F_ex"], a))
     if not groups:
-        raise pl.PlotError("no input has the moments of P(dx) (attributes of /pdf); " + pl.ANALYZE_HINT)
+        raise gf.InputError("no input has the moments of P(dx) (attributes of /pdf); " + gf.ANALYZE_HINT)
     fig, (a1, a2) = plt.subplots(2, 1, sharex=True, figsize=(6.0, 5.6))
     for i, ((phi, D), rows) in enumerate(sorted(groups.items())):
         c = f"C{i}"

@@ -1,5 +1,4 @@
-#!/usr/bin/python3
-"""runs/validation/jamming.py: where a packing protocol jams in the cylinder (validation
+"""granudrag_tools.validation.jamming: where a packing protocol jams in the cylinder (validation
 item 7, and the readings of docs/validation/READINGS.md): packings (granudrag pack) of the
 D = 5 system (R 7.5, Lx 60) at a range of phi, each reporting its mean contact number z,
 elastic energy per grain e and its structure (granudrag analyze --profile: phi over the
@@ -7,7 +6,7 @@ whole cylinder and over the core rho < R - 2, the bond order Q6 and the fraction
 crystal-like grains). Below jamming FIRE finds an overlap-free state (e ~ 0, z ~ 0); above
 it the grains hold each other with residual overlaps (e > 0, z near the isostatic 6).
 
-    /usr/bin/python3 runs/validation/jamming.py GRANUDRAG [--phi 0.60,0.62,...] [--seeds 1,2]
+    python/run validation.jamming GRANUDRAG [--phi 0.60,0.62,...] [--seeds 1,2]
         [--reading NAME --set KEY=VALUE ...] [--max-iterations 200000] [--csv OUT.csv]
         [--png OUT.png] [--profiles OUT.csv]
 
@@ -29,13 +28,11 @@ import subprocess
 import sys
 import tempfile
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "plots"))
-import plotlib as pl  # noqa: E402
+from .. import plotting as pl
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import vlib  # noqa: E402
+from .. import files as gf, physics
 
-ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+ROOT = gf.REPO
 BASE = os.path.join(ROOT, "runs/table/phi0.635_D5.toml")
 
 
@@ -111,7 +108,7 @@ def main():
                             cw.writerow([a.reading, phi, seed, f"{lo:.4g}", f"{hi:.4g}", f"{ph:.6g}"])
                 done.append(r)
                 if a.csv:
-                    vlib.write_csv(a.csv, done)
+                    gf.write_csv(a.csv, done)
     rows = [r for r in done if r.get("reading", "") == a.reading]
     energy = lambda r: float(r["energy_per_grain"])
     jammed = sorted({float(r["phi"]) for r in rows

@@ -1,4 +1,3 @@
-#!/usr/bin/python3
 """Fig. 1: the force chains around the intruder in a cut plane through the cylinder's
 axis (the (x, y) plane at the intruder's z), from a snapshot of a run file
 (/particles/grains/position, /particles/intruder/position, /contacts/{count, pairs,
@@ -7,40 +6,41 @@ whose two centres lie within --slab of the plane as red lines from centre to cen
 (width proportional to the normal force k delta), the intruder in blue, with an arrow
 along the pulling direction; x is centred on the intruder (periodic images folded).
 
-    force_chains.py RUN.h5 -o FIG.png [--frame F] [--slab W] [--title T]
+    python/run plots.force_chains RUN.h5 -o FIG.png [--frame F] [--slab W] [--title T]
 """
 
 import numpy as np
 from matplotlib.collections import LineCollection, PatchCollection
 from matplotlib.patches import Circle
 
-import plotlib as pl
-from plotlib import plt
+from .. import files as gf, physics
+from .. import plotting as pl
+from ..plotting import plt
 
 
 def draw(args):
     if len(args.inputs) != 1:
-        pl.warn(f"{len(args.inputs)} run files given: drawing the first, {args.inputs[0]}")
+        gf.warn(f"{len(args.inputs)} run files given: drawing the first, {args.inputs[0]}")
     path = args.inputs[0]
-    with pl.open_h5(path) as f:
+    with gf.open_h5(path) as f:
         need = ["particles/grains/position/value", "particles/intruder/position/value",
                 "contacts/count", "contacts/pairs", "contacts/normal_force"]
         missing = [n for n in need if n not in f]
         if missing:
-            raise pl.PlotError(f"{path}: no {', '.join('/' + m for m in missing)}: not a run file with "
+            raise gf.InputError(f"{path}: no {', '.join('/' + m for m in missing)}: not a run file with "
                                "snapshots (set output.snapshot_every > 0)")
-        cfg = pl.run_config(f)
+        cfg = gf.run_config(f)
         frames = f["particles/grains/position/value"].shape[0]
         if frames == 0:
-            raise pl.PlotError(f"{path}: no snapshot (set output.snapshot_every > 0)")
+            raise gf.InputError(f"{path}: no snapshot (set output.snapshot_every > 0)")
         fr = args.frame if args.frame >= 0 else frames + args.frame
         if not 0 <= fr < frames:
-            raise pl.PlotError(f"{path}: frame {args.frame} out of range (the file has {frames})")
+            raise gf.InputError(f"{path}: frame {args.frame} out of range (the file has {frames})")
         pos = np.asarray(f["particles/grains/position/value"][fr])
         ipos = np.asarray(f["particles/intruder/position/value"][fr])
         count = np.asarray(f["contacts/count"][()])
         if count.size != frames:
-            raise pl.PlotError(f"{path}: /contacts/count has {count.size} entries for {frames} snapshots")
+            raise gf.InputError(f"{path}: /contacts/count has {count.size} entries for {frames} snapshots")
         lo = int(count[:fr].sum())
         hi = lo + int(count[fr])
         pairs = np.asarray(f["contacts/pairs"][lo:hi])
@@ -63,7 +63,7 @@ def draw(args):
     if pairs.size:
         a, b = pairs[:, 0].astype(int), pairs[:, 1].astype(int)
         if a.max() >= len(allp) or b.max() >= len(allp) or a.min() < 0 or b.min() < 0:
-            raise pl.PlotError(f"{path}: contact ids beyond the {len(pos)} grains")
+            raise gf.InputError(f"{path}: contact ids beyond the {len(pos)} grains")
         inslab = (np.abs(dz[a]) < args.slab) & (np.abs(dz[b]) < args.slab)
         pa = rel[a[inslab], :2]
         d = allp[b[inslab]] - allp[a[inslab]]
@@ -76,7 +76,7 @@ def draw(args):
         ax.add_collection(lines)
         shown = int(inslab.sum())
     else:
-        pl.warn(f"{path}: snapshot {fr} has no contacts")
+        gf.warn(f"{path}: snapshot {fr} has no contacts")
         shown = 0
     ax.annotate("", xy=(D / 2 + 4, 0), xytext=(D / 2 + 0.5, 0),
                 arrowprops=dict(arrowstyle="-|>", color="k", lw=1.5), zorder=5)

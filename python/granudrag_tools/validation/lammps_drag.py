@@ -1,16 +1,15 @@
-#!/usr/bin/python3
-"""runs/validation/lammps_drag.py: granudrag and LAMMPS from the same packing, pulled by the
+"""granudrag_tools.validation.lammps_drag: granudrag and LAMMPS from the same packing, pulled by the
 same forces for the same time: their steady V in the packing's frame must agree within
 errors (docs/validation/VALIDATION.md, "Agreement with LAMMPS").
 
-    /usr/bin/python3 runs/validation/lammps_drag.py build/release/granudrag \
+    python/run validation.lammps_drag build/release/granudrag \
         [--config runs/table/phi0.600_D5.toml] [--forces 0.5,2.0] [--duration 80] \
         [--from 25] [--seed 1] [--threads 1] [--csv docs/validation/lammps_drag.csv]
 
 LAMMPS runs bench/lammps/in.drag (the same model: pair granular hooke with constant
 damping, wall/gran/region cylinder, fix nve, fix addforce; one process) on the packing that
 `granudrag export-lammps` wrote; both record the intruder and the grains' centre of mass
-every 100 steps, and the same estimator (runs/validation/vstats.py) reads both from
+every 100 steps, and the same estimator (granudrag_tools.validation.vstats) reads both from
 t >= --from. The two trajectories agree to rounding at first (CTest lammps.same_trajectory)
 and part ways within some tens of time units (the dynamics amplify rounding), so what is
 compared is the statistics: |V_g - V_l| against the errors combined.
@@ -24,11 +23,10 @@ import tempfile
 import h5py
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import vlib  # noqa: E402
-from vlib import steady_v  # noqa: E402
+from .. import files as gf, physics
+from ..physics import steady_v
 
-ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+ROOT = gf.REPO
 IN_DRAG = os.path.join(ROOT, "bench/lammps/in.drag")
 
 
@@ -105,7 +103,7 @@ def main():
             print(f"F_ex {F}: V granudrag {g[0]:.5f} +- {g[1]:.5f}, LAMMPS {l[0]:.5f} +- {l[1]:.5f} "
                   f"({z:+.2f} sigma); lab frame {g_lab[0]:.5f} / {l_lab[0]:.5f}", flush=True)
     if a.csv:
-        vlib.write_csv(a.csv, rows)
+        gf.write_csv(a.csv, rows)
     print(f"system: {a.config}, seed {a.seed}, {a.duration} time units of dt {dt}, V from t >= {a.t_from}")
 
 

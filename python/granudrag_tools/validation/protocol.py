@@ -1,12 +1,11 @@
-#!/usr/bin/python3
-"""runs/validation/protocol.py: the plain drive against the momentum-conserving one
+"""granudrag_tools.validation.protocol: the plain drive against the momentum-conserving one
 (runs/sweeps/validation_protocol.yaml). For each force, V (packing's frame) and V_lab of
 both drives, their difference in combined errors, and the difference expected in
 principle: the plain drive at F_ex is the counterforce drive at F_ex N / (N + m0), so
 V_plain / V_counter = (N / (N + m0))^(-1/p) with p the local exponent of F(V) (taken as
 the measured one between neighbouring forces, 1 to 2 here).
 
-    /usr/bin/python3 runs/validation/protocol.py GRANUDRAG RUNS_DIR [--csv OUT.csv]
+    python/run validation.protocol GRANUDRAG RUNS_DIR [--csv OUT.csv]
 """
 import argparse
 import glob
@@ -16,11 +15,9 @@ import sys
 import h5py
 import numpy as np
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "plots"))
-import plotlib as pl  # noqa: E402
+from .. import plotting as pl
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import vlib  # noqa: E402
+from .. import files as gf, physics
 
 
 def main():
@@ -31,9 +28,9 @@ def main():
     a = ap.parse_args()
     by = {}
     for p in sorted(glob.glob(os.path.join(a.runs, "*.h5"))):
-        s = vlib.analyze_json(a.granudrag, p)
+        s = gf.analyze_json(a.granudrag, p)
         with h5py.File(p, "r") as f:
-            cf = bool(pl.run_config(f)["drive"].get("counterforce", False))
+            cf = bool(gf.run_config(f)["drive"].get("counterforce", False))
         by.setdefault(s["F_ex"], {})[cf] = s
     rows = []
     for F in sorted(by):
@@ -52,7 +49,7 @@ def main():
               f"counterforce V {r['V_counter']:.5f} +- {r['V_counter_err']:.5f} (lab {r['V_lab_counter']:.5f}); "
               f"{r['difference_sigmas']:+.2f} sigma")
     if a.csv and rows:
-        vlib.write_csv(a.csv, rows)
+        gf.write_csv(a.csv, rows)
 
 
 if __name__ == "__main__":

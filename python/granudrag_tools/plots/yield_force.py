@@ -1,4 +1,3 @@
-#!/usr/bin/python3
 """The yield force against friction and wall (issue 17's study): for each packing (phi, D)
 and model (the drag table's variant: contact.friction, system.wall, drive.gravity), the
 largest pull that leaves the intruder at rest relative to the packing and the smallest
@@ -10,43 +9,25 @@ tables of single packings (drag-table of one seed's runs each) add their own bra
 to the CSV (column `packing`: the table's file name, "all" for the ensemble) and to the
 figure as thin grey bars beside the ensemble's, their spread the packings' spread.
 
-    yield_force.py TABLE.csv [TABLE.h5] -o FIG.png [--title T] [--gravity G]
+    python/run plots.yield_force TABLE.csv [TABLE.h5] -o FIG.png [--title T] [--gravity G]
                    [--packings S1.csv S2.csv ...]
 """
 
 import csv
 import math
 import os
-import re
 
 import numpy as np
 
-import plotlib as pl
-from plotlib import plt
+from .. import files as gf, physics
+from ..physics import model_of, moving
+from .. import plotting as pl
+from ..plotting import plt
 
-REST_SPEED = 1e-3
-NO_GRAVITY = "[0.0, 0.0, 0.0]"
-
-
-def model_of(variant: str, gravity: str = NO_GRAVITY) -> dict:
-    """mu, wall and |g| of a drag-table row's variant; a key every row shares is not in the
-    variant, so a sweep of one gravity names it with --gravity."""
-    keys = dict(re.findall(r'(\S+)=("[^"]*"|\[[^\]]*\]|\S+)', variant or ""))
-    grav = keys.get("drive.gravity", gravity).strip("[]").split(",")
-    return {"mu": float(keys.get("contact.friction", 0.0)),
-            "wall": keys.get("system.wall", '"smooth"').strip('"'),
-            "g": math.sqrt(sum(float(c) ** 2 for c in grav))}
-
-
-def moving(V: float, err: float) -> bool:
-    """The criterion: the intruder moves where V is above 3 errors and above REST_SPEED."""
-    return V > 3 * err and V > REST_SPEED
-
-
-def brackets(t, gravity: str = NO_GRAVITY) -> list[dict]:
+def brackets(t, gravity: str = physics.NO_GRAVITY) -> list[dict]:
     groups = {}
     for i in range(len(t["F_ex"])):
-        m = model_of(str(t["variant"][i]) if "variant" in t else "", gravity)
+        m = model_of({c: t[c][i] for c in t}, gravity)
         key = (float(t["phi"][i]), float(t["D"][i]), m["mu"], m["wall"], m["g"])
         groups.setdefault(key, []).append((float(t["F_ex"][i]), float(t["V"][i]), float(t["V_err"][i])))
     out = []
@@ -62,10 +43,10 @@ def brackets(t, gravity: str = NO_GRAVITY) -> list[dict]:
 
 
 def draw(args):
-    table_csv, _ = pl.split_inputs(args.inputs)
+    table_csv, _ = gf.split_inputs(args.inputs)
     columns = ["phi", "D", "F_ex", "V", "V_err"]
-    b = brackets(pl.table(table_csv, columns), args.gravity)
-    singles = {os.path.splitext(os.path.basename(p))[0]: brackets(pl.table(p, columns), args.gravity)
+    b = brackets(gf.table(table_csv, columns), args.gravity)
+    singles = {os.path.splitext(os.path.basename(p))[0]: brackets(gf.table(p, columns), args.gravity)
                for p in args.packings}
     out_csv = args.output[:-4] + ".csv" if args.output.endswith(".png") else args.output + ".csv"
     with open(out_csv, "w", newline="") as f:
@@ -131,7 +112,7 @@ def draw(args):
 
 def main():
     def options(ap):
-        ap.add_argument("--gravity", default=NO_GRAVITY,
+        ap.add_argument("--gravity", default=physics.NO_GRAVITY,
                         help="drive.gravity of rows whose variant does not name it, e.g. '[0.0, -0.001, 0.0]'")
         ap.add_argument("--packings", nargs="+", default=[], metavar="CSV",
                         help="drag tables of single packings (one seed's runs each)")

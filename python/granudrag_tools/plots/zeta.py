@@ -1,29 +1,29 @@
-#!/usr/bin/python3
 """Fig. 7: the drag against V for several viscous coefficients zeta (0.1, 1, 10), each
 with its linear law F = zeta / (1 - e) (m_r / m) (D + d)^2 phi V (dashed, e the
 intruder-grain restitution of that zeta), the drag normalised by m_r (D + 1)^2 phi.
 Reads the drag table (granudrag drag-table --allow-mixed: CSV).
 
-    zeta.py TABLE.csv [TABLE.h5] -o FIG.png [--title T]
+    python/run plots.zeta TABLE.csv [TABLE.h5] -o FIG.png [--title T]
 """
 
 import numpy as np
 
-import plotlib as pl
-from plotlib import plt
+from .. import files as gf, physics
+from .. import plotting as pl
+from ..plotting import plt
 
 
 def draw(args):
-    csv, _ = pl.split_inputs(args.inputs)
-    t = pl.table(csv, ["phi", "D", "V", "V_err", "drag_normalised", "restitution", "zeta"])
+    csv, _ = gf.split_inputs(args.inputs)
+    t = gf.table(csv, ["phi", "D", "V", "V_err", "drag_normalised", "restitution", "zeta"])
     ok = (t["V"] > 0) & (t["drag_normalised"] > 0)
     if not ok.any():
-        raise pl.PlotError(f"{csv}: no row with V > 0 to plot")
+        raise gf.InputError(f"{csv}: no row with V > 0 to plot")
     if not ok.all():
-        pl.warn(f"{int((~ok).sum())} row(s) with V <= 0 left out of the log-log plot")
+        gf.warn(f"{int((~ok).sum())} row(s) with V <= 0 left out of the log-log plot")
     zetas = sorted(set(t["zeta"][ok]))
     if len(zetas) < 2:
-        pl.warn(f"the table holds one zeta only ({zetas[0]:g}): is it the zeta sweep?")
+        gf.warn(f"the table holds one zeta only ({zetas[0]:g}): is it the zeta sweep?")
     fig, ax = plt.subplots(figsize=(6.4, 4.8))
     cases = sorted({(p, d) for p, d in zip(t["phi"][ok], t["D"][ok])})
     marker = {case: "osD^v"[k % 5] for k, case in enumerate(cases)}  # colour: zeta; marker: case

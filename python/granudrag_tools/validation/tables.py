@@ -1,10 +1,9 @@
-#!/usr/bin/python3
-"""runs/validation/tables.py: the markdown tables of docs/validation/VALIDATION.md and
+"""granudrag_tools.validation.tables: the markdown tables of docs/validation/VALIDATION.md and
 docs/yield/YIELD.md from their CSV files, so the reports' numbers are the files' numbers.
 
-    /usr/bin/python3 runs/validation/tables.py docs/validation [--fill VALIDATION.md]
-    /usr/bin/python3 runs/validation/tables.py docs/yield [--fill YIELD.md]
-    /usr/bin/python3 runs/validation/tables.py docs/validation --fill docs/validation/READINGS.md
+    python/run validation.tables docs/validation [--fill VALIDATION.md]
+    python/run validation.tables docs/yield [--fill YIELD.md]
+    python/run validation.tables docs/validation --fill docs/validation/READINGS.md
 
 Prints each table; with --fill, replaces the report's table blocks (the lines between
 `<!-- table NAME -->` and `<!-- end -->`) with them.
@@ -15,11 +14,8 @@ import os
 import re
 import sys
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "plots"))
-from yield_force import model_of, moving  # noqa: E402  (the yield criterion, written once)
-sys.path.insert(0, os.path.join(HERE, "..", "workflow"))
-import sweeps  # noqa: E402  (a sweep file's run length per force, as the workflow reads it)
+from .. import files as gf, sweeps
+from ..physics import model_of, moving
 
 
 def rows(path):
@@ -75,7 +71,7 @@ def bracket(r):
 
 def yield_brackets(d):
     """The yield force's bracket per wall, packing and mu: over the packings (the mean V
-    of the seeds, runs/plots/yield_force.py) and, in brackets, each packing's own."""
+    of the seeds, granudrag_tools.plots.yield_force) and, in brackets, each packing's own."""
     found = [r for name in ("yield_friction_quick.csv", "yield_gravity_quick.csv")
              if os.path.exists(os.path.join(d, name)) for r in rows(os.path.join(d, name))]
     if not found:
@@ -105,7 +101,7 @@ def yield_speeds(d):
             continue
         by = {}
         for r in rows(path):
-            m = model_of(r.get("variant", ""))
+            m = model_of(r)
             key = (f"{float(r['phi']):.3f}", m["wall"], g(m["mu"]), grav or "0", r["n_seeds"])
             by.setdefault(key, {})[float(r["F_ex"])] = (float(r["V"]), float(r["V_err"]))
         for key in sorted(by):
@@ -137,7 +133,7 @@ def yield_drag(d):
         return f"{V:.4f} +- {e:.4f}"
     by = {}
     for r in rows(os.path.join(d, "drag_yield_drag.csv")):
-        by.setdefault(float(r["F_ex"]), {})[model_of(r.get("variant", ""))["mu"]] = r
+        by.setdefault(float(r["F_ex"]), {})[model_of(r)["mu"]] = r
     cells = []
     for F in sorted(by):
         plain, fr = by[F].get(0.0), by[F].get(0.3)
@@ -197,7 +193,7 @@ def readings_jamming_point(d):
 def sweep_duration(name, F):
     """The run length of runs/sweeps/NAME.yaml at the force F_ex: its overrides' run.duration,
     or that of the first force_overrides entry that holds (by F_ex; F_norm is not used)."""
-    path = os.path.join(HERE, "..", "sweeps", f"{name}.yaml")
+    path = os.path.join(gf.REPO, "runs", "sweeps", f"{name}.yaml")
     with open(path) as f:
         sw = sweeps.yaml.safe_load(f)
     sets = {**(sw.get("overrides") or {}),

@@ -1,26 +1,26 @@
-#!/usr/bin/python3
 """The power spectral density of the intruder's velocity v_x(t) (Welch), one curve per
 analysis file (granudrag analyze -o, with --spectrum: /spectrum/{frequency, psd}),
 labelled by F_ex, on log-log axes. Stick-slip motion puts its weight at low frequency.
 
-    spectrum.py ANALYSIS.h5... -o FIG.png [--title T]
+    python/run plots.spectrum ANALYSIS.h5... -o FIG.png [--title T]
 """
 
 import numpy as np
 
-import plotlib as pl
-from plotlib import plt
+from .. import files as gf, physics
+from .. import plotting as pl
+from ..plotting import plt
 
 
 def draw(args):
-    items = pl.each_with(args.inputs, "spectrum", ["frequency", "psd"])
+    items = gf.each_with(args.inputs, "spectrum", ["frequency", "psd"])
     items.sort(key=lambda it: (it[1]["phi"], it[1]["D"], it[1]["F_ex"]))
     fig, ax = plt.subplots(figsize=(6.4, 4.8))
     for i, (path, s, d, a) in enumerate(items):
         f, p = d["frequency"], d["psd"]
         m = (f > 0) & (p > 0)
         if not m.any():
-            pl.warn(f"{path}: empty spectrum, skipped")
+            gf.warn(f"{path}: empty spectrum, skipped")
             continue
         c = plt.cm.viridis(0.9 * i / max(1, len(items) - 1))
         seg = a.get("segment_length")

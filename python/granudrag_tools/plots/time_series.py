@@ -1,32 +1,32 @@
-#!/usr/bin/python3
 """Fig. 4: the intruder's position x(t) and velocity v_x(t), with the active (hopping)
 intervals shaded. Reads an analysis file (granudrag analyze -o, with --segments):
 /series/{time, x, vx} and /segments/{start, end}. --window T0 T1 shows that time range
 (clamped to the series; the whole series if they do not overlap).
 
-    time_series.py ANALYSIS.h5 -o FIG.png [--window T0 T1] [--title T]
+    python/run plots.time_series ANALYSIS.h5 -o FIG.png [--window T0 T1] [--title T]
 """
 
 import numpy as np
 
-import plotlib as pl
-from plotlib import plt
+from .. import files as gf, physics
+from .. import plotting as pl
+from ..plotting import plt
 
 
 def draw(args):
     if len(args.inputs) != 1:
-        pl.warn(f"{len(args.inputs)} analysis files given: drawing the first, {args.inputs[0]}")
+        gf.warn(f"{len(args.inputs)} analysis files given: drawing the first, {args.inputs[0]}")
     path = args.inputs[0]
-    s = pl.summary(path)
-    ser, _ = pl.group(path, "series", ["time", "x", "vx"])
+    s = gf.summary(path)
+    ser, _ = gf.group(path, "series", ["time", "x", "vx"])
     t, x, vx = ser["time"], ser["x"], ser["vx"]
     if t.size < 2:
-        raise pl.PlotError(f"{path}: /series has {t.size} sample(s)")
+        raise gf.InputError(f"{path}: /series has {t.size} sample(s)")
     try:
-        seg, seg_attrs = pl.group(path, "segments", ["start", "end"])
+        seg, seg_attrs = gf.group(path, "segments", ["start", "end"])
         starts, ends = seg["start"], seg["end"]
-    except pl.PlotError as e:
-        pl.warn(f"no active intervals to shade: {e}")
+    except gf.InputError as e:
+        gf.warn(f"no active intervals to shade: {e}")
         starts = ends = np.zeros(0)
         seg_attrs = {}
     t0, t1 = t[0], t[-1]
@@ -35,7 +35,7 @@ def draw(args):
         if w1 > w0:
             t0, t1 = w0, w1
         else:
-            pl.warn(f"window {args.window} outside the series [{t[0]:g}, {t[-1]:g}]: showing all")
+            gf.warn(f"window {args.window} outside the series [{t[0]:g}, {t[-1]:g}]: showing all")
     m = (t >= t0) & (t <= t1)
     fig, (a1, a2) = plt.subplots(2, 1, sharex=True, figsize=(6.4, 5.2))
     a1.plot(t[m], x[m], "-", color="C0", lw=0.8)

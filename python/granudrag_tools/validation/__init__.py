@@ -1,0 +1,1 @@
+"""The validation studies of docs/validation and the reports' tables."""
