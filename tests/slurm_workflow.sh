@@ -2,7 +2,9 @@
 # slurm.workflow: the sweep workflow on a real Slurm (Debian's slurm-wlm 22.05 with munge,
 # started by tests/slurm_cluster.sh in a temporary folder and stopped at the end) through
 # runs/profiles/slurm, from a working directory that is not the repository:
-#   1. the small workflow (scale=small) to its figures and drag tables, every job by sbatch;
+#   1. two sweeps of the small workflow (scale=small: fig2's drag law, fig4's time series;
+#      22 jobs) to their figures and drag tables, every job by sbatch (workflow.small runs
+#      every sweep locally: the profile is what this part tests);
 #   2. a run held past its job's time limit (--time=1; frozen once it has written a
 #      checkpoint): Slurm stops it, snakemake resubmits it, it resumes from its checkpoint;
 #   3. the resubmitted job cancelled with scancel mid-run, snakemake started again: the run
@@ -35,10 +37,11 @@ bin=$work/granudrag
 # 1. The small workflow, every job through sbatch (SLURM_TEST_CASES=23 skips it).
 if [ "${SLURM_TEST_CASES:-123}" != 23 ]; then
   echo "== 1. small workflow through the Slurm profile (at ${SECONDS} s)"
-  bash "$src/tests/workflow_small.sh" "$bin" "$src" "$src/runs/profiles/slurm" || fail "small workflow"
+  SWEEPS=fig2,fig4 bash "$src/tests/workflow_small.sh" "$bin" "$src" "$src/runs/profiles/slurm" || fail "small workflow"
   n=$(squeue -h -t all -o %i | wc -l)
   echo "$n jobs went through Slurm"
-  [ "$n" -gt 10 ] || fail "only $n jobs went through Slurm"
+  # Every packing and run of the two sweeps (3 + 7) is a job of its own.
+  [ "$n" -ge 10 ] || fail "only $n jobs went through Slurm (10 packings and runs expected)"
 fi
 
 # 2 and 3. One run of ~20 s of work on one thread, in jobs of --time=1, sized by a probe of

@@ -4,8 +4,9 @@
 # temporary folder: packings, runs, analyses, drag tables and every figure. Checks that
 # each figure PNG and each drag table exists and is not empty. Exit 77 (skipped) only
 # when snakemake is not installed. With a third argument, a snakemake profile (Slurm:
-# tests/slurm_workflow.sh), the jobs go through it.
-#   workflow_small.sh GRANUDRAG_BINARY SOURCE_DIR [PROFILE]
+# tests/slurm_workflow.sh), the jobs go through it; SWEEPS (comma-separated names) limits it
+# to those sweeps, whose drag tables and figures are then the ones checked.
+#   [SWEEPS=fig2,fig4] workflow_small.sh GRANUDRAG_BINARY SOURCE_DIR [PROFILE]
 set -euo pipefail
 bin=$(realpath "$1") src=$(realpath "$2")
 if ! command -v snakemake > /dev/null; then
@@ -22,7 +23,7 @@ t0=$(date +%s)
 how=(--cores 2)
 [ -n "${3:-}" ] && how=(--profile "$(realpath "$3")")
 if ! snakemake -s "$src/runs/Snakefile" "${how[@]}" -q \
-    --config scale=small granudrag="$bin" outdir="$work/out" > snakemake.log 2>&1; then
+    --config scale=small sweep="${SWEEPS:-all}" granudrag="$bin" outdir="$work/out" > snakemake.log 2>&1; then
   echo "FAIL: snakemake exited with an error; its output:"
   tail -n 60 snakemake.log
   # The logs of the jobs that failed (snakemake names them in its error lines).
@@ -44,11 +45,19 @@ check() {
     status=1
   fi
 }
-for fig in fig1_force_chains fig2_drag_law fig3_drag_law fig4_time_series fig5_displacement_pdf \
-           fig6_moments fig7_zeta velocity_spectrum; do
-  check "out/small/figures/$fig.png"
-done
-for sweep in fig1 fig2 fig3 fig4 fig5_6 fig7; do
+if [ -z "${SWEEPS:-}" ]; then
+  for fig in fig1_force_chains fig2_drag_law fig3_drag_law fig4_time_series fig5_displacement_pdf \
+             fig6_moments fig7_zeta velocity_spectrum; do
+    check "out/small/figures/$fig.png"
+  done
+  sweeps=(fig1 fig2 fig3 fig4 fig5_6 fig7)
+else
+  IFS=, read -r -a sweeps <<< "$SWEEPS"
+  figs=(out/small/figures/*.png)
+  [ -e "${figs[0]}" ] || { echo "FAIL: no figure"; status=1; }
+  for fig in "${figs[@]}"; do [ -e "$fig" ] && check "$fig"; done
+fi
+for sweep in "${sweeps[@]}"; do
   check "out/small/$sweep/drag_table.csv"
   check "out/small/$sweep/drag_table.h5"
   [ "$(wc -l < "out/small/$sweep/drag_table.csv")" -ge 2 ] || { echo "FAIL $sweep: drag table without rows"; status=1; }
