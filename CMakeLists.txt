@@ -52,7 +52,7 @@ target_link_libraries(granudrag_kernels PUBLIC OpenMP::OpenMP_CXX PRIVATE granud
 add_library(granudrag_data INTERFACE)
 target_include_directories(granudrag_data INTERFACE kernels src/sim)
 
-# The closed-form results of SPEC.md (contact time, restitution, the drag models).
+# The closed-form results of docs/MODEL.md (contact time, restitution, the drag models).
 add_library(granudrag_models STATIC src/sim/models.cpp)
 target_link_libraries(granudrag_models PUBLIC granudrag_data PRIVATE granudrag_warnings)
 

@@ -1,4 +1,4 @@
-// kernels/contact.hpp: the pair law of SPEC.md and the contact distances, written once and
+// kernels/contact.hpp: the pair law of docs/MODEL.md and the contact distances, written once and
 // used by every loop (grain pairs in scalar and vector lanes, wall, intruder, reference
 // loops, observables).
 //

@@ -1,4 +1,4 @@
-// tests/reference.hpp: the law of SPEC.md written out again as plain O(N^2) loops over
+// tests/reference.hpp: the law of docs/MODEL.md written out again as plain O(N^2) loops over
 // every pair, the wall and the intruder, independent of the engine's lists and kernels:
 // forces, elastic and kinetic energy, and the dashpots' dissipation rate. The tests
 // compare the engine with these.

@@ -1,4 +1,4 @@
-// Two-body collisions against the damped oscillator of SPEC.md: for reduced mass mu,
+// Two-body collisions against the damped oscillator of docs/MODEL.md: for reduced mass mu,
 // w0 = sqrt(k / mu), g = zeta / (2 mu), contact time t_c = pi / sqrt(w0^2 - g^2) and
 // restitution e = exp(-g t_c).
 //
@@ -88,12 +88,12 @@ TEST_P(GrainGrain, RestitutionAndContactTime) {
   expect_relative(m.restitution, restitution(p.law, 0.5), "restitution");
 }
 
-// SPEC.md: zeta = 0.1 gives e = 0.80, t_c = 2.23; zeta = 1.0 gives e = 0.043.
+// docs/MODEL.md: zeta = 0.1 gives e = 0.80, t_c = 2.23; zeta = 1.0 gives e = 0.043.
 INSTANTIATE_TEST_SUITE_P(Zeta, GrainGrain,
                          ::testing::Values(std::make_pair(0.1, 1e-3), std::make_pair(1.0, 1e-4)));
 
 // gd::restitution and gd::contact_time, the functions the drag models and the reports use,
-// against SPEC.md's quoted values and the closed form above, including the overdamped
+// against the values docs/MODEL.md quotes and the closed form above, including the overdamped
 // pair: zeta >= 2 sqrt(k mu) (1.414 for a grain pair) never rebounds.
 TEST(SpecValues, ProductionFormulasAsQuoted) {
   const ContactLaw z01{1.0, 0.1}, z1{1.0, 1.0}, z10{1.0, 10.0};

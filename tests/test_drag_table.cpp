@@ -307,7 +307,7 @@ TEST(DragTable, KeysThatDoNotChangeThePhysicsMayDiffer) {
 }
 
 TEST(DragTable, TheCylinderMayDifferBetweenSystemsButNotWithinOne) {
-  // SPEC.md: D = 10 runs in R 15, Lx 120, the others in R 7.5, Lx 60; one table holds both.
+  // docs/MODEL.md: D = 10 runs in R 15, Lx 120, the others in R 7.5, Lx 60; one table holds both.
   TempDir tmp;
   Planted small, big;
   big.D = 3;

@@ -1,5 +1,5 @@
 // The engine's forces, with the wall and the intruder, against the plain O(N^2)
-// double-precision loops of tests/reference.hpp that write the law of SPEC.md out again.
+// double-precision loops of tests/reference.hpp that write the law of docs/MODEL.md out again.
 //
 // Tolerance: each force component is a sum of terms of both signs, so its rounding
 // error scales with the sum of the magnitudes of its terms, not with the result (which

@@ -129,7 +129,7 @@ TEST_F(LammpsData, RoundTripIsExact) {
   EXPECT_EQ(q.intruder.mass, 8.0);  // D^3 exactly, not (pi/6) D^3 (6/pi) rounded
   EXPECT_EQ(q.cylinder.radius, 4.0);
   EXPECT_EQ(q.cylinder.length, 12.0);
-  EXPECT_EQ(q.phi, p.phi);  // SPEC.md's formula from N, R, Lx, D
+  EXPECT_EQ(q.phi, p.phi);  // docs/MODEL.md's formula from N, R, Lx, D
   EXPECT_EQ(q.seed, p.seed);
   EXPECT_EQ(q.source, file);
 

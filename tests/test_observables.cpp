@@ -1,4 +1,4 @@
-// The intruder's contact force F_c = sum k delta cos(theta) (SPEC.md) against a hand
+// The intruder's contact force F_c = sum k delta cos(theta) (docs/MODEL.md) against a hand
 // computation, and its place in the intruder's force balance: in a run, F_c plus the
 // dashpots' part of the grains' push equals F_ex less the intruder's momentum change.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Grain counts of SPEC.md and the random placement and relaxation of initial states.
+// Grain counts of docs/MODEL.md and the random placement and relaxation of initial states.
 #include <gtest/gtest.h>
 
 #include <omp.h>
@@ -12,9 +12,9 @@ namespace gd {
 namespace {
 
 TEST(GrainCount, MatchesThePapersTableWhereItIsNotMisprinted) {
-  // Entries of Table 1 as SPEC.md reads them: the 3x3 block (phi 0.600, 0.620, 0.635 by
-  // D 1, 3, 5) is printed transposed, so its diagonal is where it belongs and the
-  // off-diagonal entries swap.
+  // Entries of Table 1 as docs/MODEL.md ("Errata and ambiguities of the paper") reads
+  // them: the 3x3 block (phi 0.600, 0.620, 0.635 by D 1, 3, 5) is printed transposed, so
+  // its diagonal is where it belongs and the off-diagonal entries swap.
   EXPECT_EQ(grain_count(0.600, 7.5, 60, 1), 12149);   // diagonal
   EXPECT_EQ(grain_count(0.620, 7.5, 60, 3), 12538);   // diagonal
   EXPECT_EQ(grain_count(0.635, 7.5, 60, 1), 12858);   // printed at 0.600 / 5
@@ -67,7 +67,7 @@ TEST(MakePacking, HasTheFormulasGrainCountAndPhi) {
   const Packing p = make_packing(spec_of(cyl, 0.55, 2.0, 5), fp);
   const double n = double(p.grains.size());
   EXPECT_EQ(long(n), grain_count(0.55, 4.0, 16, 2.0));
-  // phi of SPEC.md from N: the target to within the rounding of N (half a grain).
+  // phi of docs/MODEL.md from N: the target to within the rounding of N (half a grain).
   const double free_volume = M_PI * 4.0 * 4.0 * 16 - M_PI / 6 * 2.0 * 2.0 * 2.0;  // pi R^2 Lx - pi D^3 / 6
   const double phi = M_PI / 6 * n / free_volume;
   EXPECT_LE(std::abs(phi - 0.55), M_PI / 6 * 0.5 / free_volume);

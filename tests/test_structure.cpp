@@ -70,7 +70,8 @@ TEST(RadialProfile, ConservesVolumeAndIsFlatInAnIdealGas) {
   EXPECT_LT(p.phi[9], 0.5 * flat);
   EXPECT_NEAR(p.phi_core, flat, 0.02 * flat);
   EXPECT_DOUBLE_EQ(p.core_radius, 3.0);
-  // An intruder's volume is left out of the space: the whole cylinder's phi as N of SPEC.md counts it.
+  // An intruder's volume is left out of the space: the whole cylinder's phi as the grain
+  // count of docs/MODEL.md counts it.
   const RadialProfile q = radial_profile(y, z, tube, 3.0, 0.0, 0.0, 0.5, 2.0);
   EXPECT_NEAR(q.phi_all, n * kPi / 6 / (kPi * 25 * 20 - kPi / 6 * 27), 1e-10 * q.phi_all);
   EXPECT_GT(q.phi[0], p.phi[0] * 1.05);  // the intruder took space from the inner shells

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# bench/lammps/compare_trajectory.sh: granudrag and LAMMPS run the same model (SPEC.md) from
+# bench/lammps/compare_trajectory.sh: granudrag and LAMMPS run the same model (docs/MODEL.md) from
 # the same packing, and the intruder must follow the same trajectory.
 #
 #   compare_trajectory.sh GRANUDRAG [PACK.h5]

@@ -1,5 +1,5 @@
 // src/analysis/displacement.hpp: the intruder's displacements over a lag and their
-// statistics (SPEC.md, "Displacement distribution" and Fig. 5-6): the displacements
+// statistics (docs/MODEL.md, "What is measured", and Figs. 5-6): the displacements
 // themselves, a normalised histogram (also used by segments.cpp), the first four
 // central-moment statistics with block-jackknife errors, and the Gaussian of the same
 // mean and variance on the same bins.

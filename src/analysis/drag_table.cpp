@@ -158,7 +158,7 @@ DragTable build_drag_table(const std::vector<std::string>& paths, const DragTabl
     std::vector<std::string> values;
   };
   std::vector<Mixed> mixed;
-  // The cylinder is part of a (phi, D) system (SPEC.md: R 15, Lx 120 for D = 10), so its
+  // The cylinder is part of a (phi, D) system (docs/MODEL.md: R 15, Lx 120 for D = 10), so its
   // size is compared with the first run of the same (phi, D) only; the rest of the model
   // with the first run of all.
   auto is_size = [](const std::string& k) { return k == "system.radius" || k == "system.length"; };

@@ -4,7 +4,7 @@
 // drive nothing takes axial momentum out of the system: P_x = F_ex t, and the grains'
 // centre of mass accelerates for the whole run. The drag's V, P(dx), the spectrum and the
 // stick-slip intervals are therefore measured relative to the grains' centre of mass (the
-// packing's frame, SPEC.md); the lab-frame track is kept beside it.
+// packing's frame, docs/MODEL.md); the lab-frame track is kept beside it.
 //
 // Where a run file recorded the centre of mass (observables/grains/center_of_mass) it is
 // used as recorded. An older file without it is reconstructed from momentum conservation,

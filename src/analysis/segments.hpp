@@ -1,5 +1,5 @@
 // src/analysis/segments.hpp: the stick-slip segmentation of the intruder's motion into
-// active (hopping) intervals (SPEC.md, Fig. 4 of the paper), and the distributions of
+// active (hopping) intervals (docs/MODEL.md, Fig. 4 of the paper), and the distributions of
 // their durations and displacements.
 //
 // The rule (a double threshold with hysteresis on the smoothed velocity):

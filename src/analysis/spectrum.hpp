@@ -1,5 +1,5 @@
 // src/analysis/spectrum.hpp: spectra and correlations of a uniformly sampled signal
-// (the intruder's v_x(t), SPEC.md "Power spectrum"), by FFT (FFTW3): the power spectral
+// (the intruder's v_x(t), docs/MODEL.md "What is measured"), by FFT (FFTW3): the power spectral
 // density by Welch's method, the autocorrelation function, and the integrated
 // autocorrelation time that displacement.cpp uses to size its jackknife blocks.
 //

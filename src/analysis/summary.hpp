@@ -1,6 +1,6 @@
 // src/analysis/summary.hpp: the steady-state summary of one run: V with its error, <F_c>,
 // the run's identity and speed, and the two models' drag at the measured V. This is
-// what `granudrag analyze RUN.h5 --json` prints (fields of DESIGN.md and more).
+// what `granudrag analyze RUN.h5 --json` prints (docs/CONTRACTS.md lists its fields).
 #pragma once
 #include <nlohmann/json_fwd.hpp>
 

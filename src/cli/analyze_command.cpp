@@ -22,7 +22,7 @@ CLI::App* add_analyze_subcommand(CLI::App& app, AnalyzeArgs& a) {
       "displacement distribution, the velocity spectrum, the stick-slip intervals, an XDMF file and an "
       "analysis file (HDF5)");
   c->add_option("RUN", a.run_file, "run file (HDF5) written by granudrag run")->required();
-  c->add_flag("--json", a.json, "print one JSON object (fields of DESIGN.md, plus pdf/spectrum/segments)");
+  c->add_flag("--json", a.json, "print one JSON object (fields of docs/CONTRACTS.md, plus pdf/spectrum/segments)");
   c->add_flag("--pdf", a.pdf,
               "displacement distribution P(dx) over --lag: histogram, mean, variance, skewness and excess "
               "kurtosis with block-jackknife errors");

@@ -12,7 +12,7 @@ int pack_command(const Config& c, const std::string& out, bool force, int argc, 
   // Refuse before minimising, not after: the check is repeated when the file is written.
   { AtomicFile probe(out, force ? Overwrite::Allow : Overwrite::Refuse); }
   const PackingSpec spec = packing_spec(c);
-  fmt::print("granudrag pack ({}): N = {} grains from phi = {} (SPEC.md: N = round(phi (6 R^2 Lx - D^3))), "
+  fmt::print("granudrag pack ({}): N = {} grains from phi = {} (docs/MODEL.md: N = round(phi (6 R^2 Lx - D^3))), "
              "{} threads\n", c.source, spec.n, c.system.phi, threads);
   if (spec.protocol == PackingSpec::Protocol::Compress)
     fmt::print("compression from phi {} in {} stages, FIRE after each\n", spec.start_phi, spec.stages);

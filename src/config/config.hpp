@@ -1,7 +1,7 @@
 // src/config/config.hpp: the run configuration. A TOML file with the sections and keys
-// of DESIGN.md, overridden by `--set section.key=value`, checked completely before
-// anything runs: an unknown key, a wrong type or a value out of range is a ConfigError
-// that names the file and the key.
+// of docs/CONTRACTS.md ("Config keys"), overridden by `--set section.key=value`, checked
+// completely before anything runs: an unknown key, a wrong type or a value out of range
+// is a ConfigError that names the file and the key.
 #pragma once
 #include <array>
 #include <cstdint>

@@ -27,7 +27,7 @@ const std::vector<ConfigKey>& table() {
       {.section = "system", .name = "phi", .def = 0.0, .required = true,
        .min = 0.0, .max = 0.74, .min_open = true, .max_open = true,
        .roles = point | packing,
-       .description = "packing fraction of the grains (SPEC.md: N = round(phi (6 R^2 Lx - D^3)))",
+       .description = "packing fraction of the grains (docs/MODEL.md: N = round(phi (6 R^2 Lx - D^3)))",
        .bind = member<&Config::system, &Config::System::phi>},
       {.section = "system", .name = "intruder_diameter", .def = 5.0,
        .min = 0.0, .min_open = true,

@@ -28,7 +28,7 @@ void write_lammps_data(const std::string& path, const Packing& p, Overwrite poli
 // Reads an atom_style sphere data file (such as write_lammps_data or LAMMPS's write_data
 // makes). The intruder is the one atom of type 2; the grains (type 1, diameter 1, mass 1)
 // get ids 1..N in the order of their ids in the file. R and Lx come from the box (x
-// periodic, y and z from -R to R), phi from SPEC.md's formula phi = N / (6 R^2 Lx - D^3),
+// periodic, y and z from -R to R), phi from docs/MODEL.md's formula phi = N / (6 R^2 Lx - D^3),
 // the seed from a granudrag comment line (else 0). The intruder's mass is D^3 when its
 // density is 6/pi (to 1e-12), else (pi/6) D^3 density. A Velocities section is optional
 // (absent: all at rest). Any malformed input throws h5::IoError("FILE:LINE: ...").

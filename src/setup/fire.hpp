@@ -1,5 +1,5 @@
 // src/setup/fire.hpp: energy minimisation of a packing by FIRE (Bitzek et al., PRL 97,
-// 170201, 2006), the jamming protocol of SPEC.md: conservative contacts (zeta = 0), the
+// 170201, 2006), the jamming protocol of docs/MODEL.md: conservative contacts (zeta = 0), the
 // intruder held in place, until the largest force on a grain is below a tolerance.
 #pragma once
 #include <functional>

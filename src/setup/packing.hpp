@@ -1,4 +1,4 @@
-// src/setup/packing.hpp: initial states. The grain count of SPEC.md and the random
+// src/setup/packing.hpp: initial states. The grain count of docs/MODEL.md and the random
 // placement of grains in the cylinder outside the intruder (FIRE, fire.hpp, then
 // removes the overlaps).
 #pragma once

@@ -1,5 +1,5 @@
 // src/sim/observables.hpp: quantities measured on a System: energies, momentum, contact
-// counts and the intruder's contact force F_c = sum k delta cos(theta) (SPEC.md).
+// counts and the intruder's contact force F_c = sum k delta cos(theta) (docs/MODEL.md).
 // Sums are taken in a fixed order (kernels/reduce.hpp).
 #pragma once
 #include <array>
@@ -27,7 +27,8 @@ struct IntruderContacts {
 Energies energies(const System& s);
 std::array<double, 3> momentum(const System& s);
 // The grains' centre of mass, x unwrapped (System::grain_images()), and their mean
-// velocity: the packing's frame, in which the drag's V is measured (SPEC.md).
+// velocity: the packing's frame, in which the drag's V is measured (docs/MODEL.md,
+// "What is measured, and in which frame").
 struct CentreOfMass {
   std::array<double, 3> position{}, velocity{};
 };

@@ -1,6 +1,6 @@
 // src/sim/system.hpp: the state of one simulation (grains, intruder, the lists derived
-// from them) and its time step. The step reads like DESIGN.md's data flow; the kernels
-// in kernels/ do the work.
+// from them) and its time step. The step reads in data-flow order (ARCHITECTURE.md, "One
+// time step"; its equations in docs/MODEL.md); the kernels in kernels/ do the work.
 #pragma once
 #include <array>
 #include <cstdint>
