@@ -100,7 +100,7 @@ target_link_libraries(granudrag_run PUBLIC granudrag_io granudrag_core PRIVATE f
 add_library(granudrag_analysis STATIC
   src/analysis/blocking.cpp src/analysis/steady_state.cpp src/analysis/summary.cpp
   src/analysis/displacement.cpp src/analysis/spectrum.cpp src/analysis/segments.cpp
-  src/analysis/frame.cpp src/analysis/analysis_file.cpp src/analysis/structure.cpp)
+  src/analysis/frame.cpp src/analysis/fields.cpp src/analysis/analysis_file.cpp src/analysis/structure.cpp)
 target_include_directories(granudrag_analysis PUBLIC src/analysis)
 target_link_libraries(granudrag_analysis PUBLIC granudrag_files granudrag_models nlohmann_json::nlohmann_json
                       PRIVATE PkgConfig::FFTW3 OpenMP::OpenMP_CXX fmt::fmt granudrag_warnings)

@@ -1,10 +1,12 @@
 #!/usr/bin/python3
-"""tests/analysis_reference.py RUN.h5 ANALYSIS.h5 SUMMARY.json
+"""tests/analysis_reference.py RUN.h5 ANALYSIS.h5 SUMMARY.json FIELDS.json
 
 The analysis of a real run file checked against a direct computation from the run's own
 record with numpy (cli.analysis_reference): the packing frame, V as the travel over the
 steady window, the plausibility of the MSER cut, the moments and histogram of P(dx), the
-Welch spectrum and the stick-slip intervals. Exit 0 when all agree, 1 with the first
+Welch spectrum and the stick-slip intervals; and the output schema (`analyze --fields
+--json`): each group's HDF5 attributes and JSON members are exactly its listed fields, of
+the listed types, with the same values. Exit 0 when all agree, 1 with the first
 difference named."""
 import json
 import sys
@@ -111,6 +113,38 @@ if found:
     check("active fraction", sg["active_fraction"], np.sum(f[:, 1] - f[:, 0]) / (ts[-1] - ts[0]))
 if not found:
     failures.append("no interval: the segmentation is not exercised")
+
+# The schema: one list, three forms.
+fields = json.load(open(sys.argv[4]))
+groups = {}
+for fd in fields:
+    groups.setdefault(fd["group"], []).append(fd)
+for g, fs in groups.items():
+    names = [fd["name"] for fd in fs]
+    attrs = ana[g].attrs
+    obj = js if g == "summary" else js.get(g, {})
+    if g == "summary":
+        obj = {k: v for k, v in js.items() if k not in groups}
+    if sorted(attrs.keys()) != sorted(names):
+        failures.append(f"/{g} attributes {sorted(set(attrs.keys()) ^ set(names))} differ from the field list")
+    if list(obj.keys()) != names:
+        failures.append(f"JSON {g}: members {list(obj.keys())} are not the field list {names}")
+    for fd in fs:
+        n, want = fd["name"], fd["type"]
+        if n not in attrs or n not in obj:
+            continue
+        a, j = attrs[n], obj[n]
+        a = a.decode() if isinstance(a, bytes) else a
+        ok = {"bool": isinstance(j, bool) and int(a) in (0, 1) and int(a) == int(j),
+              "int": isinstance(j, int) and not isinstance(j, bool) and np.issubdtype(type(a), np.integer) and int(a) == j,
+              "number": (j is None and not np.isfinite(a)) or (isinstance(j, (int, float)) and not isinstance(j, bool)
+                                                              and np.isclose(float(a), j, rtol=1e-9, atol=0.0)),
+              "text": isinstance(j, str) and isinstance(a, str) and a == j}[want]
+        if not ok:
+            failures.append(f"{g}.{n} ({want}): HDF5 {a!r} vs JSON {j!r}")
+for g in ("summary", "pdf", "spectrum", "autocorrelation", "segments"):
+    if g not in groups:
+        failures.append(f"--fields lists no group {g}")
 
 print(f"V {summary['V']:.6g} over samples {i0}..{len(t) - 1}; pdf of {len(dx)} dx, skewness {pdf['skewness']:.4g}; "
       f"spectrum of {len(starts)} segments; {len(found)} intervals")

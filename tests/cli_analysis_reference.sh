@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # `granudrag analyze` on a real run (pack, run, analyze) against a direct computation from
-# the run's own record (tests/analysis_reference.py). Skipped (77) without h5py and numpy.
+# the run's own record (tests/analysis_reference.py), and its three forms (HDF5 attributes,
+# JSON, --fields) against each other. Skipped (77) without h5py and numpy.
 set -euo pipefail
 bin=$(realpath "$1") config=$(realpath "$2")
 here=$(cd "$(dirname "$0")" && pwd)
@@ -14,4 +15,5 @@ cd "$work"
 # small system make an interval.
 "$bin" analyze run.h5 --json --pdf --spectrum --segments --on 1.1 --off 1.0 --min-duration 0.05 \
   -o analysis.h5 > summary.json
-/usr/bin/python3 "$here/analysis_reference.py" run.h5 analysis.h5 summary.json
+"$bin" analyze --fields --json > fields.json
+/usr/bin/python3 "$here/analysis_reference.py" run.h5 analysis.h5 summary.json fields.json

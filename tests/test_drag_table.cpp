@@ -205,7 +205,8 @@ TEST(DragTable, RowsMeansAndStandardErrorsOverSeeds) {
   EXPECT_EQ(l[0],
             "phi,D,F_ex,n_seeds,V,V_err,F_c,F_c_err,drag_normalised,collision_model_F,linear_law_F,"
             "restitution,zeta,k,V_lab,V_lab_err,restitution_intruder,collision_model_F_intruder_e,"
-            "linear_law_F_intruder_e,V_run,V_run_err,V_lab_run,V_lab_run_err,variant");
+            "linear_law_F_intruder_e,V_run,V_run_err,V_lab_run,V_lab_run_err,friction,gravity,dt,"
+            "counterforce,wall,wall_contact,protocol,variant");
   EXPECT_EQ(l[1].rfind("0.6,2,0.1,3,0.011,", 0), 0u) << l[1];
   EXPECT_EQ(l[3].rfind("0.6,3,0.1,1,", 0), 0u) << l[3];
   EXPECT_THROW(write_drag_table_csv(t, csv, Overwrite::Refuse), h5::IoError);
@@ -220,6 +221,7 @@ TEST(DragTable, RowsMeansAndStandardErrorsOverSeeds) {
   const std::vector<double> V = h5::read<double>(f, "table/V");
   ASSERT_EQ(V.size(), 3u);
   EXPECT_EQ(V[1], r2.V);
+  EXPECT_EQ(h5::read<double>(f, "table/friction"), (std::vector<double>{0, 0, 0}));
   EXPECT_EQ(h5::read<std::int64_t>(f, "table/n_seeds"), (std::vector<std::int64_t>{3, 3, 1}));
   EXPECT_EQ(h5::read<std::int64_t>(f, "table/V_err_from_blocking"),
             (std::vector<std::int64_t>{0, 0, 1}));

@@ -180,6 +180,14 @@ def run_config(f) -> dict:
     return tomllib.loads(raw.decode() if isinstance(raw, bytes) else str(raw))
 
 
+def fields(granudrag: str) -> list[dict]:
+    """The analysis output's fields as the binary lists them (`granudrag analyze --fields
+    --json`): dicts with group, name, type, unit, frame, description. The HDF5 attributes
+    of an analysis file and the JSON summary hold exactly these (src/analysis/fields.cpp)."""
+    out = subprocess.run([granudrag, "analyze", "--fields", "--json"], capture_output=True, text=True, check=True)
+    return json.loads(out.stdout)
+
+
 def analyze_json(granudrag: str, path: str) -> dict:
     """`granudrag analyze PATH --json` as a dict."""
     out = subprocess.run([granudrag, "analyze", path, "--json"], capture_output=True, text=True, check=True)

@@ -80,3 +80,8 @@ def test_steady_v_of_a_uniform_track():
     V, err, _ = physics.steady_v(t, x, 10.0)
     assert V == pytest.approx(0.02, abs=5 * err)
     assert 0 < err < 1e-3
+
+
+def test_model_of_prefers_the_tables_columns():
+    row = {"friction": "0.3", "wall": "bumpy", "gravity": "0.001", "variant": "contact.friction=0.1"}
+    assert physics.model_of(row) == {"mu": 0.3, "wall": "bumpy", "g": 0.001}

@@ -3,18 +3,14 @@
 // velocity spectrum and autocorrelation and the stick-slip segments of the steady state;
 // their analysis file (HDF5), JSON object and text.
 //
-// ANALYSIS.h5 (the plot scripts in runs/plots read exactly these names):
-//   /summary            attributes: every field of the JSON summary
-//   /series/{time,x,vx} the intruder's steady-state series
-//   /pdf/{bin_edges,density,gaussian}   attrs lag, mean, variance, skewness, skewness_err,
-//                       excess_kurtosis, excess_kurtosis_err (+ mean_err, variance_err,
-//                       bins rule, error method, definitions, blocks)
-//   /spectrum/{frequency,psd}           attrs window, segment_length, variance (+ ...)
-//   /autocorrelation/{lag,value}        lag in time units; attrs integrated_time (+ ...)
-//   /segments/{start,end,displacement,duration}  attrs of the rule, count, active_fraction,
-//                       mean_duration, mean_displacement; {duration,displacement}_histogram/
+// ANALYSIS.h5: the field groups of fields.hpp (/summary, /pdf, /spectrum, /autocorrelation,
+// /segments) as attributes, written from the one list, beside their datasets:
+//   /series/{time,x,vx}                 the intruder's steady-state series (attr frame)
+//   /pdf/{bin_edges,density,gaussian}
+//   /spectrum/{frequency,psd}, /autocorrelation/{lag,value} (lag in time units)
+//   /segments/{start,end,displacement,duration}, {duration,displacement}_histogram/
 //                       {bin_edges,density}
-// Attributes are scalars (strings, doubles, int64; booleans as 0/1).
+// The Python tools (python/granudrag_tools) read exactly these names.
 #pragma once
 #include <nlohmann/json_fwd.hpp>
 
@@ -75,7 +71,8 @@ RunAnalysis analyze_run(const RunRecord& r, const RunSettings& settings, const A
 // Fills `out`'s temporary file with the layout above and commits it.
 void write_analysis_file(const RunAnalysis& a, AtomicFile& out);
 
-// The summary's JSON object with "pdf", "spectrum", "segments" appended where computed.
+// The JSON object: the summary's fields, then "pdf", "spectrum", "autocorrelation",
+// "segments" where computed (fields.hpp).
 nlohmann::ordered_json analysis_json(const RunAnalysis& a);
 // `analysis_json` as printed: two-space indent, a final newline.
 std::string analysis_json_text(const RunAnalysis& a);

@@ -43,7 +43,12 @@ const char* const kDragTableColumns[kDragTableColumnCount] = {"phi",
                                            "V_run",
                                            "V_run_err",
                                            "V_lab_run",
-                                           "V_lab_run_err"};
+                                           "V_lab_run_err",
+                                           "friction",
+                                           "gravity",
+                                           "dt",
+                                           "counterforce"};
+const char* const kDragTableTextColumns[kDragTableTextColumnCount] = {"wall", "wall_contact", "protocol"};
 
 double normalised_drag(double F, double D, double phi) {
   const double m0 = D * D * D;
@@ -142,6 +147,9 @@ DragTable build_drag_table(const std::vector<std::string>& paths, const DragTabl
     in.V_lab = s.V_lab.mean, in.V_lab_err = s.V_lab.error;
     in.V_run = s.V_run, in.V_lab_run = s.V_lab_run;
     in.Fc = s.Fc.mean, in.Fc_err = s.Fc.error;
+    const Vec3& g = c.drive.gravity;
+    in.model = {c.contact.friction, std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]), c.run.dt,
+                c.drive.counterforce, c.system.wall, c.system.wall_contact, c.packing.protocol};
     if (!r.status.complete)
       t.notes.push_back(fmt::format("{}: incomplete run ({} of {} steps) included", path,
                                     r.status.steps_done, r.status.steps_total));
@@ -230,6 +238,7 @@ DragTable build_drag_table(const std::vector<std::string>& paths, const DragTabl
       }
     DragRow row;
     row.phi = phi, row.D = D, row.F_ex = F, row.k = k, row.zeta = zeta, row.variant = variant;
+    row.model = t.inputs[idx[0]].model;
     row.n_seeds = long(idx.size());
     row.inputs = idx;
     std::vector<double> V, Fc, V_lab;
@@ -295,7 +304,15 @@ std::vector<double> row_values(const DragRow& r) {
           r.V_run.mean,
           r.V_run.error,
           r.V_lab_run.mean,
-          r.V_lab_run.error};
+          r.V_lab_run.error,
+          r.model.friction,
+          r.model.gravity,
+          r.model.dt,
+          double(r.model.counterforce)};
+}
+
+std::vector<std::string> row_texts(const DragRow& r) {
+  return {r.model.wall, r.model.wall_contact, r.model.protocol};
 }
 
 }  // namespace
@@ -306,11 +323,13 @@ void write_drag_table_csv(const DragTable& t, const std::string& path, Overwrite
     std::ofstream f(out.temp_path());
     if (!f) throw h5::IoError(path + ": cannot write (" + out.temp_path() + ")");
     for (int c = 0; c < kDragTableColumnCount; ++c) f << (c ? "," : "") << kDragTableColumns[c];
+    for (const char* c : kDragTableTextColumns) f << ',' << c;
     f << ",variant\n";
     for (const DragRow& r : t.rows) {
       const std::vector<double> v = row_values(r);
       for (int c = 0; c < kDragTableColumnCount; ++c)
         f << (c ? "," : "") << (c == 3 ? std::to_string(r.n_seeds) : g10(v[c]));
+      for (const std::string& w : row_texts(r)) f << ',' << w;  // key choices: plain words
       f << ',' << r.variant << '\n';  // key=value words: no commas or quotes
     }
     f.close();
@@ -355,6 +374,11 @@ void write_drag_table_h5(const DragTable& t, const std::string& path, Overwrite 
     for (const DragRow& r : t.rows)
       blocking.push_back(r.from_blocking), converged.push_back(r.converged);
     h5::write(table, "V_err_from_blocking", blocking, false);
+    for (int c = 0; c < kDragTableTextColumnCount; ++c) {
+      std::string lines;
+      for (const DragRow& r : t.rows) lines += row_texts(r)[c] + "\n";
+      h5::write_string(table, kDragTableTextColumns[c], lines);
+    }
     std::string variants;
     for (const DragRow& r : t.rows) variants += r.variant + "\n";
     h5::write_string(table, "variant", variants);

@@ -58,6 +58,16 @@ struct DragTableOptions {
   bool allow_incomplete = false;  // include runs that did not reach their last step
 };
 
+// The model keys a row is told apart by besides k and zeta, as columns (the variant names
+// only those that differ between the table's runs; these are every row's values).
+struct RowModel {
+  double friction = 0;   // contact.friction (Coulomb's mu)
+  double gravity = 0;    // |drive.gravity|
+  double dt = 0;         // run.dt
+  bool counterforce = false;
+  std::string wall, wall_contact, protocol;  // system.wall, system.wall_contact, packing.protocol
+};
+
 // One input run file.
 struct DragInput {
   std::string path, state_hash, file_hash;
@@ -70,6 +80,7 @@ struct DragInput {
   MeanError V_run, V_lab_run;  // the whole run from t = 0 (summary.hpp)
   bool V_err_converged = false;
   std::string variant;  // the accepted model differences, "key=value ..." (DragRow::variant)
+  RowModel model;
   std::size_t row = 0;  // the table row it went into
 };
 
@@ -88,6 +99,7 @@ struct DragRow {
   // and the cylinder ("run.dt=0.002 drive.counterforce=true"), "" otherwise: rows of
   // different variants are kept apart.
   std::string variant;
+  RowModel model;  // the same for every run of the row
   std::vector<std::size_t> inputs;  // indices into DragTable::inputs
 };
 
@@ -108,14 +120,18 @@ std::vector<std::string> model_differences(const Config& a, const Config& b);
 // runs), h5::IoError (unreadable file) or ConfigError (a run's stored config).
 DragTable build_drag_table(const std::vector<std::string>& paths, const DragTableOptions& opt = {});
 
-// The CSV columns, in order.
-inline constexpr int kDragTableColumnCount = 23;
+// The CSV's numeric columns, in order; then the text columns kDragTableTextColumns
+// (wall, wall_contact, protocol) and `variant`.
+inline constexpr int kDragTableColumnCount = 27;
 extern const char* const kDragTableColumns[kDragTableColumnCount];
+inline constexpr int kDragTableTextColumnCount = 3;
+extern const char* const kDragTableTextColumns[kDragTableTextColumnCount];
 
-// CSV: a header line with kDragTableColumns and `variant`, one line per row (%.10g; the
-// variant as text). Atomic.
+// CSV: a header line with kDragTableColumns, kDragTableTextColumns and `variant`, one line
+// per row (%.10g; the text columns as words). Atomic.
 void write_drag_table_csv(const DragTable& t, const std::string& path, Overwrite policy);
-// HDF5: /table/<column> (1-D, one per CSV column) + /table/V_err_from_blocking and
+// HDF5: /table/<column> (1-D, one per numeric CSV column; the text columns and the variant
+// as one string, a line per row) + /table/V_err_from_blocking and
 // /table/converged (0/1); /inputs/{files, state_hashes} (one per line, input order) and
 // /inputs/row; /provenance (with the inputs' file hashes). `more` adds groups to the
 // open file before it is committed (the fits). Atomic.

@@ -2,8 +2,6 @@
 
 #include <fmt/core.h>
 
-#include <nlohmann/json.hpp>
-
 #include <cmath>
 #include <vector>
 
@@ -47,57 +45,6 @@ RunSummary summarize(const RunRecord& r, const Frames& f, long sample_every, dou
   s.Fc = block_average(std::span<const double>(r.fc).subspan(start + 1));
   s.models = drag_models(ContactLaw{k, zeta}, r.status.diameter, r.status.phi, s.V.mean);
   return s;
-}
-
-nlohmann::ordered_json summary_json(const RunSummary& s) {
-  const RunStatus& t = s.status;
-  nlohmann::ordered_json j;
-  j["phi"] = t.phi;
-  j["D"] = t.diameter;
-  j["N"] = t.n;
-  j["F_ex"] = t.force;
-  j["V"] = s.V.mean;
-  j["V_err"] = s.V.error;
-  j["V_err_converged"] = s.V.converged;
-  j["V_lab"] = s.V_lab.mean;
-  j["V_lab_err"] = s.V_lab.error;
-  j["V_run"] = s.V_run.mean;
-  j["V_run_err"] = s.V_run.error;
-  j["V_lab_run"] = s.V_lab_run.mean;
-  j["V_lab_run_err"] = s.V_lab_run.error;
-  j["frame"] = "packing";
-  j["frame_definition"] = "V and V_err: the intruder relative to the grains' centre of mass; V_lab "
-                          "and V_lab_err: the lab frame, same window; V_run, V_lab_run: the two frames over the "
-                          "whole run from t = 0";
-  j["com_source"] = s.com_source;
-  j["F_c"] = s.Fc.mean;
-  j["F_c_err"] = s.Fc.error;
-  j["steps"] = t.steps_done;
-  j["steps_total"] = t.steps_total;
-  j["complete"] = t.complete;
-  j["threads"] = t.threads;
-  j["wall_seconds"] = t.wall_seconds;
-  j["steps_per_second"] = t.wall_seconds > 0 ? double(t.steps_done) / t.wall_seconds : 0.0;
-  j["state_hash"] = t.state_hash;
-  j["samples"] = s.samples;
-  j["record_ok"] = s.record_ok;
-  j["steady_from_step"] = s.steady_from_step;
-  j["steady_from_time"] = s.steady_from_time;
-  j["steady_from_travel"] = s.steady_from_travel;
-  j["steady_samples"] = s.steady_samples;
-  j["zeta"] = s.zeta;
-  j["restitution"] = s.models.restitution;
-  j["collision_model_F"] = s.models.collision;
-  j["linear_law_F"] = s.models.linear;
-  j["restitution_intruder"] = s.models.restitution_intruder;
-  j["collision_model_F_intruder_e"] = s.models.collision_intruder;
-  j["linear_law_F_intruder_e"] = s.models.linear_intruder;
-  j["models"] = "at V: collision model (1 + e) m_r (D + 1)^2 phi V^2 and linear law zeta / (1 - e) m_r "
-                "(D + 1)^2 phi V with e of a grain pair (the paper's); *_intruder_e with e of the "
-                "intruder-grain pair";
-  j["method"] = "steady state by MSER-5 on the interval velocities; errors by block averaging "
-                "(Flyvbjerg-Petersen plateau)";
-  return j;
 }
 
 std::string to_text(const RunSummary& s) {

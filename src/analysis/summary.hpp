@@ -2,8 +2,6 @@
 // the run's identity and speed, and the two models' drag at the measured V. This is
 // what `granudrag analyze RUN.h5 --json` prints (docs/CONTRACTS.md lists its fields).
 #pragma once
-#include <nlohmann/json_fwd.hpp>
-
 #include <string>
 
 #include "models.hpp"
@@ -39,9 +37,6 @@ struct RunSummary {
 // V_lab is the same average over the same window of the lab track; V_run and V_lab_run the
 // same averages over every interval of the run.
 RunSummary summarize(const RunRecord& r, const Frames& f, long sample_every, double k, double zeta);
-// The summary as the JSON object that `granudrag analyze --json` prints (its keys in order;
-// non-finite numbers are null).
-nlohmann::ordered_json summary_json(const RunSummary& s);
 std::string to_text(const RunSummary& s);
 
 }  // namespace gd

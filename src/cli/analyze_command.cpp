@@ -8,6 +8,7 @@
 
 #include "analysis_file.hpp"
 #include "atomic_file.hpp"
+#include "fields.hpp"
 #include "packing_structure.hpp"
 #include "run_file.hpp"
 #include "run_settings.hpp"
@@ -21,8 +22,13 @@ CLI::App* add_analyze_subcommand(CLI::App& app, AnalyzeArgs& a) {
       "steady-state V with its error, <F_c> and the models' drag, from a run file; on request the "
       "displacement distribution, the velocity spectrum, the stick-slip intervals, an XDMF file and an "
       "analysis file (HDF5)");
-  c->add_option("RUN", a.run_file, "run file (HDF5) written by granudrag run")->required();
-  c->add_flag("--json", a.json, "print one JSON object (fields of docs/CONTRACTS.md, plus pdf/spectrum/segments)");
+  c->add_option("RUN", a.run_file, "run file (HDF5) written by granudrag run");
+  c->add_flag("--json", a.json,
+              "print one JSON object (the fields of --fields: the summary's at the top level, then pdf, "
+              "spectrum, autocorrelation, segments where computed)");
+  c->add_flag("--fields", a.fields,
+              "list the analysis output's fields (name, type, unit, frame, description) and exit; with --json "
+              "as a JSON array");
   c->add_flag("--pdf", a.pdf,
               "displacement distribution P(dx) over --lag: histogram, mean, variance, skewness and excess "
               "kurtosis with block-jackknife errors");
@@ -109,6 +115,14 @@ int run_analysis(const AnalyzeArgs& a) {
 
 int analyze_command(const AnalyzeArgs& a) {
   try {
+    if (a.fields) {
+      fmt::print("{}", a.json ? fields_json_text() : fields_text());
+      return 0;
+    }
+    if (a.run_file.empty()) {
+      std::fprintf(stderr, "granudrag: error: analyze: RUN is required (a run file, or a packing file with --profile)\n");
+      return 2;
+    }
     if (a.profile) return packing_structure_command(a.run_file, a.bin_width, a.core_margin, a.json);
     return run_analysis(a);
   } catch (const std::invalid_argument& e) {

@@ -20,6 +20,7 @@ namespace gd {
 struct AnalyzeArgs {
   std::string run_file;
   bool json = false;
+  bool fields = false;  // --fields: list the output schema (fields.hpp) instead
   bool pdf = false;
   double lag = 0.1;          // time units (the paper's)
   std::size_t bins = 0;      // 0: Freedman-Diaconis

@@ -1,7 +1,7 @@
 // src/cli/config_command.hpp: `granudrag config CONFIG [--set ...]` (check a config, print
 // it resolved with every default) and `granudrag config --keys [--json]` (every key the
 // config may hold: its type, default, range, roles and description, from the table of
-// src/config/keys.hpp; --json for scripts such as runs/workflow/sweeps.py).
+// src/config/keys.hpp; --json for scripts such as python/granudrag_tools/sweeps.py).
 #pragma once
 #include <CLI/CLI.hpp>
 

@@ -3,7 +3,7 @@
 // and its roles. Config's defaults, the parser's type and range checks, --set, to_toml(),
 // the resume check (src/cli/run_command.cpp), the drag table's model check
 // (src/analysis/drag_table.cpp) and `granudrag config --keys [--json]` (which the sweep
-// workflow, runs/workflow/sweeps.py, reads) all read this table.
+// workflow, python/granudrag_tools/sweeps.py, reads) all read this table.
 #pragma once
 #include <limits>
 #include <span>
