@@ -2,7 +2,7 @@
 # cli.config_keys: `granudrag config --keys --json` is valid JSON listing every key of the
 # resolved example config (CONFIG, through `granudrag config`) once, with the fields of
 # src/cli/config_command.hpp and the roles the resume check, the drag table and the
-# sweep workflow rely on; `--keys` as text names every key too; the README's table of
+# sweep workflow rely on; `--keys` as text names every key too; docs/USAGE.md's table of
 # defaults (beside CONFIG's folder) agrees with it; misuse exits 2.
 #   cli_config_keys.sh BIN CONFIG
 set -euo pipefail
@@ -13,7 +13,7 @@ cli_setup "$1" "$2"
 "$bin" config "$config" > resolved.toml || fail "config $config exited $?"
 "$bin" config --keys > keys.txt || fail "config --keys exited $?"
 
-/usr/bin/python3 - keys.json resolved.toml keys.txt "$(dirname "$config")/../README.md" <<'PY' || fail "the key listing (above)"
+/usr/bin/python3 - keys.json resolved.toml keys.txt "$(dirname "$config")/../docs/USAGE.md" <<'PY' || fail "the key listing (above)"
 import json, sys, tomllib
 keys = json.load(open(sys.argv[1]))
 resolved = tomllib.load(open(sys.argv[2], "rb"))
@@ -67,24 +67,28 @@ if by["run.dt"]["default"] != 0.001 or by["system.phi"]["default"] is not None \
         or not by["system.phi"]["required"] or by["engine.strategy"].get("choices") != \
         ["full"] or by["engine.skin"]["max"] != 1.0:
     bad.append(f"defaults or ranges: {by['run.dt']}, {by['system.phi']}, {by['engine.strategy']}")
-# The README's table of keys and defaults: `name` (default ...) in the row of [section].
+# docs/USAGE.md's table of keys and defaults: `name` (default ...) in the row of [section];
+# every key of the section named in its row.
 import re
 readme = open(sys.argv[4]).read()
 rows = re.findall(r"^\| `\[(\w+)\]` \| (.*) \|$", readme, re.M)
 if len(rows) != len({k.split(".")[0] for k in by}):
-    bad.append(f"README: {len(rows)} section rows in the key table")
+    bad.append(f"USAGE: {len(rows)} section rows in the key table")
 for sec, cells in rows:
+    for k in keys:
+        if k["key"].startswith(sec + ".") and f"`{k['key'].split('.', 1)[1]}`" not in cells:
+            bad.append(f"USAGE: {k['key']} is not in the key table")
     for name, d in re.findall(r"`(\w+)` \((\[[^\]]*\]|[^:;),]*)", cells):
         k = by.get(f"{sec}.{name}")
         if k is None:
-            bad.append(f"README: {sec}.{name} is not a key")
+            bad.append(f"USAGE: {sec}.{name} is not a key")
         elif d == "required":
             if not k["required"]:
-                bad.append(f"README: {sec}.{name} is not required")
+                bad.append(f"USAGE: {sec}.{name} is not required")
         elif not d.startswith("one "):
             want = tomllib.loads(f"v = {d}")["v"]
             if want != k["default"]:
-                bad.append(f"README: {sec}.{name} ({d}), default {k['default']!r}")
+                bad.append(f"USAGE: {sec}.{name} ({d}), default {k['default']!r}")
 for b in bad:
     print("  " + b)
 sys.exit(1 if bad else 0)

@@ -76,7 +76,7 @@ TEST(ConfigKeys, ConfigDefaultsAreTheTables) {
         },
         k.bind(c));
   }
-  // and the table's defaults are those docs/CONTRACTS.md / README.md promise
+  // and the table's defaults are those docs/CONTRACTS.md / docs/USAGE.md promise
   EXPECT_EQ(c.run.dt, 1e-3);
   EXPECT_EQ(c.engine.skin, 0.05);
   EXPECT_EQ(c.engine.strategy, "full");
