@@ -139,12 +139,25 @@ per_packing_tables() {
   runs=("${all[@]}")
 }
 
-# docs/validation/READINGS.md: the readings' drag runs, over their packings and per packing.
-if runs_of readings_plateau; then
-  per_packing_tables readings_plateau
-  "$py" plots.drag_law "$docs/readings_plateau.csv" "$work/readings_plateau.h5" \
-    -o "$docs/readings_plateau.png" --log-law --title "phi 0.635, D 1, bumpy wall (packing's frame)"
-fi
+# docs/validation/READINGS.md: the readings' drag runs (runs/sweeps/readings_*.yaml), over
+# their packings and per packing, each with its figure.
+for sweep in readings_plateau readings_plateau_compress readings_equal_distance readings_yield_bumpy \
+             readings_collision_bumpy readings_linear_bumpy readings_zeta_bumpy; do
+  runs_of $sweep || continue
+  options=() plot=drag_law mixed=()
+  case $sweep in
+    readings_plateau) title="phi 0.635, D 1, bumpy wall"; options=(--log-law) ;;
+    readings_plateau_compress) title="phi 0.635, D 1, compression protocol"; options=(--log-law) ;;
+    readings_equal_distance) title="phi 0.62, D 1, default reading (its jamming point)"; options=(--log-law) ;;
+    readings_yield_bumpy) title="phi 0.645 and 0.6487, D 5, bumpy wall" ;;
+    readings_collision_bumpy) title="phi 0.55 and 0.60, D 1-5, bumpy wall" ;;
+    readings_linear_bumpy) title="phi 0.62, D 1 and 5, bumpy wall" ;;
+    readings_zeta_bumpy) title="zeta 0.1, 1, 10, phi 0.55 and 0.62, D 5, bumpy wall"; plot=zeta mixed=(--allow-mixed) ;;
+  esac
+  per_packing_tables $sweep "${mixed[@]}"
+  "$py" plots.$plot "$docs/$sweep.csv" "$work/$sweep.h5" -o "$docs/$sweep.png" "${options[@]}" \
+    --title "$title (packing's frame)"
+done
 
 # Issue 17's yield-force study (docs/yield/YIELD.md): per sweep the drag table over its
 # packings and, with more than one, one table per packing (seed), whose brackets

@@ -10,11 +10,12 @@ Prints each table; with --fill, replaces the report's table blocks (the lines be
 """
 import argparse
 import csv
+import math
 import os
 import re
 import sys
 
-from .. import files as gf, sweeps
+from .. import files as gf, physics, sweeps
 from ..physics import model_of, moving
 
 
@@ -190,49 +191,143 @@ def readings_jamming_point(d):
                      "phi of the core there", "phi_J in 0.632-0.645 (claim 7)"], cells)
 
 
-def sweep_duration(name, F):
-    """The run length of runs/sweeps/NAME.yaml at the force F_ex: its overrides' run.duration,
-    or that of the first force_overrides entry that holds (by F_ex; F_norm is not used)."""
+def sweep_duration(name, F, phi=None, D=None, vary=None):
+    """The run length of runs/sweeps/NAME.yaml at the force F_ex (of the case phi, D, for the
+    entries conditioned on the normalised force, and the `vary` values): its overrides'
+    run.duration, or that of the first force_overrides entry that holds."""
     path = os.path.join(gf.REPO, "runs", "sweeps", f"{name}.yaml")
     with open(path) as f:
         sw = sweeps.yaml.safe_load(f)
+    Fn = F / physics.normaliser(phi, D) if phi is not None else float("nan")
     sets = {**(sw.get("overrides") or {}),
-            **sweeps._force_override(sw.get("force_overrides") or [], F, float("nan"), {}, path)}
+            **sweeps._force_override(sw.get("force_overrides") or [], F, Fn, vary or {}, path)}
     return float(sets["run.duration"])
 
 
-def readings_plateau(d):
-    """Claim 3 (i) and 2b under the bumpy wall: per force, each packing's V (steady window,
-    packing's frame) with the criterion of READINGS.md (V > 3 errors and travel >= 1 d),
-    the whole-run lab-frame V beside it, and how many packings move."""
+def per_packing(d, name):
+    """NAME_s1..3.csv (one packing each; NAME.csv where there is one packing) as
+    {(phi, D, F_ex): {seed: row}}."""
     per = {}
     for s in (1, 2, 3):
-        path = os.path.join(d, f"readings_plateau_s{s}.csv")
+        path = os.path.join(d, f"{name}_s{s}.csv")
         if os.path.exists(path):
             for r in rows(path):
-                per.setdefault(float(r["F_ex"]), {})[s] = r
-    if not per:  # one packing so far: the ensemble table is that packing's
-        for r in rows(os.path.join(d, "readings_plateau.csv")):
-            per.setdefault(float(r["F_ex"]), {})[1] = r
+                per.setdefault((float(r["phi"]), float(r["D"]), float(r["F_ex"])), {})[s] = r
+    if not per:
+        for r in rows(os.path.join(d, f"{name}.csv")):
+            per.setdefault((float(r["phi"]), float(r["D"]), float(r["F_ex"])), {})[1] = r
+    return per
+
+
+def packings_table(d, name, cases=True):
+    """Claim 3 (i)'s criterion per force (READINGS.md: V > 3 errors and travel >= 1 d, per
+    packing): each packing's V (steady window, packing's frame) with its travel over the
+    run (V_run x the run's length), the whole-run lab-frame V beside it, how many move."""
     cells = []
-    for F, by in sorted(per.items()):
-        moving, texts, labs = 0, [], []
+    for (phi, D, F), by in sorted(per_packing(d, name).items()):
+        moving_n, texts, labs = 0, [], []
+        T = sweep_duration(name, F, phi, D)
         for s, r in sorted(by.items()):
             V, e, Vr = float(r["V"]), float(r["V_err"]), float(r["V_run"])
-            travel = Vr * sweep_duration("readings_plateau", F)
+            travel = Vr * T
             ok = V > 3 * e and travel >= 1.0
-            moving += ok
+            moving_n += ok
             texts.append(f"s{s}: {V:.3g} +- {e:.2g} ({travel:.0f} d){'' if ok else ' held'}")
             labs.append(f"{float(r['V_lab_run']):.3g}")
-        cells.append([g(F), "; ".join(texts), " / ".join(labs), f"{moving} of {len(by)}"])
-    return markdown(["F_ex", "V per packing (travel over the run)", "V_lab over the whole run",
-                     "packings moving"], cells)
+        head = [f"{phi:.4g}", g(D), g(F), g(F / physics.normaliser(phi, D), 3)] if cases else [g(F)]
+        cells.append(head + ["; ".join(texts), " / ".join(labs), f"{moving_n} of {len(by)}"])
+    head = ["phi", "D", "F_ex", "F_norm"] if cases else ["F_ex"]
+    return markdown(head + ["V per packing (travel over the run)", "V_lab over the whole run",
+                            "packings moving"], cells)
+
+
+def readings_plateau(d):
+    return packings_table(d, "readings_plateau", cases=False)
+
+
+def readings_plateau_compress(d):
+    return packings_table(d, "readings_plateau_compress", cases=False)
+
+
+def readings_yield_bumpy(d):
+    return packings_table(d, "readings_yield_bumpy")
+
+
+def readings_equal_distance(d):
+    """The default reading at phi 0.62, D 1 (its own jamming point) beside the bumpy wall at
+    0.635 (readings_plateau.csv): V over the packings at the same F_ex, and their ratio."""
+    bumpy = {float(r["F_ex"]): r for r in rows(os.path.join(d, "readings_plateau.csv"))}
+    cells = []
+    for r in rows(os.path.join(d, "readings_equal_distance.csv")):
+        F, V, e = float(r["F_ex"]), float(r["V"]), float(r["V_err"])
+        b = bumpy.get(F)
+        ratio = "-" if b is None or float(b["V"]) <= 0 else f"{V / float(b['V']):.2f}"
+        cells.append([g(F), f"{pm(V, e)} ({r['n_seeds']})", "-" if b is None else pm(float(b["V"]), float(b["V_err"])),
+                      ratio])
+    return markdown(["F_ex", "V, default, phi 0.62 (packings)", "V, bumpy, phi 0.635", "ratio"], cells)
+
+
+def readings_collision_bumpy(d):
+    """Claim 1d: the drag over Eq. 5 ((1 + e) m_r (D + 1)^2 phi V^2, e the grain pair's) at
+    the measured V, in the packing's frame (V) and in the lab (V_lab), criterion 0.7-1.4."""
+    cells = []
+    for r in rows(os.path.join(d, "readings_collision_bumpy.csv")):
+        phi, D, F = float(r["phi"]), float(r["D"]), float(r["F_ex"])
+        V, e, VL = float(r["V"]), float(r["V_err"]), float(r["V_lab"])
+        pack = F / float(r["collision_model_F"])
+        lab = F / float(physics.collision_model(VL, phi, D, float(r["restitution"])))
+        verdict = lambda x: "pass" if 0.7 <= x <= 1.4 else "fail"  # noqa: E731
+        cells.append([f"{phi:.3f}", g(D), g(F / physics.normaliser(phi, D), 3), pm(V, e), f"{VL:.4g}",
+                      f"{pack:.2f} ({verdict(pack)})", f"{lab:.2f} ({verdict(lab)})"])
+    return markdown(["phi", "D", "F_norm", "V (packings)", "V_lab", "F / Eq. 5, packing's frame",
+                     "F / Eq. 5, lab frame"], cells)
+
+
+def readings_zeta_bumpy(d):
+    """Claim 5: V at zeta 1 and 10 over V at zeta 0.1, same force (criterion: 0.35-0.65 and
+    <= 0.1)."""
+    by = {}
+    for r in rows(os.path.join(d, "readings_zeta_bumpy.csv")):
+        by.setdefault((float(r["phi"]), float(r["D"]), float(r["F_ex"])), {})[round(float(r["zeta"]), 6)] = r
+    cells = []
+    for (phi, D, F), z in sorted(by.items()):
+        if 0.1 not in z:
+            continue
+        V0 = float(z[0.1]["V"])
+        texts = [pm(float(z[k]["V"]), float(z[k]["V_err"])) if k in z else "-" for k in (0.1, 1.0, 10.0)]
+        r1 = float(z[1.0]["V"]) / V0 if 1.0 in z else float("nan")
+        r10 = float(z[10.0]["V"]) / V0 if 10.0 in z else float("nan")
+        cells.append([f"{phi:.3f}", g(D), g(F / physics.normaliser(phi, D), 3)] + texts +
+                     [f"{r1:.2f} ({'pass' if 0.35 <= r1 <= 0.65 else 'fail'})",
+                      f"{r10:.3f} ({'pass' if r10 <= 0.1 else 'fail'})"])
+    return markdown(["phi", "D", "F_norm", "V, zeta 0.1", "V, zeta 1", "V, zeta 10", "V(1) / V(0.1)",
+                     "V(10) / V(0.1)"], cells)
+
+
+def readings_linear_bumpy(d):
+    """Claim 1b: the local exponent d ln F / d ln V between successive forces (packings'
+    mean V), criterion 0.8-1.2 throughout."""
+    by = {}
+    for r in rows(os.path.join(d, "readings_linear_bumpy.csv")):
+        by.setdefault((float(r["phi"]), float(r["D"])), []).append((float(r["F_ex"]), float(r["V"]), float(r["V_err"])))
+    cells = []
+    for (phi, D), pts in sorted(by.items()):
+        pts.sort()
+        exps = [math.log(F2 / F1) / math.log(V2 / V1) for (F1, V1, _), (F2, V2, _) in zip(pts, pts[1:])
+                if V1 > 0 and V2 > V1]
+        ok = bool(exps) and len(exps) == len(pts) - 1 and all(0.8 <= x <= 1.2 for x in exps)
+        cells.append([f"{phi:.3f}", g(D), f"{pts[0][1]:.3g}-{pts[-1][1]:.3g}",
+                      ", ".join(f"{x:.2f}" for x in exps) or "-", "pass" if ok else "fail"])
+    return markdown(["phi", "D", "V range", "local exponents, slow to fast", "0.8-1.2 throughout"], cells)
 
 
 TABLES = {"protocol": protocol, "dt": dt, "transients": transients,
           "yield_brackets": yield_brackets, "yield_speeds": yield_speeds, "yield_drag": yield_drag,
           "readings_jamming": readings_jamming, "readings_jamming_point": readings_jamming_point,
-          "readings_plateau": readings_plateau}
+          "readings_plateau": readings_plateau, "readings_plateau_compress": readings_plateau_compress,
+          "readings_yield_bumpy": readings_yield_bumpy, "readings_equal_distance": readings_equal_distance,
+          "readings_collision_bumpy": readings_collision_bumpy, "readings_zeta_bumpy": readings_zeta_bumpy,
+          "readings_linear_bumpy": readings_linear_bumpy}
 
 
 def main():
