@@ -2,7 +2,7 @@
 // lined with fixed grains, so that the wall takes axial momentum and the packing cannot
 // slide along it as a whole.
 //
-// Construction (ARCHITECTURE.md "Friction, the bumpy wall, gravity"): one layer of grains
+// Construction (docs/MODEL.md "Walls"): one layer of grains
 // of diameter 1, centres on the cylinder of radius R + 1/2 (their inner surfaces touch the smooth wall's radius
 // R), in rings along the axis: an even number of rings, about sqrt(3)/2 apart (the rows of
 // a triangular lattice) and exactly Lx / rings apart, so the axis stays periodic; each ring

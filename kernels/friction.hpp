@@ -2,7 +2,7 @@
 // contact.hpp plus a tangential spring and dashpot on the contact's sliding history, capped
 // by Coulomb's mu |f_n| (the Cundall-Strack slider), and the torques it exerts. The
 // convention is LAMMPS's `pair_style granular ... tangential linear_history kt xgammat mu`
-// with `damping velocity` (ARCHITECTURE.md "Friction, the bumpy wall, gravity" gives the equations):
+// with `damping velocity` (docs/MODEL.md "Options beyond the paper" gives the equations):
 //
 //   n = r_ij / r, delta = d_ij - r, v = v_i - v_j,   f_n = k delta - zeta (v . n)
 //   v_t = v - (v . n) n - (a_i w_i + a_j w_j) x n           (a: the radii)

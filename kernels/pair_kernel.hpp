@@ -61,7 +61,7 @@ double kick_kick_drift_rows(const double* cur, const double* fx, const double* f
                             const double* x0, const double* y0, const double* z0, double* next,
                             bool stream);
 
-// Which inner loop this build runs ("avx512" or "portable"), for benchmark reports.
+// Which inner loop this build runs ("avx512", "avx2" or "portable"), for benchmark reports.
 const char* pair_kernel_isa();
 
 }  // namespace gd
