@@ -91,9 +91,9 @@ target_link_libraries(granudrag_io PUBLIC granudrag_files granudrag_core PRIVATE
 
 # The run driver: the time loop of `granudrag run` (samples, snapshots, checkpoints,
 # health, the stop request) over a System and a RunWriter.
-add_library(granudrag_run STATIC src/run/driver.cpp)
+add_library(granudrag_run STATIC src/run/driver.cpp src/run/starting_packing.cpp)
 target_include_directories(granudrag_run PUBLIC src/run)
-target_link_libraries(granudrag_run PUBLIC granudrag_io granudrag_core PRIVATE fmt::fmt granudrag_warnings)
+target_link_libraries(granudrag_run PUBLIC granudrag_io granudrag_core granudrag_config PRIVATE fmt::fmt granudrag_warnings)
 
 # The analysis of one stored run: reads run files without the engine (links no
 # granudrag_core / granudrag_kernels / granudrag_config), writes analysis files and JSON.
