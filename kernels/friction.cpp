@@ -30,82 +30,28 @@ namespace {
 // out-of-plane part is rounding (pair_granular.cpp, EPSILON).
 constexpr double kFrameEpsilon = 1e-10;
 
-// The law is written once, below, in these operations: for one contact (double, bool
-// masks) and for a vector of them (V8 with bit masks, V4 with all-ones lane masks). Each is one IEEE operation (this file
-// is compiled without contraction), so the lanes give the scalar contact's bits.
-inline double select(bool m, double a, double b) { return m ? a : b; }
-inline bool less(double a, double b) { return a < b; }
-inline bool greater(double a, double b) { return a > b; }
-inline bool nonzero(double a) { return a != 0.0; }
-inline bool both(bool a, bool b) { return a && b; }
-inline bool none(bool m) { return !m; }
-inline double absolute(double a) { return std::abs(a); }
-inline double root(double a) { return std::sqrt(a); }
-inline double constant(double c, double) { return c; }
+// The law is written once, below, in lanes.hpp's operators and masks: for one contact
+// (double, bool masks) and for a vector of them (Lanes8 with bit masks, Lanes4 with
+// all-ones lane masks). Each is one IEEE operation (this file is compiled without
+// contraction), so the lanes give the scalar contact's bits.
+using lanes::absolute, lanes::any, lanes::both, lanes::greater, lanes::less, lanes::none,
+    lanes::nonzero, lanes::select, lanes::splat, lanes::sqrt;
 
 #if GD_FRICTION_LANES == 4
-struct V4 {
-  __m256d v;
-};
-inline V4 operator+(V4 a, V4 b) { return {_mm256_add_pd(a.v, b.v)}; }
-inline V4 operator-(V4 a, V4 b) { return {_mm256_sub_pd(a.v, b.v)}; }
-inline V4 operator*(V4 a, V4 b) { return {_mm256_mul_pd(a.v, b.v)}; }
-inline V4 operator/(V4 a, V4 b) { return {_mm256_div_pd(a.v, b.v)}; }
-inline V4 operator-(V4 a) { return {_mm256_xor_pd(a.v, _mm256_set1_pd(-0.0))}; }
-inline V4 select(V4 m, V4 a, V4 b) { return {_mm256_blendv_pd(b.v, a.v, m.v)}; }
-inline V4 less(V4 a, V4 b) { return {_mm256_cmp_pd(a.v, b.v, _CMP_LT_OQ)}; }
-inline V4 greater(V4 a, V4 b) { return {_mm256_cmp_pd(a.v, b.v, _CMP_GT_OQ)}; }
-inline V4 nonzero(V4 a) { return {_mm256_cmp_pd(a.v, _mm256_setzero_pd(), _CMP_NEQ_UQ)}; }
-inline V4 both(V4 a, V4 b) { return {_mm256_and_pd(a.v, b.v)}; }
-inline bool none(V4 m) { return _mm256_movemask_pd(m.v) == 0; }
-inline V4 absolute(V4 a) { return {_mm256_andnot_pd(_mm256_set1_pd(-0.0), a.v)}; }
-inline V4 root(V4 a) { return {_mm256_sqrt_pd(a.v)}; }
-inline V4 constant(double c, V4) { return {_mm256_set1_pd(c)}; }
-
 // What the rows' loop needs of a lane type besides the law's operations.
-using Lanes = V4;
-inline bool any(V4 m) { return _mm256_movemask_pd(m.v) != 0; }
-inline V4 load(const double* a, V4) { return {_mm256_loadu_pd(a)}; }
-inline void store(double* a, V4 x) { _mm256_storeu_pd(a, x.v); }
-inline V4 min_image(const Cylinder& cyl, V4 dx) { return {cyl.min_image(lanes::Lanes4{dx.v}).v}; }
+using Lanes = lanes::Lanes4;
+using lanes::load, lanes::store;
 // Columns 0, 1, 2 of the rows base + stride ids[l], l = 0..3.
-inline void columns(const double* base, std::size_t stride, const int* ids, V4 out[3]) {
+inline void columns(const double* base, std::size_t stride, const int* ids, Lanes out[3]) {
   load_columns4(base, stride, ids, out[0].v, out[1].v, out[2].v);
 }
 #endif
 
 #if GD_FRICTION_LANES == 8
-// Eight lanes (AVX-512), lane masks as bit masks: each operation rounds as the scalar lane's.
-struct V8 {
-  __m512d v;
-};
-struct M8 {
-  __mmask8 m;
-};
-inline V8 operator+(V8 a, V8 b) { return {_mm512_add_pd(a.v, b.v)}; }
-inline V8 operator-(V8 a, V8 b) { return {_mm512_sub_pd(a.v, b.v)}; }
-inline V8 operator*(V8 a, V8 b) { return {_mm512_mul_pd(a.v, b.v)}; }
-inline V8 operator/(V8 a, V8 b) { return {_mm512_div_pd(a.v, b.v)}; }
-inline V8 operator-(V8 a) {  // the sign bit flipped (AVX-512 F alone has no xor_pd)
-  return {_mm512_castsi512_pd(_mm512_xor_si512(_mm512_castpd_si512(a.v), _mm512_set1_epi64(INT64_MIN)))};
-}
-inline V8 select(M8 m, V8 a, V8 b) { return {_mm512_mask_blend_pd(m.m, b.v, a.v)}; }
-inline M8 less(V8 a, V8 b) { return {_mm512_cmp_pd_mask(a.v, b.v, _CMP_LT_OQ)}; }
-inline M8 greater(V8 a, V8 b) { return {_mm512_cmp_pd_mask(a.v, b.v, _CMP_GT_OQ)}; }
-inline M8 nonzero(V8 a) { return {_mm512_cmp_pd_mask(a.v, _mm512_setzero_pd(), _CMP_NEQ_UQ)}; }
-inline M8 both(M8 a, M8 b) { return {__mmask8(a.m & b.m)}; }
-inline bool none(M8 m) { return m.m == 0; }
-inline V8 absolute(V8 a) { return {_mm512_abs_pd(a.v)}; }
-inline V8 root(V8 a) { return {_mm512_sqrt_pd(a.v)}; }
-inline V8 constant(double c, V8) { return {_mm512_set1_pd(c)}; }
-
-using Lanes = V8;
-inline bool any(M8 m) { return m.m != 0; }
-inline V8 load(const double* a, V8) { return {_mm512_loadu_pd(a)}; }
-inline void store(double* a, V8 x) { _mm512_storeu_pd(a, x.v); }
-inline V8 min_image(const Cylinder& cyl, V8 dx) { return {cyl.min_image(lanes::Lanes8{dx.v}).v}; }
+using Lanes = lanes::Lanes8;
+using lanes::load, lanes::store;
 // Columns 0, 1, 2 of the rows base + stride ids[l], l = 0..7: two 4x4 transposes.
-inline void columns(const double* base, std::size_t stride, const int* ids, V8 out[3]) {
+inline void columns(const double* base, std::size_t stride, const int* ids, Lanes out[3]) {
   __m256d lo[3], hi[3];
   load_columns4(base, stride, ids, lo[0], lo[1], lo[2]);
   load_columns4(base, stride, ids + 4, hi[0], hi[1], hi[2]);
@@ -131,31 +77,31 @@ template <class T>
 inline auto law(const ContactLaw& L, T dij, T ai, T aj, const T d[3], const T dv[3],
                 const T wi[3], const T wj[3], T xi[3], bool update, T dt, T f[3], T ft[3],
                 T n[3], T& li, T& lj) {
-  const T zero = constant(0.0, dij);
+  const T zero = splat(0.0, dij);
   const T r2 = dot(d, d);
   const auto touching = less(r2, dij * dij);
-  const T r = root(r2);
-  const T inv_r = constant(1.0, dij) / r;
+  const T r = sqrt(r2);
+  const T inv_r = splat(1.0, dij) / r;
   for (int c = 0; c < 3; ++c) n[c] = d[c] * inv_r;
   const T delta = dij - r;
   const T vn = dot(dv, n);
-  const T fn = constant(L.k, dij) * delta - constant(L.zeta, dij) * vn;
+  const T fn = splat(L.k, dij) * delta - splat(L.zeta, dij) * vn;
   const T wr[3] = {ai * wi[0] + aj * wj[0], ai * wi[1] + aj * wj[1], ai * wi[2] + aj * wj[2]};
   T wxn[3];
   cross(wr, n, wxn);
   const T vt[3] = {dv[0] - vn * n[0] - wxn[0], dv[1] - vn * n[1] - wxn[1],
                    dv[2] - vn * n[2] - wxn[2]};
-  const T f_slip = constant(L.mu, dij) * absolute(fn);
-  const T kt = constant(L.kt, dij), gt = constant(L.gamma_t, dij);
+  const T f_slip = splat(L.mu, dij) * absolute(fn);
+  const T kt = splat(L.kt, dij), gt = splat(L.gamma_t, dij);
   if (update) {
     const T out = dot(xi, n);
-    const auto turn = greater(absolute(out) * kt, constant(kFrameEpsilon, dij) * f_slip);
+    const auto turn = greater(absolute(out) * kt, splat(kFrameEpsilon, dij) * f_slip);
     // The turned history keeps its length: a factor sqrt(|xi|^2 / |xi_in plane|^2), one
     // root and one division (LAMMPS takes two roots; the factor differs in the last bit).
     const T before2 = dot(xi, xi);
     T in_plane[3] = {xi[0] - out * n[0], xi[1] - out * n[1], xi[2] - out * n[2]};
     const T after2 = dot(in_plane, in_plane);
-    const T keep = select(greater(after2, zero), root(before2 / after2), zero);
+    const T keep = select(greater(after2, zero), sqrt(before2 / after2), zero);
     for (int c = 0; c < 3; ++c) xi[c] = select(turn, in_plane[c] * keep, xi[c]) + dt * vt[c];
   }
   for (int c = 0; c < 3; ++c) ft[c] = -kt * xi[c] - gt * vt[c];
@@ -164,13 +110,13 @@ inline auto law(const ContactLaw& L, T dij, T ai, T aj, const T d[3], const T dv
   // (far more than the few roundings between it and the test below) none of them can
   // slip, and the slip's root and divisions, the law's slowest instructions, are skipped:
   // the same bits as taking them.
-  if (!none(greater(ft2, f_slip * f_slip * constant(1.0 - 1e-12, dij)))) {
-    const T ft_mag = root(ft2);
+  if (!none(greater(ft2, f_slip * f_slip * splat(1.0 - 1e-12, dij)))) {
+    const T ft_mag = sqrt(ft2);
     // Slip: the spring reset to give the capped force; without history no tangential force.
     const auto slip = greater(ft_mag, f_slip);
     const auto held = nonzero(dot(xi, xi));
     const auto reset = both(slip, held);
-    const T inv_kt = constant(-1.0 / L.kt, dij);
+    const T inv_kt = splat(-1.0 / L.kt, dij);
     const T scale = f_slip / ft_mag;
     for (int c = 0; c < 3; ++c) {
       // (LAMMPS divides each component by |f_t|: the same to the last bit or two.)
@@ -185,8 +131,8 @@ inline auto law(const ContactLaw& L, T dij, T ai, T aj, const T d[3], const T dv
     f[c] = select(touching, fn * n[c] + ft[c], zero);
   }
   // Torques -(a - delta / 2) n x f_t: the factors, to multiply n x f_t by.
-  li = select(touching, -(ai - constant(0.5, dij) * delta), zero);
-  lj = select(touching, -(aj - constant(0.5, dij) * delta), zero);
+  li = select(touching, -(ai - splat(0.5, dij) * delta), zero);
+  lj = select(touching, -(aj - splat(0.5, dij) * delta), zero);
   return touching;
 }
 
@@ -278,8 +224,8 @@ void friction_rows(const ContactLaw& L, const Cylinder& cyl, const double* packe
   using V = Lanes;
   constexpr int W = GD_FRICTION_LANES;
   static_assert(W % 4 == 0 && kGrainBlock % W == 0, "lanes: whole fours of a block");
-  const V zero = constant(0.0, V{}), dij = constant(kGrainDiameter, zero);
-  const V a = constant(kGrainRadius, zero), vdt = constant(dt, zero);
+  const V zero = splat(0.0, V{}), dij = splat(kGrainDiameter, zero);
+  const V a = splat(kGrainRadius, zero), vdt = splat(dt, zero);
   // A local copy: the history stores below cannot alias it, so its 1 / length is hoisted.
   const Cylinder box = cyl;
   for (int i0 = first; i0 < last; i0 += W) {
@@ -312,7 +258,7 @@ void friction_rows(const ContactLaw& L, const Cylinder& cyl, const double* packe
       const int* ids = block_index + std::size_t(kGrainBlock) * k + l0;
       V q[6], wj[3];
       columns(packed, kPackedWidth, ids, q);
-      const V d[3] = {min_image(box, p[0] - q[0]), p[1] - q[1], p[2] - q[2]};
+      const V d[3] = {box.min_image(p[0] - q[0]), p[1] - q[1], p[2] - q[2]};
       double* e = xi + pair_history_offset(k, l0);
       // No lane in contact (the padding of short rows, pairs in the skin): no force, no
       // history (the law would give exactly these zeros).
