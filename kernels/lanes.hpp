@@ -59,7 +59,6 @@ inline bool greater(double a, double b) { return a > b; }
 inline bool nonzero(double a) { return a != 0.0; }
 inline bool both(bool a, bool b) { return a && b; }
 inline bool none(bool m) { return !m; }
-inline bool any(bool m) { return m; }
 inline double absolute(double a) { return std::abs(a); }
 
 #if defined(__AVX512F__)

@@ -122,9 +122,7 @@ for fd in fields:
 for g, fs in groups.items():
     names = [fd["name"] for fd in fs]
     attrs = ana[g].attrs
-    obj = js if g == "summary" else js.get(g, {})
-    if g == "summary":
-        obj = {k: v for k, v in js.items() if k not in groups}
+    obj = {k: v for k, v in js.items() if k not in groups} if g == "summary" else js.get(g, {})
     if sorted(attrs.keys()) != sorted(names):
         failures.append(f"/{g} attributes {sorted(set(attrs.keys()) ^ set(names))} differ from the field list")
     if list(obj.keys()) != names:

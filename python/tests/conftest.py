@@ -30,3 +30,9 @@ def small_run(granudrag, tmp_path_factory):
     table = d / "table.csv"
     subprocess.run([granudrag, "drag-table", str(run), "-o", str(table)], check=True, capture_output=True)
     return {"run": run, "table": table, "config": cfg}
+
+
+@pytest.fixture(scope="session")
+def tool_env():
+    """The environment a tool runs in as `python -m granudrag_tools.MODULE` (python/run's)."""
+    return {**os.environ, "PYTHONPATH": os.path.join(REPO, "python")}

@@ -1,7 +1,6 @@
 """The analysis output's one schema from the Python side: an analysis file of a real run
 holds exactly the fields `granudrag analyze --fields` lists, and every figure and table
 tool that reads analysis files draws from it (so a field renamed in the C++ fails here)."""
-import os
 import subprocess
 import sys
 
@@ -30,19 +29,17 @@ def test_the_file_holds_the_listed_fields(granudrag, analysis):
 
 
 @pytest.mark.parametrize("tool", ["plots.moments", "plots.displacement_pdf", "plots.spectrum", "plots.time_series"])
-def test_every_figure_of_analysis_files_draws(analysis, tmp_path, tool):
+def test_every_figure_of_analysis_files_draws(analysis, tmp_path, tool, tool_env):
     png = tmp_path / "fig.png"
-    env = {**os.environ, "PYTHONPATH": os.path.join(files.REPO, "python")}
     r = subprocess.run([sys.executable, "-m", f"granudrag_tools.{tool}", str(analysis), "-o", str(png)],
-                       capture_output=True, text=True, env=env)
+                       capture_output=True, text=True, env=tool_env)
     assert r.returncode == 0, r.stderr
     assert png.stat().st_size > 10000
 
 
-def test_plateau_table_reads_the_analysis(analysis, tmp_path):
+def test_plateau_table_reads_the_analysis(analysis, tmp_path, tool_env):
     out = tmp_path / "plateau.csv"
-    env = {**os.environ, "PYTHONPATH": os.path.join(files.REPO, "python")}
     subprocess.run([sys.executable, "-m", "granudrag_tools.validation.plateau", str(analysis), "--csv", str(out)],
-                   check=True, capture_output=True, env=env)
+                   check=True, capture_output=True, env=tool_env)
     row = files.rows(str(out))[0]
     assert float(row["F_ex"]) == 0.5 and float(row["V"]) > 0

@@ -58,13 +58,12 @@ def test_no_yield_criterion_per_packing(docs):
     assert f"({s1 * 5000:.0f} d)" in by_F[0.005][1]
 
 
-def test_fill_replaces_only_the_table_blocks(docs):
+def test_fill_replaces_only_the_table_blocks(docs, tool_env):
     report = docs / "REPORT.md"
     report.write_text("# Report\n\nkept text\n<!-- table readings_jamming_point -->\nstale\n<!-- end -->\n"
                       "more text\n<!-- table unknown_table -->\nleft alone\n<!-- end -->\n")
-    env = {**os.environ, "PYTHONPATH": os.path.join(files.REPO, "python")}
     subprocess.run([sys.executable, "-m", "granudrag_tools.validation.tables", str(docs), "--fill", str(report)],
-                   check=True, capture_output=True, env=env)
+                   check=True, capture_output=True, env=tool_env)
     text = report.read_text()
     assert "stale" not in text and "| bumpy | 0.630 | 0.635 |" in text
     assert "kept text" in text and "more text" in text and "left alone" in text

@@ -19,20 +19,23 @@ namespace gd {
 
 namespace {
 
-// The group's datasets; its attributes come from the field lists (fields.hpp).
+// The datasets of each field group beside its attributes (fields.hpp).
 void write_pdf(hid_t g, const DisplacementStats& d) {
   h5::write(g, "bin_edges", d.pdf.edges);
   h5::write(g, "density", d.pdf.density);
   h5::write(g, "gaussian", d.gaussian);
 }
 
-void write_spectrum(hid_t g, hid_t a, const SpectrumResult& r) {
+void write_spectrum(hid_t g, const SpectrumResult& r) {
   h5::write(g, "frequency", r.psd.frequency);
   h5::write(g, "psd", r.psd.psd);
+}
+
+void write_autocorrelation(hid_t g, const SpectrumResult& r) {
   std::vector<double> lag(r.acf.size());
   for (std::size_t k = 0; k < lag.size(); ++k) lag[k] = double(k) * r.dt;
-  h5::write(a, "lag", lag);
-  h5::write(a, "value", r.acf);
+  h5::write(g, "lag", lag);
+  h5::write(g, "value", r.acf);
 }
 
 void write_segments(hid_t g, const Segmentation& s) {
@@ -50,6 +53,13 @@ void write_segments(hid_t g, const Segmentation& s) {
     h5::write(hg, "density", h->density);
     h5::set_attr(hg, "bin_rule", h->rule);
   }
+}
+
+void write_datasets(hid_t g, std::string_view group, const RunAnalysis& a) {
+  if (group == "pdf") write_pdf(g, *a.pdf);
+  if (group == "spectrum") write_spectrum(g, *a.spectrum);
+  if (group == "autocorrelation") write_autocorrelation(g, *a.spectrum);
+  if (group == "segments") write_segments(g, *a.segments);
 }
 
 }  // namespace
@@ -130,12 +140,7 @@ void write_analysis_file(const RunAnalysis& a, AtomicFile& out) {
       if (!fg.present(a)) continue;
       h5::Handle g = h5::create_group(f, std::string(fg.name));
       write_field_attrs(g, fg, a);
-      if (fg.name == "pdf") write_pdf(g, *a.pdf);
-      if (fg.name == "segments") write_segments(g, *a.segments);
-    }
-    if (a.spectrum) {
-      h5::Handle g = h5::open_group(f, "spectrum"), c = h5::open_group(f, "autocorrelation");
-      write_spectrum(g, c, *a.spectrum);
+      write_datasets(g, fg.name, a);
     }
     h5::Handle g = h5::create_group(f, "series");
     h5::write(g, "time", a.time.data(), {hsize_t(a.time.size())});

@@ -23,7 +23,8 @@ struct RunAnalysis;
 // Booleans are JSON booleans and HDF5 int64 0/1.
 using FieldValue = std::variant<bool, std::int64_t, double, std::string>;
 
-enum class FieldType { Bool, Int, Number, Text };  // the FieldValue alternative get returns
+// The FieldValue alternative a field's getter returns (fields.cpp derives it from the getter).
+enum class FieldType { Bool, Int, Number, Text };
 
 struct Field {
   std::string_view name;

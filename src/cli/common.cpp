@@ -20,26 +20,12 @@ int apply_threads(const Config& c) {
   return threads;
 }
 
-// FIRE's progress on the terminal or in the log (progress.hpp).
-class PackingBar {
- public:
-  explicit PackingBar(const Config& c)
-      : bar_(c.packing.protocol == "compress" ? fmt::format("FIRE x{}", c.packing.stages) : "FIRE",
-             packing_work(c)) {
-    bar_.update(0);
-  }
-  PackingProgress callback() {
-    return [this](long it, double fmax) { bar_.update(it, fmt::format("max |f| {:.2e}", fmax)); };
-  }
-  void finish() { bar_.finish(); }
-
- private:
-  Progress bar_;
-};
-
 Packing prepare_packing(const Config& c) {
-  PackingBar bar(c);
-  Packing p = make_config_packing(c, bar.callback());
+  const bool compress = packing_spec(c).protocol == PackingSpec::Protocol::Compress;
+  Progress bar(compress ? fmt::format("FIRE x{}", c.packing.stages) : "FIRE", packing_work(c));
+  bar.update(0);
+  Packing p =
+      make_config_packing(c, [&](long it, double fmax) { bar.update(it, fmt::format("max |f| {:.2e}", fmax)); });
   bar.finish();
   return p;
 }

@@ -32,7 +32,8 @@ PackingSpec packing_spec(const Config& c) {
 }
 
 long packing_work(const Config& c) {
-  return c.packing.max_iterations * (c.packing.protocol == "compress" ? c.packing.stages : 1);
+  const PackingSpec s = packing_spec(c);
+  return c.packing.max_iterations * (s.protocol == PackingSpec::Protocol::Compress ? s.stages : 1);
 }
 
 Packing make_config_packing(const Config& c, const PackingProgress& progress) {

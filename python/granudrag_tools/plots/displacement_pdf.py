@@ -10,7 +10,7 @@ density axis.
 import numpy as np
 from matplotlib.ticker import MaxNLocator
 
-from .. import files as gf, physics
+from .. import files as gf
 from .. import plotting as pl
 from ..plotting import plt
 

@@ -13,7 +13,7 @@ import numpy as np
 from matplotlib.collections import LineCollection, PatchCollection
 from matplotlib.patches import Circle
 
-from .. import files as gf, physics
+from .. import files as gf
 from .. import plotting as pl
 from ..plotting import plt
 

@@ -11,7 +11,7 @@ from collections import defaultdict
 
 import numpy as np
 
-from .. import files as gf, physics
+from .. import files as gf
 from .. import plotting as pl
 from ..plotting import plt
 

@@ -5,9 +5,7 @@ labelled by F_ex, on log-log axes. Stick-slip motion puts its weight at low freq
     python/run plots.spectrum ANALYSIS.h5... -o FIG.png [--title T]
 """
 
-import numpy as np
-
-from .. import files as gf, physics
+from .. import files as gf
 from .. import plotting as pl
 from ..plotting import plt
 

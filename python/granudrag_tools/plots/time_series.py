@@ -8,7 +8,7 @@ intervals shaded. Reads an analysis file (granudrag analyze -o, with --segments)
 
 import numpy as np
 
-from .. import files as gf, physics
+from .. import files as gf
 from .. import plotting as pl
 from ..plotting import plt
 

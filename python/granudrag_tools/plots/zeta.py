@@ -8,7 +8,7 @@ Reads the drag table (granudrag drag-table --allow-mixed: CSV).
 
 import numpy as np
 
-from .. import files as gf, physics
+from .. import files as gf
 from .. import plotting as pl
 from ..plotting import plt
 

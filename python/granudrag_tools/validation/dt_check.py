@@ -21,7 +21,7 @@ import numpy as np
 
 from .. import plotting as pl
 
-from .. import files as gf, physics
+from .. import files as gf
 
 
 def summary(gd, path):

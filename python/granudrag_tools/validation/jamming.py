@@ -30,7 +30,7 @@ import tempfile
 
 from .. import plotting as pl
 
-from .. import files as gf, physics
+from .. import files as gf
 
 ROOT = gf.REPO
 BASE = os.path.join(ROOT, "runs/table/phi0.635_D5.toml")
@@ -60,10 +60,7 @@ def pack(gd, phi, seed, iters, sets, work):
 
 
 def read_rows(path):
-    if not path or not os.path.exists(path):
-        return []
-    with open(path, newline="") as f:
-        return list(csv.DictReader(f))
+    return gf.rows(path) if path and os.path.exists(path) else []
 
 
 def main():

@@ -23,7 +23,7 @@ import tempfile
 import h5py
 import numpy as np
 
-from .. import files as gf, physics
+from .. import files as gf
 from ..physics import steady_v
 
 ROOT = gf.REPO

@@ -10,14 +10,11 @@ the measured one between neighbouring forces, 1 to 2 here).
 import argparse
 import glob
 import os
-import sys
 
 import h5py
 import numpy as np
 
-from .. import plotting as pl
-
-from .. import files as gf, physics
+from .. import files as gf
 
 
 def main():

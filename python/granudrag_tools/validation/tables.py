@@ -9,19 +9,13 @@ Prints each table; with --fill, replaces the report's table blocks (the lines be
 `<!-- table NAME -->` and `<!-- end -->`) with them.
 """
 import argparse
-import csv
 import math
 import os
 import re
-import sys
 
 from .. import files as gf, physics, sweeps
+from ..files import rows
 from ..physics import model_of, moving
-
-
-def rows(path):
-    with open(path) as f:
-        return list(csv.DictReader(f))
 
 
 def g(x, digits=4):

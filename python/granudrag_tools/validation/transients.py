@@ -8,12 +8,11 @@ approach: an overshoot, a slow creep).
 """
 import argparse
 import os
-import sys
 
 import h5py
 import numpy as np
 
-from .. import files as gf, physics
+from .. import files as gf
 
 
 def main():
