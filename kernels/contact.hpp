@@ -33,6 +33,16 @@ inline double intruder_contact_distance(double intruder_diameter) {
   return 0.5 * (intruder_diameter + kGrainDiameter);
 }
 
+// The normal part of every contact, grain pair, wall or bump, frictionless or not: the
+// spring-dashpot f_n = k delta - zeta v_n of an overlap delta and a normal velocity v_n,
+// in one lane or several. k delta is rounded first, zeta v_n is taken off in one fused
+// operation.
+template <class L>
+inline L normal_force(const ContactLaw& law, L delta, L vn) {
+  using namespace lanes;
+  return fnmadd(splat(law.zeta, delta), vn, mul(splat(law.k, delta), delta));
+}
+
 // Scalar s with f_ij = s * r_ij, for separation r_ij = r_i - r_j and relative velocity
 // v_ij = v_i - v_j, in one lane or several (lanes.hpp): the same operations either way.
 // Branch-free: the contact test is a select, so loops that call it vectorise. Pairs out
@@ -48,8 +58,7 @@ inline L contact_scale(const ContactLaw& law, L dij, L dx, L dy, L dz, L dvx, L 
   const L inv_r = div(splat(1.0, dx), sqrt(r2));
   const L delta = fnmadd(r2, inv_r, dij);
   const L vn = mul(fmadd(dz, dvz, fmadd(dy, dvy, mul(dx, dvx))), inv_r);
-  const L f = fnmadd(splat(law.zeta, dx), vn, mul(splat(law.k, dx), delta));
-  return mul_where_positive(delta, f, inv_r);
+  return mul_where_positive(delta, normal_force(law, delta, vn), inv_r);
 }
 
 // Force on a particle of radius a from the wall, added to (fy, fz). The inward normal
@@ -60,7 +69,7 @@ inline void wall_contact(const ContactLaw& law, double radius, double a, double 
   const double delta = rho + a - radius;
   const double inv = 1.0 / rho;
   const double vn = -(vy * y + vz * z) * inv;  // velocity along the inward normal
-  const double f = law.k * delta - law.zeta * vn;
+  const double f = normal_force(law, delta, vn);
   // The select also discards the NaN of a particle on the axis (rho = 0), never in contact.
   const double s = delta > 0.0 ? f * inv : 0.0;
   fy -= s * y;

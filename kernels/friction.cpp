@@ -85,7 +85,7 @@ inline auto law(const ContactLaw& L, T dij, T ai, T aj, const T d[3], const T dv
   for (int c = 0; c < 3; ++c) n[c] = d[c] * inv_r;
   const T delta = dij - r;
   const T vn = dot(dv, n);
-  const T fn = splat(L.k, dij) * delta - splat(L.zeta, dij) * vn;
+  const T fn = normal_force(L, delta, vn);
   const T wr[3] = {ai * wi[0] + aj * wj[0], ai * wi[1] + aj * wj[1], ai * wi[2] + aj * wj[2]};
   T wxn[3];
   cross(wr, n, wxn);
