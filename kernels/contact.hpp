@@ -43,14 +43,15 @@ inline L normal_force(const ContactLaw& law, L delta, L vn) {
   return fnmadd(splat(law.zeta, delta), vn, mul(splat(law.k, delta), delta));
 }
 
-// Scalar s with f_ij = s * r_ij, for separation r_ij = r_i - r_j and relative velocity
-// v_ij = v_i - v_j, in one lane or several (lanes.hpp): the same operations either way.
+// Scalar s with f_ij = s * r_ij, for separation d = r_ij = r_i - r_j and relative velocity
+// dv = v_ij = v_i - v_j, in one lane or several (lanes.hpp): the same operations either way.
 // Branch-free: the contact test is a select, so loops that call it vectorise. Pairs out
 // of contact give exactly 0. Every operation is odd in (r_ij, v_ij), so f_ji = -f_ij to
 // the last bit.
 template <class L>
-inline L contact_scale(const ContactLaw& law, L dij, L dx, L dy, L dz, L dvx, L dvy, L dvz) {
+inline L contact_scale(const ContactLaw& law, L dij, const L d[3], const L dv[3]) {
   using namespace lanes;
+  const L dx = d[0], dy = d[1], dz = d[2], dvx = dv[0], dvy = dv[1], dvz = dv[2];
   // The roundings of the scalar law as GCC 12 contracted it before the law was written in
   // lanes, so that the scalar loops kept their bits: r2 sums dy^2 first (not squared()'s
   // order), and k delta is rounded before zeta vn is taken off.
@@ -61,19 +62,24 @@ inline L contact_scale(const ContactLaw& law, L dij, L dx, L dy, L dz, L dvx, L 
   return mul_where_positive(delta, normal_force(law, delta, vn), inv_r);
 }
 
+// A particle as the smooth wall sees it: its distance from the axis (y, z) and velocity.
+struct WallPoint {
+  double y, z, vy, vz;
+};
+
 // Force on a particle of radius a from the wall, added to (fy, fz). The inward normal
 // is -(y, z) / rho; the wall is at rest.
-inline void wall_contact(const ContactLaw& law, double radius, double a, double y, double z,
-                         double vy, double vz, double& fy, double& fz) {
-  const double rho = std::sqrt(y * y + z * z);
+inline void wall_contact(const ContactLaw& law, double radius, double a, const WallPoint& p,
+                         double& fy, double& fz) {
+  const double rho = std::sqrt(p.y * p.y + p.z * p.z);
   const double delta = rho + a - radius;
   const double inv = 1.0 / rho;
-  const double vn = -(vy * y + vz * z) * inv;  // velocity along the inward normal
+  const double vn = -(p.vy * p.y + p.vz * p.z) * inv;  // velocity along the inward normal
   const double f = normal_force(law, delta, vn);
   // The select also discards the NaN of a particle on the axis (rho = 0), never in contact.
   const double s = delta > 0.0 ? f * inv : 0.0;
-  fy -= s * y;
-  fz -= s * z;
+  fy -= s * p.y;
+  fz -= s * p.z;
 }
 
 // Overlap d_ij - r_ij of a pair (negative when apart); for observables.

@@ -7,6 +7,7 @@
 
 #include "aligned.hpp"
 #include "contact.hpp"
+#include "friction.hpp"
 #include "geometry.hpp"
 #include "particles.hpp"
 
@@ -29,16 +30,10 @@ struct IntruderPush {
 };
 // Room for the pushes of m grains (and their torques with `spin`).
 void size_push(IntruderPush& push, std::size_t m, bool spin = false);
-// The force on the intruder `in` from one grain (q: the grain's x y z vx vy vz). Out of
-// line, so that every caller computes it by the same instructions.
-void intruder_grain_force(const ContactLaw& law, const Cylinder& cyl, const Intruder& in,
-                          const double* q, double& fx, double& fy, double& fz);
-// The frictional version (friction.hpp): the grain's angular velocity w and the contact's
-// history xi (the intruder's side), the torques on the intruder (t_in) and on the grain
-// (t_grain) set.
-void intruder_grain_friction(const ContactLaw& law, const Cylinder& cyl, const Intruder& in,
-                             const double* q, const double* w, double* xi, bool update, double dt,
-                             double f[3], double t_in[3], double t_grain[3]);
+// The contact of the intruder (side i) with one grain (q: the grain's x y z vx vy vz; w:
+// its spin, or null without friction): what frictional_contact() reads.
+ContactPair intruder_grain_pair(const Cylinder& cyl, const Intruder& in, const double* q,
+                                const double* w);
 // The pushes summed in list order, added to in.f (and their torques to in.t).
 void add_push_to_intruder(const IntruderPush& push, Intruder& in);
 

@@ -70,23 +70,43 @@ inline void cross(const T a[3], const T b[3], T out[3]) {
   out[2] = a[0] * b[1] - a[1] * b[0];
 }
 
+// One contact in lanes T: the contact distance, the radii, separation, relative velocity
+// and spins of its two sides.
+template <class T>
+struct LanePair {
+  T dij, ai, aj;
+  T d[3], dv[3];
+  const T* wi;
+  const T* wj;
+};
+
+// What law() gives: the force on i, its tangential part, the normal and the factors of
+// the torques' lever arms.
+template <class T>
+struct LaneForce {
+  T f[3], ft[3], n[3], li, lj;
+};
+
 // One contact (friction.hpp's equations), branch-free: the force on i and the lever arms'
 // factors. Out of contact (r >= dij) it gives zeros and a zero history, and any NaN of
 // the unused arithmetic is selected away. Returns the contact mask.
 template <class T>
-inline auto law(const ContactLaw& L, T dij, T ai, T aj, const T d[3], const T dv[3],
-                const T wi[3], const T wj[3], T xi[3], bool update, T dt, T f[3], T ft[3],
-                T n[3], T& li, T& lj) {
-  const T zero = splat(0.0, dij);
+inline auto law(const ContactLaw& L, const LanePair<T>& c, T xi[3], bool update, T dt,
+                LaneForce<T>& o) {
+  const T dij = c.dij, zero = splat(0.0, dij);
+  const T* d = c.d;
+  const T* dv = c.dv;
+  T* n = o.n;
   const T r2 = dot(d, d);
   const auto touching = less(r2, dij * dij);
   const T r = sqrt(r2);
   const T inv_r = splat(1.0, dij) / r;
-  for (int c = 0; c < 3; ++c) n[c] = d[c] * inv_r;
+  for (int k = 0; k < 3; ++k) n[k] = d[k] * inv_r;
   const T delta = dij - r;
   const T vn = dot(dv, n);
   const T fn = normal_force(L, delta, vn);
-  const T wr[3] = {ai * wi[0] + aj * wj[0], ai * wi[1] + aj * wj[1], ai * wi[2] + aj * wj[2]};
+  const T wr[3] = {c.ai * c.wi[0] + c.aj * c.wj[0], c.ai * c.wi[1] + c.aj * c.wj[1],
+                   c.ai * c.wi[2] + c.aj * c.wj[2]};
   T wxn[3];
   cross(wr, n, wxn);
   const T vt[3] = {dv[0] - vn * n[0] - wxn[0], dv[1] - vn * n[1] - wxn[1],
@@ -102,9 +122,10 @@ inline auto law(const ContactLaw& L, T dij, T ai, T aj, const T d[3], const T dv
     T in_plane[3] = {xi[0] - out * n[0], xi[1] - out * n[1], xi[2] - out * n[2]};
     const T after2 = dot(in_plane, in_plane);
     const T keep = select(greater(after2, zero), sqrt(before2 / after2), zero);
-    for (int c = 0; c < 3; ++c) xi[c] = select(turn, in_plane[c] * keep, xi[c]) + dt * vt[c];
+    for (int k = 0; k < 3; ++k) xi[k] = select(turn, in_plane[k] * keep, xi[k]) + dt * vt[k];
   }
-  for (int c = 0; c < 3; ++c) ft[c] = -kt * xi[c] - gt * vt[c];
+  T* ft = o.ft;
+  for (int k = 0; k < 3; ++k) ft[k] = -kt * xi[k] - gt * vt[k];
   const T ft2 = dot(ft, ft);
   // Most contacts stick. Where every lane's |f_t|^2 is below f_slip^2 by a relative 1e-12
   // (far more than the few roundings between it and the test below) none of them can
@@ -118,21 +139,21 @@ inline auto law(const ContactLaw& L, T dij, T ai, T aj, const T d[3], const T dv
     const auto reset = both(slip, held);
     const T inv_kt = splat(-1.0 / L.kt, dij);
     const T scale = f_slip / ft_mag;
-    for (int c = 0; c < 3; ++c) {
+    for (int k = 0; k < 3; ++k) {
       // (LAMMPS divides each component by |f_t|: the same to the last bit or two.)
-      const T capped = ft[c] * scale;
-      xi[c] = select(reset, inv_kt * (capped + gt * vt[c]), xi[c]);
-      ft[c] = select(slip, select(held, capped, zero), ft[c]);
+      const T capped = ft[k] * scale;
+      xi[k] = select(reset, inv_kt * (capped + gt * vt[k]), xi[k]);
+      ft[k] = select(slip, select(held, capped, zero), ft[k]);
     }
   }
-  for (int c = 0; c < 3; ++c) {
-    xi[c] = select(touching, xi[c], zero);
-    ft[c] = select(touching, ft[c], zero);
-    f[c] = select(touching, fn * n[c] + ft[c], zero);
+  for (int k = 0; k < 3; ++k) {
+    xi[k] = select(touching, xi[k], zero);
+    ft[k] = select(touching, ft[k], zero);
+    o.f[k] = select(touching, fn * n[k] + ft[k], zero);
   }
   // Torques -(a - delta / 2) n x f_t: the factors, to multiply n x f_t by.
-  li = select(touching, -(ai - splat(0.5, dij) * delta), zero);
-  lj = select(touching, -(aj - splat(0.5, dij) * delta), zero);
+  o.li = select(touching, -(c.ai - splat(0.5, dij) * delta), zero);
+  o.lj = select(touching, -(c.aj - splat(0.5, dij) * delta), zero);
   return touching;
 }
 
@@ -160,54 +181,63 @@ void unpack_spins(const Doubles& rows, Grains& g) {
   }
 }
 
-bool frictional_contact(const ContactLaw& law_, double dij, const SpinSide& a, const SpinSide& b,
-                        const double d[3], const double dv[3], double xi[3], bool update,
-                        double dt, double f[3], double* ti, double* tj) {
+bool frictional_contact(const ContactLaw& law_, const ContactPair& c, double xi[3], HistoryStep step,
+                        const ContactSums& out) {
   // Apart: what the law would give (a zero history, nothing added), without its roots and
   // divisions; the same test as the law's. Most of the bump list's entries are apart.
-  if (!(dot(d, d) < dij * dij)) {
+  if (!(dot(c.d, c.d) < c.dij * c.dij)) {
     xi[0] = xi[1] = xi[2] = 0.0;
     return false;
   }
-  double fc[3], ft[3], nrm[3], li, lj;
-  const bool touching = law<double>(law_, dij, a.radius, b.radius, d, dv, a.w, b.w, xi, update, dt,
-                                    fc, ft, nrm, li, lj);
-  if (!touching) return false;
-  for (int c = 0; c < 3; ++c) f[c] += fc[c];
+  const LanePair<double> p{c.dij, c.i.radius, c.j.radius, {c.d[0], c.d[1], c.d[2]},
+                           {c.dv[0], c.dv[1], c.dv[2]}, c.i.w, c.j.w};
+  LaneForce<double> o;
+  if (!law(law_, p, xi, step.update, step.dt, o)) return false;
+  for (int k = 0; k < 3; ++k) out.f[k] += o.f[k];
   double nxf[3];
-  cross(nrm, ft, nxf);
-  for (int c = 0; ti && c < 3; ++c) ti[c] += li * nxf[c];
-  for (int c = 0; tj && c < 3; ++c) tj[c] += lj * nxf[c];
+  cross(o.n, o.ft, nxf);
+  for (int k = 0; out.ti && k < 3; ++k) out.ti[k] += o.li * nxf[k];
+  for (int k = 0; out.tj && k < 3; ++k) out.tj[k] += o.lj * nxf[k];
   return true;
 }
 
 namespace {
-// One grain's row, one contact at a time (the lanes' fallback, and the tail of a block).
-void row_scalar(const ContactLaw& L, const Cylinder& cyl, const double* packed, const double* spins,
-                const int* block_start, const int* block_index, int n, int i, double* xi,
-                bool update, double dt, double f[3], double t[3]) {
+// The pair histories a row loop reads and writes, and how it treats them.
+struct RowHistory {
+  double* xi;  // ContactHistory::pairs
+  HistoryStep step;
+};
+
+// One grain's row, one contact at a time (the lanes' fallback, and the tail of a block):
+// grain i's force and torque to its place in `out`.
+void row_scalar(const ContactLaw& L, const RowsView& rows, const RowHistory& hist, GrainRange range,
+                int i, const ChunkForces& out) {
   const int b = i / kGrainBlock, l = i % kGrainBlock;
-  const double* p = packed + std::size_t(kPackedWidth) * i;
-  const double* wi = spins + kSpinWidth * std::size_t(i);
-  f[0] = f[1] = f[2] = t[0] = t[1] = t[2] = 0.0;
-  for (int k = block_start[b]; k < block_start[b + 1]; ++k) {
-    const int j = block_index[std::size_t(kGrainBlock) * k + l];
-    if (j >= n) continue;  // the padding's sentinel
-    const double* q = packed + std::size_t(kPackedWidth) * j;
-    const double d[3] = {cyl.min_image(p[0] - q[0]), p[1] - q[1], p[2] - q[2]};
-    const double dv[3] = {p[4] - q[4], p[5] - q[5], p[6] - q[6]};
-    const double* wj = spins + kSpinWidth * std::size_t(j);
-    double h[3], fc[3], ft[3], nrm[3], li, lj;
-    double* e = xi + pair_history_offset(k, l);
-    for (int c = 0; c < 3; ++c) h[c] = e[c * kGrainBlock];
-    if (law<double>(L, kGrainDiameter, kGrainRadius, kGrainRadius, d, dv, wi, wj, h, update, dt, fc,
-                    ft, nrm, li, lj)) {
+  const double* p = rows.packed + std::size_t(kPackedWidth) * i;
+  const double* wi = rows.spins + kSpinWidth * std::size_t(i);
+  double f[3] = {0, 0, 0}, t[3] = {0, 0, 0};
+  for (int k = rows.block_start[b]; k < rows.block_start[b + 1]; ++k) {
+    const int j = rows.block_index[std::size_t(kGrainBlock) * k + l];
+    if (j >= rows.n) continue;  // the padding's sentinel
+    const double* q = rows.packed + std::size_t(kPackedWidth) * j;
+    const LanePair<double> c{kGrainDiameter, kGrainRadius, kGrainRadius,
+                             {rows.cyl.min_image(p[0] - q[0]), p[1] - q[1], p[2] - q[2]},
+                             {p[4] - q[4], p[5] - q[5], p[6] - q[6]}, wi,
+                             rows.spins + kSpinWidth * std::size_t(j)};
+    double h[3];
+    LaneForce<double> o;
+    double* e = hist.xi + pair_history_offset(k, l);
+    for (int m = 0; m < 3; ++m) h[m] = e[m * kGrainBlock];
+    if (law(L, c, h, hist.step.update, hist.step.dt, o)) {
       double nxf[3];
-      cross(nrm, ft, nxf);
-      for (int c = 0; c < 3; ++c) f[c] += fc[c], t[c] += li * nxf[c];
+      cross(o.n, o.ft, nxf);
+      for (int m = 0; m < 3; ++m) f[m] += o.f[m], t[m] += o.li * nxf[m];
     }
-    for (int c = 0; c < 3; ++c) e[c * kGrainBlock] = h[c];
+    for (int m = 0; m < 3; ++m) e[m * kGrainBlock] = h[m];
   }
+  const int o = i - range.first;
+  out.fx[o] = f[0], out.fy[o] = f[1], out.fz[o] = f[2];
+  out.tx[o] = t[0], out.ty[o] = t[1], out.tz[o] = t[2];
 }
 }  // namespace
 
@@ -216,27 +246,24 @@ void row_scalar(const ContactLaw& L, const Cylinder& cyl, const double* packed, 
 // W grains of a block per vector (W = 8: the whole block; W = 4: its two halves in turn),
 // slot by slot: per lane the operations of row_scalar(), so the same bits, the sums in the
 // same order.
-void friction_rows(const ContactLaw& L, const Cylinder& cyl, const double* packed,
-                   const double* spins, const int* block_start,
-                   const int* block_index, int n, int first, int last, double* xi, int* held,
-                   bool update, double dt, double* fx, double* fy, double* fz, double* tx,
-                   double* ty, double* tz) {
+void friction_rows(const ContactLaw& L, const RowsView& rows, ContactHistory& h, HistoryStep step,
+                   GrainRange range, const ChunkForces& out) {
   using V = Lanes;
   constexpr int W = GD_FRICTION_LANES;
   static_assert(W % 4 == 0 && kGrainBlock % W == 0, "lanes: whole fours of a block");
+  const double *packed = rows.packed, *spins = rows.spins;
+  const int* block_start = rows.block_start;
+  double* xi = h.pairs.data();
+  int* held = h.held.data();
+  const RowHistory hist{xi, step};
   const V zero = splat(0.0, V{}), dij = splat(kGrainDiameter, zero);
-  const V a = splat(kGrainRadius, zero), vdt = splat(dt, zero);
+  const V a = splat(kGrainRadius, zero), vdt = splat(step.dt, zero);
   // A local copy: the history stores below cannot alias it, so its 1 / length is hoisted.
-  const Cylinder box = cyl;
-  for (int i0 = first; i0 < last; i0 += W) {
+  const Cylinder box = rows.cyl;
+  for (int i0 = range.first; i0 < range.last; i0 += W) {
     const int b = i0 / kGrainBlock, l0 = i0 % kGrainBlock;
-    if (i0 + W > last || i0 + W > n) {  // a partial group: one grain at a time
-      for (int i = i0; i < last; ++i) {
-        double f[3], t[3];
-        row_scalar(L, cyl, packed, spins, block_start, block_index, n, i, xi, update, dt, f, t);
-        const int o = i - first;
-        fx[o] = f[0], fy[o] = f[1], fz[o] = f[2], tx[o] = t[0], ty[o] = t[1], tz[o] = t[2];
-      }
+    if (i0 + W > range.last || i0 + W > rows.n) {  // a partial group: one grain at a time
+      for (int i = i0; i < range.last; ++i) row_scalar(L, rows, hist, range, i, out);
       break;
     }
     int self[W];
@@ -255,58 +282,50 @@ void friction_rows(const ContactLaw& L, const Cylinder& cyl, const double* packe
     const int held_end = k0 + std::min(reach, block_start[b + 1] - k0);
     int last_contact = k0 - 1;
     for (int k = k0; k < block_start[b + 1]; ++k) {
-      const int* ids = block_index + std::size_t(kGrainBlock) * k + l0;
+      const int* ids = rows.block_index + std::size_t(kGrainBlock) * k + l0;
       V q[6], wj[3];
       columns(packed, kPackedWidth, ids, q);
-      const V d[3] = {box.min_image(p[0] - q[0]), p[1] - q[1], p[2] - q[2]};
+      LanePair<V> c{dij, a, a, {box.min_image(p[0] - q[0]), p[1] - q[1], p[2] - q[2]}, {}, wi, wj};
       double* e = xi + pair_history_offset(k, l0);
       // No lane in contact (the padding of short rows, pairs in the skin): no force, no
       // history (the law would give exactly these zeros).
-      if (!any(less(dot(d, d), dij * dij))) {
+      if (!any(less(dot(c.d, c.d), dij * dij))) {
         if (k < held_end)
-          for (int c = 0; c < 3; ++c) store(e + c * kGrainBlock, zero);
+          for (int m = 0; m < 3; ++m) store(e + m * kGrainBlock, zero);
         continue;
       }
       last_contact = k;
       columns(packed + 4, kPackedWidth, ids, q + 3);
       columns(spins, kSpinWidth, ids, wj);  // row n: the sentinel's 0
-      const V dv[3] = {p[3] - q[3], p[4] - q[4], p[5] - q[5]};
-      V h[3] = {load(e, zero), load(e + kGrainBlock, zero), load(e + 2 * kGrainBlock, zero)};
-      V fc[3], ft[3], nrm[3], li, lj;
-      law<V>(L, dij, a, a, d, dv, wi, wj, h, update, vdt, fc, ft, nrm, li, lj);
+      for (int m = 0; m < 3; ++m) c.dv[m] = p[3 + m] - q[3 + m];
+      V hk[3] = {load(e, zero), load(e + kGrainBlock, zero), load(e + 2 * kGrainBlock, zero)};
+      LaneForce<V> o;
+      law(L, c, hk, step.update, vdt, o);
       V nxf[3];
-      cross(nrm, ft, nxf);
-      for (int c = 0; c < 3; ++c) {
-        f[c] = f[c] + fc[c];
-        t[c] = t[c] + li * nxf[c];
-        store(e + c * kGrainBlock, h[c]);
+      cross(o.n, o.ft, nxf);
+      for (int m = 0; m < 3; ++m) {
+        f[m] = f[m] + o.f[m];
+        t[m] = t[m] + o.li * nxf[m];
+        store(e + m * kGrainBlock, hk[m]);
       }
     }
     for (int q = 0; q < W / 4; ++q) held[i0 / 4 + q] = last_contact + 1 - k0;
-    double out[6][W];
-    for (int c = 0; c < 3; ++c) store(out[c], f[c]), store(out[3 + c], t[c]);
+    double sums[6][W];
+    for (int m = 0; m < 3; ++m) store(sums[m], f[m]), store(sums[3 + m], t[m]);
     for (int q = 0; q < W; ++q) {
-      const int o = i0 + q - first;
-      fx[o] = out[0][q], fy[o] = out[1][q], fz[o] = out[2][q];
-      tx[o] = out[3][q], ty[o] = out[4][q], tz[o] = out[5][q];
+      const int o = i0 + q - range.first;
+      out.fx[o] = sums[0][q], out.fy[o] = sums[1][q], out.fz[o] = sums[2][q];
+      out.tx[o] = sums[3][q], out.ty[o] = sums[4][q], out.tz[o] = sums[5][q];
     }
   }
 }
 
 #else
 
-void friction_rows(const ContactLaw& L, const Cylinder& cyl, const double* packed,
-                   const double* spins, const int* block_start,
-                   const int* block_index, int n, int first, int last, double* xi, int* held,
-                   bool update, double dt, double* fx, double* fy, double* fz, double* tx,
-                   double* ty, double* tz) {
-  (void)held;  // every slot is visited
-  for (int i = first; i < last; ++i) {
-    double f[3], t[3];
-    row_scalar(L, cyl, packed, spins, block_start, block_index, n, i, xi, update, dt, f, t);
-    const int o = i - first;
-    fx[o] = f[0], fy[o] = f[1], fz[o] = f[2], tx[o] = t[0], ty[o] = t[1], tz[o] = t[2];
-  }
+void friction_rows(const ContactLaw& L, const RowsView& rows, ContactHistory& h, HistoryStep step,
+                   GrainRange range, const ChunkForces& out) {
+  // Every slot is visited: h.held is not needed.
+  for (int i = range.first; i < range.last; ++i) row_scalar(L, rows, {h.pairs.data(), step}, range, i, out);
 }
 
 #endif

@@ -1,5 +1,5 @@
-// kernels/friction.hpp: the frictional contact (contact.friction > 0): the normal law of
-// contact.hpp plus a tangential spring and dashpot on the contact's sliding history, capped
+// kernels/friction.hpp: the frictional contact (contact.friction > 0): the normal force of
+// contact.hpp (normal_force()) plus a tangential spring and dashpot on the contact's sliding history, capped
 // by Coulomb's mu |f_n| (the Cundall-Strack slider), and the torques it exerts. The
 // convention is LAMMPS's `pair_style granular ... tangential linear_history kt xgammat mu`
 // with `damping velocity` (docs/MODEL.md "Options beyond the paper" gives the equations):
@@ -18,27 +18,50 @@
 // compiled without contraction of multiply-adds, so that no product is fused differently
 // on the two sides).
 #pragma once
+#include "aligned.hpp"
 #include "contact.hpp"
 #include "geometry.hpp"
-#include "aligned.hpp"
+#include "history.hpp"
 #include "particles.hpp"
+#include "rows.hpp"
 
 namespace gd {
 
-// The two particles of one contact as the frictional law reads them.
+// One side of a contact as the frictional law reads it.
 struct SpinSide {
   double radius;
   double w[3];  // angular velocity
 };
 
-// The frictional force on i from j (added to f) and the torques on i and j (added to ti,
-// tj; either may be null), for the separation d = r_i - r_j (minimum image) and relative
-// velocity dv = v_i - v_j. xi is the contact's history as i keeps it: turned and advanced
-// by dt where `update` (not in the force of a starting state; a slip resets it either way). Apart (r >= dij) it is set
-// to 0 and nothing is added. Returns whether the pair is in contact.
-bool frictional_contact(const ContactLaw& law, double dij, const SpinSide& i, const SpinSide& j,
-                        const double d[3], const double dv[3], double xi[3], bool update,
-                        double dt, double f[3], double* ti, double* tj);
+// The geometry of one contact, side i against side j: the contact distance dij, the
+// separation d = r_i - r_j (minimum image) and relative velocity dv = v_i - v_j.
+struct ContactPair {
+  double dij;
+  SpinSide i, j;
+  double d[3], dv[3];
+};
+
+// How a pass treats the contacts' histories: each is turned into the contact plane and
+// advanced by dt where `update` (not in the force evaluation of a starting state; a slip
+// resets it either way).
+struct HistoryStep {
+  bool update;
+  double dt;
+};
+
+// Where one contact's force and torques are added: f (3 values), and the torques on side
+// i and side j (either may be null).
+struct ContactSums {
+  double* f;
+  double* ti;
+  double* tj;
+};
+
+// The frictional force on i from j and the torques, added to `out`. xi is the contact's
+// history as i keeps it. Apart (r >= dij) it is set to 0 and nothing is added. Returns
+// whether the pair is in contact.
+bool frictional_contact(const ContactLaw& law, const ContactPair& c, double xi[3], HistoryStep step,
+                        const ContactSums& out);
 
 // The elastic energy kt |xi|^2 / 2 stored in a history.
 inline double tangential_energy(const ContactLaw& law, const double xi[3]) {
@@ -47,20 +70,14 @@ inline double tangential_energy(const ContactLaw& law, const double xi[3]) {
 
 // The grains' angular velocities as rows of kSpinWidth doubles (wx wy wz 0), 32-byte
 // aligned, row n (the list's sentinel) zero: what the frictional rows read.
-inline constexpr int kSpinWidth = 4;
 void pack_spins(const Grains& g, Doubles& rows);
 // The spins of the rows back into the grain arrays.
 void unpack_spins(const Doubles& rows, Grains& g);
 
-// The frictional full-list forces of grains [first, last) (first a whole block) of the
-// packed state (pair_kernel.hpp) with the spin rows (pack_spins()), to
-// (fx, fy, fz)[i - first] and torques to (tx, ty, tz)[i - first]. xi holds the entries'
-// histories (history.hpp: pair_history_offset()), held how far they reach
-// (ContactHistory::held), updated.
-void friction_rows(const ContactLaw& law, const Cylinder& cyl, const double* packed,
-                   const double* spins, const int* block_start,
-                   const int* block_index, int n, int first, int last, double* xi, int* held,
-                   bool update, double dt, double* fx, double* fy, double* fz, double* tx,
-                   double* ty, double* tz);
+// The frictional full-list forces of the grains of `range` of rows.packed with rows.spins,
+// to out's forces and torques. The entries' histories h.pairs (pair_history_offset()),
+// held how far h.held says, are updated.
+void friction_rows(const ContactLaw& law, const RowsView& rows, ContactHistory& h, HistoryStep step,
+                   GrainRange range, const ChunkForces& out);
 
 }  // namespace gd

@@ -60,23 +60,33 @@ inline void prefetch_rows(const double* packed, int first, int n) {
     __builtin_prefetch(packed + std::size_t(kPackedWidth) * std::min(first + l, n));
 }
 
-// One grain of kick_kick_drift_rows(), as forces_stored() and kick_drift() write it.
-inline double kick_kick_drift_row(const double* a, double fx, double fy, double fz, double h,
-                                  double dt, double x0, double y0, double z0, double* o) {
+// Grain i of kick_kick_drift_rows() (k = i - range.first), as forces_stored() and
+// kick_drift() write it.
+inline double kick_kick_drift_row(const DriftRows& d, const ChunkForces& f, int i, int k) {
+  const double* a = d.cur + std::size_t(kPackedWidth) * i;
+  double* o = d.next + std::size_t(kPackedWidth) * i;
+  const double h = d.h, dt = d.dt;
   double vx = a[4], vy = a[5], vz = a[6];
-  vx += h * fx;
-  vy += h * fy;
-  vz += h * fz;
-  vx += h * fx;
-  vy += h * fy;
-  vz += h * fz;
+  vx += h * f.fx[k];
+  vy += h * f.fy[k];
+  vz += h * f.fz[k];
+  vx += h * f.fx[k];
+  vy += h * f.fy[k];
+  vz += h * f.fz[k];
   double x = a[0], y = a[1], z = a[2];
   x += dt * vx;
   y += dt * vy;
   z += dt * vz;
   o[0] = x, o[1] = y, o[2] = z, o[3] = 0.0;
   o[4] = vx, o[5] = vy, o[6] = vz, o[7] = 0.0;
-  return squared(x - x0, y - y0, z - z0);
+  return squared(x - d.x0[i], y - d.y0[i], z - d.z0[i]);
+}
+
+// The scalar grains of kick_kick_drift_rows() from grain `from` on.
+inline double kick_kick_drift_tail(const DriftRows& d, const ChunkForces& f, GrainRange r, int from) {
+  double w = 0.0;
+  for (int i = from; i < r.last; ++i) w = std::max(w, kick_kick_drift_row(d, f, i, i - r.first));
+  return w;
 }
 }  // namespace
 
@@ -120,14 +130,14 @@ inline Columns load_columns(const double* packed, const int* ids) {
 inline void pair_lanes(const ContactLaw& law, const Cylinder& cyl, const Columns& a,
                        const Columns& b, __m512d& sx, __m512d& sy, __m512d& sz) {
   using lanes::Lanes8;
-  const Lanes8 dx = cyl.min_image(Lanes8{_mm512_sub_pd(a.x, b.x)});
-  const Lanes8 dy{_mm512_sub_pd(a.y, b.y)}, dz{_mm512_sub_pd(a.z, b.z)};
-  const Lanes8 dvx{_mm512_sub_pd(a.vx, b.vx)}, dvy{_mm512_sub_pd(a.vy, b.vy)},
-      dvz{_mm512_sub_pd(a.vz, b.vz)};
-  const Lanes8 s = contact_scale(law, lanes::splat(kGrainDiameter, dx), dx, dy, dz, dvx, dvy, dvz);
-  sx = _mm512_fmadd_pd(s.v, dx.v, sx);
-  sy = _mm512_fmadd_pd(s.v, dy.v, sy);
-  sz = _mm512_fmadd_pd(s.v, dz.v, sz);
+  const Lanes8 d[3] = {cyl.min_image(Lanes8{_mm512_sub_pd(a.x, b.x)}), {_mm512_sub_pd(a.y, b.y)},
+                       {_mm512_sub_pd(a.z, b.z)}};
+  const Lanes8 dv[3] = {{_mm512_sub_pd(a.vx, b.vx)}, {_mm512_sub_pd(a.vy, b.vy)},
+                        {_mm512_sub_pd(a.vz, b.vz)}};
+  const Lanes8 s = contact_scale(law, lanes::splat(kGrainDiameter, d[0]), d, dv);
+  sx = _mm512_fmadd_pd(s.v, d[0].v, sx);
+  sy = _mm512_fmadd_pd(s.v, d[1].v, sy);
+  sz = _mm512_fmadd_pd(s.v, d[2].v, sz);
 }
 
 }  // namespace
@@ -151,24 +161,23 @@ inline void transpose8(__m512d r[8]) {
 }
 }  // namespace
 
-double kick_kick_drift_rows(const double* cur, const double* fx, const double* fy,
-                            const double* fz, int first, int last, double h, double dt,
-                            const double* x0, const double* y0, const double* z0, double* next,
-                            bool stream) {
-  const __m512d vh = _mm512_set1_pd(h), vdt = _mm512_set1_pd(dt);
+double kick_kick_drift_rows(const DriftRows& d, const ChunkForces& f, GrainRange range) {
+  const __m512d vh = _mm512_set1_pd(d.h), vdt = _mm512_set1_pd(d.dt);
+  const double *fx = f.fx, *fy = f.fy, *fz = f.fz, *x0 = d.x0, *y0 = d.y0, *z0 = d.z0;
+  const int first = range.first;
   __m512d worst = _mm512_setzero_pd();
   int i = first;
-  for (; i + kGrainBlock <= last; i += kGrainBlock) {
-    const double* a = cur + std::size_t(kPackedWidth) * i;
+  for (; i + kGrainBlock <= range.last; i += kGrainBlock) {
+    const double* a = d.cur + std::size_t(kPackedWidth) * i;
     __m512d r[8];
     for (int l = 0; l < 8; ++l) r[l] = _mm512_load_pd(a + kPackedWidth * l);
     transpose8(r);  // r[c] = column c of the eight rows
     const int k = i - first;
-    const __m512d f[3] = {_mm512_load_pd(fx + k), _mm512_load_pd(fy + k), _mm512_load_pd(fz + k)};
+    const __m512d fk[3] = {_mm512_load_pd(fx + k), _mm512_load_pd(fy + k), _mm512_load_pd(fz + k)};
     __m512d d2 = _mm512_setzero_pd();
     for (int c = 0; c < 3; ++c) {
-      r[4 + c] = _mm512_fmadd_pd(vh, f[c], r[4 + c]);
-      r[4 + c] = _mm512_fmadd_pd(vh, f[c], r[4 + c]);
+      r[4 + c] = _mm512_fmadd_pd(vh, fk[c], r[4 + c]);
+      r[4 + c] = _mm512_fmadd_pd(vh, fk[c], r[4 + c]);
       r[c] = _mm512_fmadd_pd(vdt, r[4 + c], r[c]);
     }
     const __m512d dx = _mm512_sub_pd(r[0], _mm512_loadu_pd(x0 + i));
@@ -177,29 +186,28 @@ double kick_kick_drift_rows(const double* cur, const double* fx, const double* f
     d2 = _mm512_fmadd_pd(dz, dz, _mm512_fmadd_pd(dy, dy, _mm512_mul_pd(dx, dx)));
     worst = _mm512_max_pd(worst, d2);
     transpose8(r);  // back to rows; columns 3 and 7 stay the rows' zeros
-    double* o = next + std::size_t(kPackedWidth) * i;
-    if (stream) {
+    double* o = d.next + std::size_t(kPackedWidth) * i;
+    if (d.stream) {
       for (int l = 0; l < 8; ++l) _mm512_stream_pd(o + kPackedWidth * l, r[l]);
     } else {
       for (int l = 0; l < 8; ++l) _mm512_store_pd(o + kPackedWidth * l, r[l]);
     }
   }
   // Non-temporal stores are weakly ordered: done before whatever publishes the pass.
-  if (stream) _mm_sfence();
-  double w = _mm512_reduce_max_pd(worst);
-  for (; i < last; ++i)
-    w = std::max(w, kick_kick_drift_row(cur + std::size_t(kPackedWidth) * i, fx[i - first],
-                                        fy[i - first], fz[i - first], h, dt, x0[i], y0[i], z0[i],
-                                        next + std::size_t(kPackedWidth) * i));
-  return w;
+  if (d.stream) _mm_sfence();
+  return std::max(_mm512_reduce_max_pd(worst), kick_kick_drift_tail(d, f, range, i));
 }
 
 static_assert(kGrainBlock == 8, "one grain per lane of a 512-bit vector");
 
-void full_block_forces(const ContactLaw& law, const Cylinder& cyl, const double* packed,
-                       const int* block_start, const int* block_index, int n, int block_begin,
-                       int block_end, int ahead, double* fx, double* fy, double* fz) {
-  for (int b = block_begin; b < block_end; ++b) {
+void full_block_forces(const ContactLaw& law, const RowsView& rows, GrainRange range,
+                       const ChunkForces& out) {
+  const double* packed = rows.packed;
+  const int *block_start = rows.block_start, *block_index = rows.block_index;
+  const int n = rows.n, ahead = rows.ahead;
+  const Cylinder cyl = rows.cyl;
+  const int block_end = (range.last + kGrainBlock - 1) / kGrainBlock;
+  for (int b = range.first / kGrainBlock; b < block_end; ++b) {
     const int i0 = b * kGrainBlock;
     if (ahead > 0) prefetch_rows(packed, i0 + ahead, n);
     int ids[kGrainBlock];
@@ -209,25 +217,17 @@ void full_block_forces(const ContactLaw& law, const Cylinder& cyl, const double*
     for (int k = block_start[b]; k < block_start[b + 1]; ++k)
       pair_lanes(law, cyl, a, load_columns(packed, block_index + kGrainBlock * k), sx, sy, sz);
     const __mmask8 keep = n - i0 >= kGrainBlock ? 0xFF : __mmask8((1u << (n - i0)) - 1);
-    const int o = i0 - block_begin * kGrainBlock;
-    _mm512_mask_storeu_pd(fx + o, keep, sx);
-    _mm512_mask_storeu_pd(fy + o, keep, sy);
-    _mm512_mask_storeu_pd(fz + o, keep, sz);
+    const int o = i0 - range.first;
+    _mm512_mask_storeu_pd(out.fx + o, keep, sx);
+    _mm512_mask_storeu_pd(out.fy + o, keep, sy);
+    _mm512_mask_storeu_pd(out.fz + o, keep, sz);
   }
 }
 
 #else
 
-double kick_kick_drift_rows(const double* cur, const double* fx, const double* fy,
-                            const double* fz, int first, int last, double h, double dt,
-                            const double* x0, const double* y0, const double* z0, double* next,
-                            bool /*stream*/) {
-  double w = 0.0;
-  for (int i = first; i < last; ++i)
-    w = std::max(w, kick_kick_drift_row(cur + std::size_t(kPackedWidth) * i, fx[i - first],
-                                        fy[i - first], fz[i - first], h, dt, x0[i], y0[i], z0[i],
-                                        next + std::size_t(kPackedWidth) * i));
-  return w;
+double kick_kick_drift_rows(const DriftRows& d, const ChunkForces& f, GrainRange range) {
+  return kick_kick_drift_tail(d, f, range, range.first);  // no streaming without AVX-512
 }
 
 #if defined(__AVX2__) && defined(__FMA__)
@@ -252,12 +252,16 @@ const char* pair_kernel_isa() { return "avx2"; }
 // Four grains per vector, the two halves of a block in turn: per lane the same
 // operations in the same order as the scalar loop below (contact.hpp's law in lanes, the
 // row summed by fused multiply-adds in slot order), so the same bits.
-void full_block_forces(const ContactLaw& law, const Cylinder& cyl, const double* packed,
-                       const int* block_start, const int* block_index, int n, int block_begin,
-                       int block_end, int ahead, double* fx, double* fy, double* fz) {
+void full_block_forces(const ContactLaw& law, const RowsView& rows, GrainRange range,
+                       const ChunkForces& out) {
   using lanes::Lanes4;
+  const double* packed = rows.packed;
+  const int *block_start = rows.block_start, *block_index = rows.block_index;
+  const int n = rows.n, ahead = rows.ahead;
+  const Cylinder cyl = rows.cyl;
   const Lanes4 dij{_mm256_set1_pd(kGrainDiameter)};
-  for (int b = block_begin; b < block_end; ++b) {
+  const int block_end = (range.last + kGrainBlock - 1) / kGrainBlock;
+  for (int b = range.first / kGrainBlock; b < block_end; ++b) {
     const int i0 = b * kGrainBlock;
     if (ahead > 0) prefetch_rows(packed, i0 + ahead, n);
     for (int half = 0; half < kGrainBlock / 4 && i0 + 4 * half < n; ++half) {
@@ -267,21 +271,21 @@ void full_block_forces(const ContactLaw& law, const Cylinder& cyl, const double*
       Lanes4 sx{_mm256_setzero_pd()}, sy = sx, sz = sx;
       for (int k = block_start[b]; k < block_start[b + 1]; ++k) {
         const Columns4 o = load_columns4(packed, block_index + kGrainBlock * k + 4 * half);
-        const Lanes4 dx = cyl.min_image(lanes::sub(a.x, o.x));
-        const Lanes4 dy = lanes::sub(a.y, o.y), dz = lanes::sub(a.z, o.z);
-        const Lanes4 s = contact_scale(law, dij, dx, dy, dz, lanes::sub(a.vx, o.vx),
-                                       lanes::sub(a.vy, o.vy), lanes::sub(a.vz, o.vz));
-        sx = lanes::fmadd(s, dx, sx);
-        sy = lanes::fmadd(s, dy, sy);
-        sz = lanes::fmadd(s, dz, sz);
+        const Lanes4 d[3] = {cyl.min_image(lanes::sub(a.x, o.x)), lanes::sub(a.y, o.y),
+                             lanes::sub(a.z, o.z)};
+        const Lanes4 dv[3] = {lanes::sub(a.vx, o.vx), lanes::sub(a.vy, o.vy), lanes::sub(a.vz, o.vz)};
+        const Lanes4 s = contact_scale(law, dij, d, dv);
+        sx = lanes::fmadd(s, d[0], sx);
+        sy = lanes::fmadd(s, d[1], sy);
+        sz = lanes::fmadd(s, d[2], sz);
       }
-      alignas(32) double out[3][4];
-      _mm256_store_pd(out[0], sx.v);
-      _mm256_store_pd(out[1], sy.v);
-      _mm256_store_pd(out[2], sz.v);
+      alignas(32) double sums[3][4];
+      _mm256_store_pd(sums[0], sx.v);
+      _mm256_store_pd(sums[1], sy.v);
+      _mm256_store_pd(sums[2], sz.v);
       for (int l = 0; l < 4 && i0 + 4 * half + l < n; ++l) {
-        const int o = i0 + 4 * half + l - block_begin * kGrainBlock;
-        fx[o] = out[0][l], fy[o] = out[1][l], fz[o] = out[2][l];
+        const int o = i0 + 4 * half + l - range.first;
+        out.fx[o] = sums[0][l], out.fy[o] = sums[1][l], out.fz[o] = sums[2][l];
       }
     }
   }
@@ -291,10 +295,14 @@ void full_block_forces(const ContactLaw& law, const Cylinder& cyl, const double*
 
 const char* pair_kernel_isa() { return "portable"; }
 
-void full_block_forces(const ContactLaw& law, const Cylinder& cyl, const double* packed,
-                       const int* block_start, const int* block_index, int n, int block_begin,
-                       int block_end, int ahead, double* fx, double* fy, double* fz) {
-  for (int b = block_begin; b < block_end; ++b) {
+void full_block_forces(const ContactLaw& law, const RowsView& rows, GrainRange range,
+                       const ChunkForces& out) {
+  const double* packed = rows.packed;
+  const int *block_start = rows.block_start, *block_index = rows.block_index;
+  const int n = rows.n, ahead = rows.ahead;
+  const Cylinder cyl = rows.cyl;
+  const int block_end = (range.last + kGrainBlock - 1) / kGrainBlock;
+  for (int b = range.first / kGrainBlock; b < block_end; ++b) {
     if (ahead > 0) prefetch_rows(packed, b * kGrainBlock + ahead, n);
     for (int l = 0; l < kGrainBlock && b * kGrainBlock + l < n; ++l) {
       const int i = b * kGrainBlock + l;
@@ -302,13 +310,13 @@ void full_block_forces(const ContactLaw& law, const Cylinder& cyl, const double*
       double sx = 0, sy = 0, sz = 0;
       for (int k = block_start[b]; k < block_start[b + 1]; ++k) {
         const double* o = packed + std::size_t(kPackedWidth) * block_index[kGrainBlock * k + l];
-        const double dx = cyl.min_image(a[0] - o[0]), dy = a[1] - o[1], dz = a[2] - o[2];
-        const double s =
-            contact_scale(law, kGrainDiameter, dx, dy, dz, a[4] - o[4], a[5] - o[5], a[6] - o[6]);
-        sx = lanes::fmadd(s, dx, sx), sy = lanes::fmadd(s, dy, sy), sz = lanes::fmadd(s, dz, sz);
+        const double d[3] = {cyl.min_image(a[0] - o[0]), a[1] - o[1], a[2] - o[2]};
+        const double dv[3] = {a[4] - o[4], a[5] - o[5], a[6] - o[6]};
+        const double s = contact_scale(law, kGrainDiameter, d, dv);
+        sx = lanes::fmadd(s, d[0], sx), sy = lanes::fmadd(s, d[1], sy), sz = lanes::fmadd(s, d[2], sz);
       }
-      const int o = i - block_begin * kGrainBlock;
-      fx[o] = sx, fy[o] = sy, fz[o] = sz;
+      const int o = i - range.first;
+      out.fx[o] = sx, out.fy[o] = sy, out.fz[o] = sz;
     }
   }
 }

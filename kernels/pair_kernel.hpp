@@ -12,11 +12,9 @@
 #include "contact.hpp"
 #include "geometry.hpp"
 #include "particles.hpp"
+#include "rows.hpp"
 
 namespace gd {
-
-// Doubles per grain in the packed state: x y z 0 vx vy vz 0.
-inline constexpr int kPackedWidth = 8;
 
 // packed[8 i + c] = (x, y, z, 0, vx, vy, vz, 0)[c] of grain slot i, for i < n; row n is
 // a sentinel far outside the cylinder, in contact with nothing (the padding of the
@@ -29,15 +27,15 @@ void size_packed(Doubles& packed, std::size_t n);
 // The positions and velocities of a packed state back into the grain arrays.
 void unpack_state(const Doubles& packed, Grains& g);
 
-// The full-list kernel on the blocked list (NeighborList::block_start/block_index):
-// for the grains of blocks [block_begin, block_end), f_i = sum over its row, in row order,
-// one grain per vector lane, stored at fx[i - kGrainBlock * block_begin] (and fy, fz). Each grain's sum is its own, so the result does not depend on
-// the thread count; f_ji is computed as exactly -f_ij (every operation is odd in r_ij and
-// v_ij), so momentum is conserved to the last bit. With ahead > 0, each block first asks
-// for the rows `ahead` slots further on to be brought into cache (see prefetch_ahead()).
-void full_block_forces(const ContactLaw& law, const Cylinder& cyl, const double* packed,
-                       const int* block_start, const int* block_index, int n, int block_begin,
-                       int block_end, int ahead, double* fx, double* fy, double* fz);
+// The full-list kernel on the blocked list (NeighborList::block_start/block_index): for
+// the grains of range.first's block up to the block of range.last - 1, f_i = sum over its
+// row, in row order, one grain per vector lane, stored at out.fx[i - range.first] (and
+// fy, fz). Each grain's sum is its own, so the result does not depend on the thread count;
+// f_ji is computed as exactly -f_ij (every operation is odd in r_ij and v_ij), so momentum
+// is conserved to the last bit. With rows.ahead > 0, each block first asks for the rows
+// `ahead` slots further on to be brought into cache (see prefetch_ahead()).
+void full_block_forces(const ContactLaw& law, const RowsView& rows, GrainRange range,
+                       const ChunkForces& out);
 
 // How far ahead of its own rows the full-list kernel prefetches, for a list whose sweep
 // touches grains up to `reach` slots ahead (NeighborList::reach()): just beyond that
@@ -49,17 +47,22 @@ void full_block_forces(const ContactLaw& law, const Cylinder& cyl, const double*
 inline constexpr int kMaxAhead = 16384;
 inline int prefetch_ahead(int reach) { return reach <= kMaxAhead ? reach + 64 : 0; }
 
-// The end of a fused pass (step.hpp) for grains [first, last): with the forces
-// fx[i - first] (fy, fz) and the rows of `cur`, v' = (v + h f) + h f and x' = x + dt v'
-// go to the rows of `next`. Returns the largest squared() displacement of x' from
-// (x0, y0, z0)[i]. Eight grains per vector where the rows allow. With `stream`, whole
-// rows go to memory past the caches (non-temporal stores, AVX-512 builds; the others
-// ignore it): where the state outgrows the caches that saves reading each line before it
-// is overwritten. The values are the same either way.
-double kick_kick_drift_rows(const double* cur, const double* fx, const double* fy,
-                            const double* fz, int first, int last, double h, double dt,
-                            const double* x0, const double* y0, const double* z0, double* next,
-                            bool stream);
+// The end of a fused pass (step.hpp): the packed state `cur` in, `next` out, and the
+// positions (x0, y0, z0) of the last list build to measure the displacements from.
+struct DriftRows {
+  const double* cur;
+  double* next;
+  const double *x0, *y0, *z0;
+  double h, dt;
+  // Whole rows to memory past the caches (non-temporal stores, AVX-512 builds; the others
+  // ignore it): where the state outgrows the caches that saves reading each line before
+  // it is overwritten. The values are the same either way.
+  bool stream;
+};
+// For the grains of `range` with the forces `f`: v' = (v + h f) + h f and x' = x + dt v'
+// from the rows of d.cur to those of d.next. Returns the largest squared() displacement
+// of x' from (x0, y0, z0)[i]. Eight grains per vector where the rows allow.
+double kick_kick_drift_rows(const DriftRows& d, const ChunkForces& f, GrainRange range);
 
 // Which inner loop this build runs ("avx512", "avx2" or "portable"), for benchmark reports.
 const char* pair_kernel_isa();

@@ -45,10 +45,7 @@ struct StepContext {
   const Intruder& intruder;
   double dt;
   // With friction (law.frictional()): the contacts' histories, advanced by the pass where
-  // update_history (not in the force evaluation of a starting state), and the grains'
-  // spins as rows (StepBuffers::spins: packed by close_pass(), carried by close_open_pass()).
-  // Null without friction.
-  const double* spin_rows = nullptr;
+  // update_history (not in the force evaluation of a starting state). Null without.
   ContactHistory* history = nullptr;
   bool update_history = true;
   // The bumpy wall and its bump list (beside wall_near); null: the smooth wall.
@@ -66,15 +63,6 @@ struct StepBuffers {
 
 // Grains a pass takes at a time: their forces stay in L1 until they are finished.
 inline constexpr int kChunk = 8 * kGrainBlock;
-
-// The forces on grains [first, last) (first a whole block) of the packed `state` of n
-// grains, to (bx, by, bz)[i - first]: pairs (full list), then the wall, then the
-// intruder's push (each computed for ctx.intruder and kept in push), then the body force
-// (counterforce, gravity). With friction the torques go to (tx, ty, tz)[i - first] (else
-// they are not touched and may be null). `ahead`: prefetch_ahead() of the list.
-void chunk_forces(const StepContext& ctx, const double* state, int n, int ahead,
-                  IntruderPush& push, int first, int last, double* bx, double* by, double* bz,
-                  double* tx, double* ty, double* tz);
 
 // The forces on the grains of buf.packed, stored in g.f; with `kick`, then v += h f on
 // g.v (which must hold the packed state's velocities). With friction also the torques,

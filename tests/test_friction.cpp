@@ -17,6 +17,11 @@
 namespace gd {
 namespace {
 
+// Two grains' contact (diameter 1): side a at separation d and relative velocity dv from b.
+ContactPair pair(const SpinSide& a, const SpinSide& b, const double d[3], const double dv[3]) {
+  return {1.0, a, b, {d[0], d[1], d[2]}, {dv[0], dv[1], dv[2]}};
+}
+
 ContactLaw friction_law(double mu) {
   ContactLaw law{1.0, 0.0};
   law.mu = mu;
@@ -39,7 +44,7 @@ TEST(FrictionLaw, StickThenSlipAtMuTimesTheNormalForce) {
   const int stick_steps = int(slip / (law.kt * u * dt));  // 10.5 -> the 11th step slips
   for (int n = 1; n <= 40; ++n) {
     double f[3] = {0, 0, 0}, ti[3] = {0, 0, 0}, tj[3] = {0, 0, 0};
-    ASSERT_TRUE(frictional_contact(law, 1.0, a, b, d, dv, xi, true, dt, f, ti, tj));
+    ASSERT_TRUE(frictional_contact(law, pair(a, b, d, dv), xi, {true, dt}, {f, ti, tj}));
     EXPECT_NEAR(f[2], fn, 1e-15);  // the normal force is the spring's
     if (n <= stick_steps) {
       EXPECT_NEAR(f[0], -law.kt * n * u * dt, 1e-15) << "step " << n;
@@ -56,7 +61,7 @@ TEST(FrictionLaw, StickThenSlipAtMuTimesTheNormalForce) {
   // Apart, the history is forgotten.
   const double far[3] = {0, 0, 1.2};
   double f[3] = {0, 0, 0};
-  EXPECT_FALSE(frictional_contact(law, 1.0, a, b, far, dv, xi, true, dt, f, nullptr, nullptr));
+  EXPECT_FALSE(frictional_contact(law, pair(a, b, far, dv), xi, {true, dt}, {f, nullptr, nullptr}));
   EXPECT_EQ(xi[0], 0.0);
   EXPECT_EQ(f[0], 0.0);
 }
@@ -80,7 +85,7 @@ TEST(FrictionLaw, NeverAboveTheCoulombBoundNearIt) {
     double xi[3] = {m * std::cos(angle), m * std::sin(angle), 0};
     const double xi0 = xi[0], xi1 = xi[1];
     double f[3] = {0, 0, 0};
-    ASSERT_TRUE(frictional_contact(law, 1.0, a, b, d, dv, xi, false, 0.005, f, nullptr, nullptr));
+    ASSERT_TRUE(frictional_contact(law, pair(a, b, d, dv), xi, {false, 0.005}, {f, nullptr, nullptr}));
     const double ft = std::hypot(f[0], f[1]);
     ASSERT_LE(ft, f_slip * (1.0 + 1e-15)) << "trial " << trial << ", excess " << excess;
     if (excess < -1e-13) {
@@ -103,7 +108,7 @@ TEST(FrictionLaw, RollingWithoutSlidingCarriesNoTangentialForce) {
   double xi[3] = {0, 0, 0};
   for (int n = 0; n < 20; ++n) {
     double f[3] = {0, 0, 0};
-    frictional_contact(law, 1.0, a, b, d, dv, xi, true, 0.01, f, nullptr, nullptr);
+    frictional_contact(law, pair(a, b, d, dv), xi, {true, 0.01}, {f, nullptr, nullptr});
     EXPECT_NEAR(f[0], 0.0, 1e-18);
   }
 }
@@ -122,8 +127,8 @@ TEST(FrictionLaw, TheTwoSidesOfAContactAreExactOpposites) {
     double xi[3] = {0.1 * g(), 0.1 * g(), 0.1 * g()}, mxi[3] = {-xi[0], -xi[1], -xi[2]};
     double f[3] = {0, 0, 0}, mf[3] = {0, 0, 0}, ti[3] = {0, 0, 0}, tj[3] = {0, 0, 0};
     const bool update = trial % 2 == 0;
-    frictional_contact(law, 1.0, a, b, d, dv, xi, update, 0.005, f, ti, nullptr);
-    frictional_contact(law, 1.0, b, a, md, mdv, mxi, update, 0.005, mf, tj, nullptr);
+    frictional_contact(law, pair(a, b, d, dv), xi, {update, 0.005}, {f, ti, nullptr});
+    frictional_contact(law, pair(b, a, md, mdv), mxi, {update, 0.005}, {mf, tj, nullptr});
     for (int c = 0; c < 3; ++c) {
       ASSERT_EQ(mf[c], -f[c]) << "trial " << trial;
       ASSERT_EQ(mxi[c], -xi[c]) << "trial " << trial;
@@ -250,13 +255,14 @@ struct FrictionReference {
         const double dv[3] = {g.vx[i] - g.vx[j], g.vy[i] - g.vy[j], g.vz[i] - g.vz[j]};
         const SpinSide sj{0.5, {g.wx[j], g.wy[j], g.wz[j]}};
         auto& h = xi[{g.id[i], g.id[j]}];
-        frictional_contact(p.law, 1.0, si, sj, d, dv, h.data(), true, p.dt, f, t, nullptr);
+        frictional_contact(p.law, pair(si, sj, d, dv), h.data(), {true, p.dt}, {f, t, nullptr});
       }
-      wall_contact(p.law, cyl.radius, 0.5, g.y[i], g.z[i], g.vy[i], g.vz[i], f[1], f[2]);
+      wall_contact(p.law, cyl.radius, 0.5, {g.y[i], g.z[i], g.vy[i], g.vz[i]}, f[1], f[2]);
       const double q[6] = {g.x[i], g.y[i], g.z[i], g.vx[i], g.vy[i], g.vz[i]};
       const double w[3] = {g.wx[i], g.wy[i], g.wz[i]};
-      double fi[3], t_in[3], t_g[3];
-      intruder_grain_friction(p.law, cyl, in, q, w, xi[{g.id[i], 0}].data(), true, p.dt, fi, t_in, t_g);
+      double fi[3] = {0, 0, 0}, t_in[3] = {0, 0, 0}, t_g[3] = {0, 0, 0};
+      frictional_contact(p.law, intruder_grain_pair(cyl, in, q, w), xi[{g.id[i], 0}].data(), {true, p.dt},
+                         {fi, t_in, t_g});
       g.fx[i] = f[0] - fi[0], g.fy[i] = f[1] - fi[1], g.fz[i] = f[2] - fi[2];
       g.tx[i] = t[0] + t_g[0], g.ty[i] = t[1] + t_g[1], g.tz[i] = t[2] + t_g[2];
       in.fx += fi[0], in.fy += fi[1], in.fz += fi[2];
