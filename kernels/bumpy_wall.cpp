@@ -33,8 +33,9 @@ BumpyWall make_bumpy_wall(const Cylinder& cyl) {
 }
 
 void build_bump_list(const BumpyWall& w, const Cylinder& cyl, const Grains& g,
-                     std::span<const int> near, double range, std::vector<int>& start,
-                     std::vector<int>& index) {
+                     std::span<const int> near, double range, BumpList& out) {
+  std::vector<int>& start = out.start;
+  std::vector<int>& index = out.index;
   start.assign(near.size() + 1, 0);
   index.clear();
   const double pi = std::numbers::pi;

@@ -31,10 +31,13 @@ struct BumpyWall {
 
 BumpyWall make_bumpy_wall(const Cylinder& cyl);
 
-// For entry k of near (grain slots, ascending), the wall grains closer than `range` to that
-// grain: index[start[k] .. start[k + 1]), by ring and then along the ring.
+// For entry k of a list of grains near the wall, the wall grains closer than a range to
+// that grain: index[start[k] .. start[k + 1]), by ring and then along the ring.
+struct BumpList {
+  std::vector<int> start, index;
+};
+// The bump list of `near` (grain slots, ascending).
 void build_bump_list(const BumpyWall& w, const Cylinder& cyl, const Grains& g,
-                     std::span<const int> near, double range, std::vector<int>& start,
-                     std::vector<int>& index);
+                     std::span<const int> near, double range, BumpList& out);
 
 }  // namespace gd

@@ -12,8 +12,8 @@
 
 namespace gd {
 
-double kick_drift(Grains& g, double h, double dt, const Doubles& rx, const Doubles& ry,
-                  const Doubles& rz, const GrainShares& shares, Doubles* packed) {
+double kick_drift(Grains& g, double h, double dt, const Positions& ref, const GrainShares& shares,
+                  Doubles* packed) {
   const int n = int(g.size());
   if (packed) size_packed(*packed, n);
   double* __restrict x = g.x.data();
@@ -25,9 +25,9 @@ double kick_drift(Grains& g, double h, double dt, const Doubles& rx, const Doubl
   const double* __restrict fx = g.fx.data();
   const double* __restrict fy = g.fy.data();
   const double* __restrict fz = g.fz.data();
-  const double* __restrict x0 = rx.data();
-  const double* __restrict y0 = ry.data();
-  const double* __restrict z0 = rz.data();
+  const double* __restrict x0 = ref.x.data();
+  const double* __restrict y0 = ref.y.data();
+  const double* __restrict z0 = ref.z.data();
   double* __restrict out = packed ? packed->data() : nullptr;
   ThreadMax most(shares.threads());
   run_team(shares.threads(), [&](int t) {

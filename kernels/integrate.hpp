@@ -8,11 +8,16 @@
 
 namespace gd {
 
-// v += h f; x += dt v. Returns the largest squared displacement from (rx, ry, rz).
-// With `packed`, also writes the packed state of pair_kernel.hpp (the opening pass of
-// the step, step.hpp). Threads take the grains of `shares`.
-double kick_drift(Grains& g, double h, double dt, const Doubles& rx, const Doubles& ry,
-                  const Doubles& rz, const GrainShares& shares, Doubles* packed = nullptr);
+// Positions to measure displacements from (those of the last list build).
+struct Positions {
+  const Doubles &x, &y, &z;
+};
+
+// v += h f; x += dt v. Returns the largest squared displacement from `ref`. With `packed`,
+// also writes the packed state of pair_kernel.hpp (the opening pass of the step,
+// step.hpp). Threads take the grains of `shares`.
+double kick_drift(Grains& g, double h, double dt, const Positions& ref, const GrainShares& shares,
+                  Doubles* packed = nullptr);
 // v = a v + b f (the FIRE mixing step), a pass over the grains.
 void mix_velocities(Grains& g, double a, double b);
 

@@ -29,18 +29,19 @@ struct Candidates {
   }
 };
 
-// Writes to out, in candidate order, the candidates j >= first, j != i, closer to
-// (xi, yi, zi) than sqrt(r2max); returns how many. out has room for count + 8 slots (the
+// Writes to out, in candidate order, the candidates j != i (and not the padding, j < 0)
+// closer to grain i at p than sqrt(r2max); returns how many. out has room for count + 8 slots (the
 // vector path stores whole vectors). No branch on the test: a row's pairs are a coin
 // toss among its candidates, and mispredicted branches were most of the build.
-int select_in_range(const Candidates& c, const Cylinder& cyl, double r2max, int i, int first,
-                    double xi, double yi, double zi, int* out) {
+int select_in_range(const Candidates& c, const Cylinder& cyl, double r2max, int i, const double p[3],
+                    int* out) {
+  const double xi = p[0], yi = p[1], zi = p[2];
   int k = 0;
 #if defined(__AVX512F__) && defined(__AVX512VL__)
   using lanes::Lanes8;
   const __m512d vx = _mm512_set1_pd(xi), vy = _mm512_set1_pd(yi), vz = _mm512_set1_pd(zi);
   const __m512d limit = _mm512_set1_pd(r2max);
-  const __m256i vi = _mm256_set1_epi32(i), vfirst = _mm256_set1_epi32(first);
+  const __m256i vi = _mm256_set1_epi32(i), vfirst = _mm256_set1_epi32(0);
   for (int q = 0; q < c.count; q += 8) {
     const Lanes8 dx = cyl.min_image(Lanes8{_mm512_sub_pd(vx, _mm512_loadu_pd(c.x.data() + q))});
     const Lanes8 dy{_mm512_sub_pd(vy, _mm512_loadu_pd(c.y.data() + q))};
@@ -58,7 +59,7 @@ int select_in_range(const Candidates& c, const Cylinder& cyl, double r2max, int 
     const int j = c.j[q];
     const double dx = cyl.min_image(xi - c.x[q]), dy = yi - c.y[q], dz = zi - c.z[q];
     out[k] = j;
-    k += int(squared(dx, dy, dz) < r2max) & int(j != i) & int(j >= first);
+    k += int(squared(dx, dy, dz) < r2max) & int(j != i) & int(j >= 0);
   }
 #endif
   return k;
@@ -119,7 +120,8 @@ void NeighborList::build(double range, const Cylinder& cyl, const CellGrid& grid
       if (cell != gathered) cand.gather(grid, cells, g, gathered = cell);
       if (idx.size() < used + cand.j.size() + 8)
         idx.resize(std::max(2 * idx.size(), used + cand.j.size() + 8));
-      const int k = select_in_range(cand, cyl, r2max, i, 0, x[i], y[i], z[i], idx.data() + used);
+      const double pi[3] = {x[i], y[i], z[i]};
+      const int k = select_in_range(cand, cyl, r2max, i, pi, idx.data() + used);
       if (nearest_first) sort_by_distance(cyl, g, i, idx.data() + used, k, r2);
       used += std::size_t(k);
       cnt[i - lo] = k;

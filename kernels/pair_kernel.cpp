@@ -126,18 +126,16 @@ inline Columns load_columns(const double* packed, const int* ids) {
 }
 
 // contact_scale() of contact.hpp on eight pairs, the law itself in eight lanes, added to
-// the rows' sums (sx, sy, sz) by fused multiply-adds, as the scalar and AVX2 loops add.
+// the rows' sums by fused multiply-adds, as the scalar and AVX2 loops add.
 inline void pair_lanes(const ContactLaw& law, const Cylinder& cyl, const Columns& a,
-                       const Columns& b, __m512d& sx, __m512d& sy, __m512d& sz) {
+                       const Columns& b, __m512d sums[3]) {
   using lanes::Lanes8;
   const Lanes8 d[3] = {cyl.min_image(Lanes8{_mm512_sub_pd(a.x, b.x)}), {_mm512_sub_pd(a.y, b.y)},
                        {_mm512_sub_pd(a.z, b.z)}};
   const Lanes8 dv[3] = {{_mm512_sub_pd(a.vx, b.vx)}, {_mm512_sub_pd(a.vy, b.vy)},
                         {_mm512_sub_pd(a.vz, b.vz)}};
   const Lanes8 s = contact_scale(law, lanes::splat(kGrainDiameter, d[0]), d, dv);
-  sx = _mm512_fmadd_pd(s.v, d[0].v, sx);
-  sy = _mm512_fmadd_pd(s.v, d[1].v, sy);
-  sz = _mm512_fmadd_pd(s.v, d[2].v, sz);
+  for (int c = 0; c < 3; ++c) sums[c] = _mm512_fmadd_pd(s.v, d[c].v, sums[c]);
 }
 
 }  // namespace
@@ -213,14 +211,14 @@ void full_block_forces(const ContactLaw& law, const RowsView& rows, GrainRange r
     int ids[kGrainBlock];
     for (int l = 0; l < kGrainBlock; ++l) ids[l] = std::min(i0 + l, n);  // n: the sentinel
     const Columns a = load_columns(packed, ids);
-    __m512d sx = _mm512_setzero_pd(), sy = _mm512_setzero_pd(), sz = _mm512_setzero_pd();
+    __m512d sums[3] = {_mm512_setzero_pd(), _mm512_setzero_pd(), _mm512_setzero_pd()};
     for (int k = block_start[b]; k < block_start[b + 1]; ++k)
-      pair_lanes(law, cyl, a, load_columns(packed, block_index + kGrainBlock * k), sx, sy, sz);
+      pair_lanes(law, cyl, a, load_columns(packed, block_index + kGrainBlock * k), sums);
     const __mmask8 keep = n - i0 >= kGrainBlock ? 0xFF : __mmask8((1u << (n - i0)) - 1);
     const int o = i0 - range.first;
-    _mm512_mask_storeu_pd(out.fx + o, keep, sx);
-    _mm512_mask_storeu_pd(out.fy + o, keep, sy);
-    _mm512_mask_storeu_pd(out.fz + o, keep, sz);
+    _mm512_mask_storeu_pd(out.fx + o, keep, sums[0]);
+    _mm512_mask_storeu_pd(out.fy + o, keep, sums[1]);
+    _mm512_mask_storeu_pd(out.fz + o, keep, sums[2]);
   }
 }
 

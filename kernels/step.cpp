@@ -66,11 +66,49 @@ inline const double* spin_of(const RowsView& rows, int i) {
   return rows.spins ? rows.spins + std::size_t(kSpinWidth) * i : nullptr;
 }
 
-// The entries of a sorted list of grain slots that lie in [first, last).
-inline std::span<const int> in_range(std::span<const int> list, GrainRange r) {
-  const int* lo = std::lower_bound(list.data(), list.data() + list.size(), r.first);
-  const int* hi = std::lower_bound(lo, list.data() + list.size(), r.last);
-  return {lo, hi};
+// The entries of a sorted list of grain slots that lie in a GrainRange: from `begin` while
+// *c < last (a second binary search for the end cost more than the walk, bench/LOG.md).
+struct ListRange {
+  const int *begin, *stop;  // stop: the list's end
+  const int* list;          // the list's first entry: *c is entry c - list
+  int last;
+  bool in(const int* c) const { return c != stop && *c < last; }
+};
+inline ListRange in_range(std::span<const int> list, GrainRange r) {
+  const int* end = list.data() + list.size();
+  return {std::lower_bound(list.data(), end, r.first), end, list.data(), r.last};
+}
+
+// The smooth wall's contacts of the chunk's grains near it.
+void smooth_wall(const StepContext& ctx, const RowsView& rows, GrainRange range,
+                 const ChunkForces& out) {
+  const ListRange near = in_range(ctx.wall_near, range);
+  for (const int* c = near.begin; near.in(c); ++c) {
+    const double* a = rows.packed + std::size_t(kPackedWidth) * *c;
+    wall_contact(ctx.law, ctx.cyl.radius, kGrainRadius, {a[1], a[2], a[5], a[6]},
+                 out.fy[*c - range.first], out.fz[*c - range.first]);
+  }
+}
+
+// The bumpy wall's contacts of the chunk's grains near it (the wall grains at rest).
+template <class Model>
+void bumpy_wall(const StepContext& ctx, const RowsView& rows, GrainRange range,
+                const ChunkForces& out) {
+  const BumpyWall& w = *ctx.bumps;
+  const ListRange near = in_range(ctx.wall_near, range);
+  for (const int* c = near.begin; near.in(c); ++c) {
+    const std::size_t k = std::size_t(c - near.list);
+    const double* a = rows.packed + std::size_t(kPackedWidth) * *c;
+    const double* spin = spin_of(rows, *c);
+    const SpinSide grain{kGrainRadius, {spin ? spin[0] : 0.0, spin ? spin[1] : 0.0, spin ? spin[2] : 0.0}};
+    for (int e = ctx.bump_start[k]; e < ctx.bump_start[k + 1]; ++e) {
+      const int b = ctx.bump_index[e];
+      const ContactPair pair{kGrainDiameter, grain, {kGrainRadius, {0.0, 0.0, 0.0}},
+                             {ctx.cyl.min_image(a[0] - w.x[b]), a[1] - w.y[b], a[2] - w.z[b]},
+                             {a[4], a[5], a[6]}};
+      Model::bump(ctx, pair, e, *c - range.first, out);
+    }
+  }
 }
 
 // The forces on the grains of `range` (first a whole block) of rows.packed, to out: pairs
@@ -80,33 +118,17 @@ template <class Model>
 void chunk_forces(const StepContext& ctx, const RowsView& rows, IntruderPush& push,
                   GrainRange range, const ChunkForces& out) {
   Model::rows(ctx, rows, range, out);
-  const std::span<const int> near_wall = in_range(ctx.wall_near, range);
-  for (const int& i : near_wall) {
-    const double* a = rows.packed + std::size_t(kPackedWidth) * i;
-    const int o = i - range.first;
-    if (!ctx.bumps) {
-      wall_contact(ctx.law, ctx.cyl.radius, kGrainRadius, {a[1], a[2], a[5], a[6]}, out.fy[o], out.fz[o]);
-      continue;
-    }
-    const BumpyWall& w = *ctx.bumps;
-    const double* spin = spin_of(rows, i);
-    const std::size_t k = std::size_t(&i - ctx.wall_near.data());
-    for (int e = ctx.bump_start[k]; e < ctx.bump_start[k + 1]; ++e) {
-      const int b = ctx.bump_index[e];
-      const ContactPair c{kGrainDiameter,
-                          {kGrainRadius, {spin ? spin[0] : 0.0, spin ? spin[1] : 0.0, spin ? spin[2] : 0.0}},
-                          {kGrainRadius, {0.0, 0.0, 0.0}},
-                          {ctx.cyl.min_image(a[0] - w.x[b]), a[1] - w.y[b], a[2] - w.z[b]},
-                          {a[4], a[5], a[6]}};
-      Model::bump(ctx, c, e, o, out);
-    }
-  }
-  for (const int& i : in_range(ctx.intruder_near, range)) {
-    const int k = int(&i - ctx.intruder_near.data());
-    const double* a = rows.packed + std::size_t(kPackedWidth) * i;
+  if (ctx.bumps)
+    bumpy_wall<Model>(ctx, rows, range, out);
+  else
+    smooth_wall(ctx, rows, range, out);
+  const ListRange near = in_range(ctx.intruder_near, range);
+  for (const int* c = near.begin; near.in(c); ++c) {
+    const int k = int(c - near.list);
+    const double* a = rows.packed + std::size_t(kPackedWidth) * *c;
     const double q[6] = {a[0], a[1], a[2], a[4], a[5], a[6]};
-    const int o = i - range.first;
-    Model::intruder(ctx, intruder_grain_pair(ctx.cyl, ctx.intruder, q, spin_of(rows, i)), k, o, push, out);
+    const int o = *c - range.first;
+    Model::intruder(ctx, intruder_grain_pair(ctx.cyl, ctx.intruder, q, spin_of(rows, *c)), k, o, push, out);
     out.fx[o] -= push.fx[k];
     out.fy[o] -= push.fy[k];
     out.fz[o] -= push.fz[k];

@@ -55,8 +55,9 @@ TEST(BumpyWall, BumpListAgainstAllPairs) {
   Grains g = test::random_grains(cyl, 400, 0.0, 41);
   std::vector<int> near;
   build_wall_list(cyl.radius - 1.5, g, near);
-  std::vector<int> start, index;
-  build_bump_list(w, cyl, g, near, 1.2, start, index);
+  BumpList list;
+  build_bump_list(w, cyl, g, near, 1.2, list);
+  const std::vector<int>&start = list.start, &index = list.index;
   for (std::size_t k = 0; k < near.size(); ++k) {
     const int i = near[k];
     std::vector<int> want;

@@ -84,7 +84,7 @@ RestartState System::restart_state() const {
 }
 
 HistoryLists System::history_lists() const {
-  return HistoryLists{nl_, intruder_near_, wall_near_, bump_start_, bump_index_, g_.id};
+  return HistoryLists{nl_, intruder_near_, wall_near_, bumps_list_.start, bumps_list_.index, g_.id};
 }
 
 void System::check_params() const {
@@ -138,7 +138,7 @@ void System::advance(long steps) {
 
 double System::open_grains() {
   const double h = 0.5 * p_.dt;
-  const double worst2 = kick_drift(g_, h, p_.dt, ref_x_, ref_y_, ref_z_, shares_, &buf_.packed);
+  const double worst2 = kick_drift(g_, h, p_.dt, {ref_x_, ref_y_, ref_z_}, shares_, &buf_.packed);
   if (friction()) kick_spins(g_, h, shares_);
   return worst2;
 }
@@ -152,8 +152,8 @@ StepContext System::context() {
   }
   if (p_.wall == EngineParams::Wall::Bumpy) {
     c.bumps = &bumps_;
-    c.bump_start = bump_start_;
-    c.bump_index = bump_index_;
+    c.bump_start = bumps_list_.start;
+    c.bump_index = bumps_list_.index;
   }
   return c;
 }
@@ -229,7 +229,7 @@ void System::rebuild() {
                       intruder_near_);
   build_wall_list(cyl.radius - kGrainRadius - p_.skin, g_, wall_near_);
   if (p_.wall == EngineParams::Wall::Bumpy)
-    build_bump_list(bumps_, cyl, g_, wall_near_, kGrainDiameter + p_.skin, bump_start_, bump_index_);
+    build_bump_list(bumps_, cyl, g_, wall_near_, kGrainDiameter + p_.skin, bumps_list_);
   if (friction()) from_records(carried, history_lists(), history_);
 
   ref_x_ = g_.x;
@@ -269,7 +269,7 @@ std::size_t System::memory_bytes() const {
          heap_bytes(scratch_) + heap_bytes(iscratch_) + heap_bytes(push_.fx) +
          heap_bytes(push_.fy) + heap_bytes(push_.fz) + heap_bytes(buf_.packed) +
          heap_bytes(buf_.next) + history_.bytes() + heap_bytes(bumps_.x) * 3 +
-         heap_bytes(bump_start_) + heap_bytes(bump_index_);
+         heap_bytes(bumps_list_.start) + heap_bytes(bumps_list_.index);
 }
 
 std::uint64_t System::hash() const {

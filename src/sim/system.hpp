@@ -102,8 +102,8 @@ class System {
   HistoryLists history_lists() const;
   // The bumpy wall (empty for a smooth one) and its bump list beside wall_near().
   const BumpyWall& bumps() const { return bumps_; }
-  std::span<const int> bump_start() const { return bump_start_; }
-  std::span<const int> bump_index() const { return bump_index_; }
+  std::span<const int> bump_start() const { return bumps_list_.start; }
+  std::span<const int> bump_index() const { return bumps_list_.index; }
   std::span<const int> intruder_near() const { return intruder_near_; }
   std::span<const int> wall_near() const { return wall_near_; }
 
@@ -142,7 +142,7 @@ class System {
   ContactHistory history_;
   bool update_history_ = true;  // false for the force evaluation of a starting state
   BumpyWall bumps_;
-  std::vector<int> bump_start_, bump_index_;
+  BumpList bumps_list_;
   Doubles ref_x_, ref_y_, ref_z_;  // positions at the last rebuild
   double ref_in_[3] = {0, 0, 0};
   Doubles scratch_;
