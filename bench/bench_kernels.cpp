@@ -105,6 +105,7 @@ void per_particle(benchmark::State& st, std::size_t n) {
 }
 
 constexpr double kSkin = 0.05;  // the default of engine.skin
+constexpr double kDt = 1e-3;    // the default of run.dt
 const ContactLaw kLaw{1.0, 0.1};
 
 // The closing pass alone (step.hpp: pair forces, wall, intruder's push), on the packed
@@ -162,6 +163,7 @@ void BM_Step(benchmark::State& st, Stores stores) {
   const Packing& p = packing(int(st.range(0)));
   EngineParams ep;
   ep.cylinder = p.cyl;
+  ep.dt = kDt;
   ep.law = kLaw;
   ep.skin = kSkin;
   // The same force per unit of the intruder's cross-section at every size (0.5 at D = 5):

@@ -8,22 +8,11 @@
 #pragma once
 #include <cmath>
 
+#include "contact_law.hpp"
 #include "geometry.hpp"
 #include "lanes.hpp"
 
 namespace gd {
-
-struct ContactLaw {
-  double k = 1.0;
-  double zeta = 0.1;
-  // Coulomb friction (friction.hpp): the tangential spring kt and dashpot gamma_t of a
-  // contact's sliding history, capped at mu |f_n|. mu = 0 is the frictionless law above,
-  // computed by the loops of this file alone.
-  double mu = 0.0;
-  double kt = 2.0 / 7.0;
-  double gamma_t = 0.05;
-  bool frictional() const { return mu > 0.0; }
-};
 
 // Grains have diameter 1 (the unit of length); the intruder's contact distance with a
 // grain is the mean of their diameters.

@@ -16,6 +16,7 @@
 #include <functional>
 
 #include "models.hpp"
+#include "engine_defaults.hpp"
 #include "support.hpp"
 
 namespace gd {
@@ -68,7 +69,7 @@ class GrainGrain : public ::testing::TestWithParam<std::pair<double, double>> {}
 
 TEST_P(GrainGrain, RestitutionAndContactTime) {
   const auto [zeta, dt] = GetParam();
-  EngineParams p;
+  EngineParams p = test::default_engine();
   p.cylinder = Cylinder{3.0, 20.0};
   p.law = ContactLaw{1.0, zeta};
   p.dt = dt;
@@ -118,7 +119,7 @@ TEST(SpecValues, ProductionFormulasAsQuoted) {
 }
 
 TEST(IntruderGrain, RestitutionAndContactTimeForD5) {
-  EngineParams p;
+  EngineParams p = test::default_engine();
   p.cylinder = Cylinder{6.0, 30.0};
   p.law = ContactLaw{1.0, 0.1};
   const double D = 5.0, dij = 0.5 * (D + 1.0);
@@ -133,7 +134,7 @@ TEST(IntruderGrain, RestitutionAndContactTimeForD5) {
 }
 
 TEST(Wall, GrainBouncesAsOffAnInfiniteMass) {
-  EngineParams p;
+  EngineParams p = test::default_engine();
   p.cylinder = Cylinder{3.0, 12.0};
   p.law = ContactLaw{1.0, 0.1};
   const double R = p.cylinder.radius;

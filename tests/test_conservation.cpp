@@ -5,13 +5,14 @@
 #include <cmath>
 
 #include "observables.hpp"
+#include "engine_defaults.hpp"
 #include "support.hpp"
 
 namespace gd {
 namespace {
 
 TEST(Conservation, EnergyWithoutDissipation) {
-  EngineParams p;
+  EngineParams p = test::default_engine();
   p.cylinder = Cylinder{4.0, 16.0};
   p.law = ContactLaw{1.0, 0.0};
   System s = test::relaxed_system(p, 0.62, 2.0, 0.2, 7);
@@ -39,7 +40,7 @@ TEST(Conservation, EnergyWithoutDissipation) {
 }
 
 TEST(Conservation, AxialMomentumChangesByTheExternalImpulse) {
-  EngineParams p;
+  EngineParams p = test::default_engine();
   p.cylinder = Cylinder{4.0, 16.0};
   p.law = ContactLaw{1.0, 0.1};
   p.external_force = 0.05;

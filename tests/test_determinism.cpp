@@ -9,13 +9,14 @@
 #include <vector>
 
 #include "state_hash.hpp"
+#include "engine_defaults.hpp"
 #include "support.hpp"
 
 namespace gd {
 namespace {
 
 System start() {
-  EngineParams p;
+  EngineParams p = test::default_engine();
   p.cylinder = Cylinder{4.0, 16.0};
   p.external_force = 0.2;
   return test::relaxed_system(p, 0.62, 3.0, 0.05, 21);
@@ -64,7 +65,7 @@ TEST(Determinism, OneCallOrManyCalls) {
 TEST(StreamedStores, SameTrajectoryAsCached) {
   for (int threads : {1, 2}) {
     omp_set_num_threads(threads);
-    EngineParams p;
+    EngineParams p = test::default_engine();
     p.cylinder = Cylinder{4.0, 16.0};
     p.external_force = 3.0;
     std::vector<std::string> hashes;

@@ -12,6 +12,7 @@
 #include "run_file.hpp"
 #include "run_writer.hpp"
 #include "state_hash.hpp"
+#include "engine_defaults.hpp"
 #include "support.hpp"
 
 namespace gd {
@@ -22,7 +23,7 @@ using test::TempDir;
 const char* const kConfig = "[system]\nphi = 0.6\n";
 
 EngineParams params() {
-  EngineParams p;
+  EngineParams p = test::default_engine();
   p.cylinder = Cylinder{3.5, 10};
   p.external_force = 0.2;
   return p;

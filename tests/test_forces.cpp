@@ -16,6 +16,7 @@
 
 #include "config.hpp"
 #include "packing.hpp"
+#include "engine_defaults.hpp"
 #include "support.hpp"
 
 namespace gd {
@@ -46,7 +47,7 @@ int expect_reference_forces(const System& s) {
 }
 
 EngineParams random_case_params() {
-  EngineParams p;
+  EngineParams p = test::default_engine();
   p.cylinder = Cylinder{4.0, 10.0};
   p.law = ContactLaw{1.0, 0.3};
   p.external_force = 0.25;
@@ -93,7 +94,7 @@ TEST(ForcesVsReference, IntruderPressedIntoTheWall) {
 
 TEST(WallForce, SpringDashpotAgainstAnInfiniteMass) {
   // One grain overlapping the wall by delta, moving outward at speed u along the normal.
-  EngineParams p;
+  EngineParams p = test::default_engine();
   p.cylinder = Cylinder{5.0, 12.0};
   p.law = ContactLaw{2.0, 0.7};
   const double delta = 0.05, u = 0.3, angle = 0.6;

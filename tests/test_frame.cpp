@@ -10,13 +10,14 @@
 #include "frame.hpp"
 #include "observables.hpp"
 #include "summary.hpp"
+#include "engine_defaults.hpp"
 #include "support.hpp"
 
 namespace gd {
 namespace {
 
 EngineParams driven(double force, bool counterforce) {
-  EngineParams p;
+  EngineParams p = test::default_engine();
   p.cylinder = Cylinder{4.0, 16.0};
   p.law = ContactLaw{1.0, 0.1};
   p.external_force = force;

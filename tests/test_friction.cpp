@@ -12,6 +12,7 @@
 #include "friction.hpp"
 #include "observables.hpp"
 #include "pack_file.hpp"
+#include "engine_defaults.hpp"
 #include "support.hpp"
 
 namespace gd {
@@ -138,7 +139,7 @@ TEST(FrictionLaw, TheTwoSidesOfAContactAreExactOpposites) {
 }
 
 EngineParams frictional_params(double mu, double zeta) {
-  EngineParams p;
+  EngineParams p = test::default_engine();
   p.cylinder = Cylinder{3.0, 8.0};
   p.law = ContactLaw{1.0, zeta};
   p.law.mu = mu;

@@ -11,6 +11,7 @@
 #include "health.hpp"
 #include "observables.hpp"
 #include "reference.hpp"
+#include "engine_defaults.hpp"
 #include "support.hpp"
 
 namespace gd {
@@ -19,7 +20,7 @@ namespace {
 TEST(EnergyBalance, TheDrivesWorkIsTheOnlySource) {
   // An intruder alone with a grain far away, pulled by F: no contact, no dissipation,
   // so E(t) - E(0) = F (x(t) - x(0)) up to Verlet's error (exact here: constant force).
-  EngineParams p;
+  EngineParams p = test::default_engine();
   p.cylinder = Cylinder{6.0, 40.0};
   p.external_force = 0.3;
   System s(p, test::make_grains({{30.0, 0, 0, 0, 0, 0}}), test::make_intruder(3.0, 5.0));
@@ -42,7 +43,7 @@ struct Balance {
   double worst = 0, dissipated = 0, work = 0;
 };
 Balance energy_balance(bool counterforce, double dt, double duration) {
-  EngineParams p;
+  EngineParams p = test::default_engine();
   p.cylinder = Cylinder{3.5, 12.0};
   p.external_force = 1.0;
   p.counterforce = counterforce;
@@ -93,7 +94,7 @@ TEST(EnergyBalance, WithTheCounterforceItsWorkCounts) {
 }
 
 TEST(EnergyBalance, HoldsInADrivenDensePacking) {
-  EngineParams p;
+  EngineParams p = test::default_engine();
   p.cylinder = Cylinder{4.0, 16.0};
   p.external_force = 0.5;
   System s = test::relaxed_system(p, 0.62, 3.0, 0.05, 5);
@@ -108,7 +109,7 @@ TEST(EnergyBalance, ATimeStepTooLargeIsCaughtWhileFinite) {
   // Contacts of k = 1 between unit masses oscillate at omega = sqrt(2); with several
   // contacts per grain the stiffest mode is a few times stiffer, and Verlet is unstable
   // for omega dt > 2. dt = 0.9 is 8 times the largest the config accepts.
-  EngineParams p;
+  EngineParams p = test::default_engine();
   p.cylinder = Cylinder{4.0, 16.0};
   p.external_force = 0.5;
   System s = test::relaxed_system(p, 0.64, 3.0, 0.05, 5);

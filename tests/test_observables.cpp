@@ -9,6 +9,7 @@
 
 #include "observables.hpp"
 #include "reference.hpp"
+#include "engine_defaults.hpp"
 #include "support.hpp"
 
 namespace gd {
@@ -19,7 +20,7 @@ TEST(IntruderContactForce, ElasticPartAlongXByHand) {
   // one behind across the periodic boundary at 1.95 (delta 0.05, cos -1), one at 1.8 and 60
   // degrees (delta 0.2, cos 1/2), one just out of reach at 2.05. All move, so a dashpot
   // part counted by mistake would show: F_c = 2 (0.1 - 0.05 + 0.2 / 2) = 0.3.
-  EngineParams p;
+  EngineParams p = test::default_engine();
   p.cylinder = Cylinder{6.0, 20.0};
   p.law = ContactLaw{2.0, 0.5};
   const double c60 = 0.5, s60 = std::sqrt(3.0) / 2;
@@ -42,7 +43,7 @@ TEST(IntruderContactForce, WithTheDashpotsPartBalancesTheDrive) {
   // so F_d is computed here from those, by the reference loop (tests/reference.hpp); then the balance is
   // exact but for rounding, and it fails if F_c held a dashpot part, a wrong sign or angle.
   omp_set_num_threads(2);
-  EngineParams p;
+  EngineParams p = test::default_engine();
   p.cylinder = Cylinder{4.0, 16.0};
   p.external_force = 1.0;
   System s = test::relaxed_system(p, 0.60, 3.0, 0.0, 3);

@@ -4,13 +4,14 @@
 #include <omp.h>
 
 #include "observables.hpp"
+#include "engine_defaults.hpp"
 #include "support.hpp"
 
 namespace gd {
 namespace {
 
 EngineParams small_params() {
-  EngineParams p;
+  EngineParams p = test::default_engine();
   p.cylinder = Cylinder{3.5, 12};
   p.external_force = 0.3;
   return p;

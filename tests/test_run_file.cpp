@@ -13,6 +13,7 @@
 #include "pack_file.hpp"
 #include "run_file.hpp"
 #include "run_writer.hpp"
+#include "engine_defaults.hpp"
 #include "support.hpp"
 
 namespace gd {
@@ -23,7 +24,7 @@ namespace fs = std::filesystem;
 using test::TempDir;
 
 EngineParams params() {
-  EngineParams p;
+  EngineParams p = test::default_engine();
   p.cylinder = Cylinder{3.5, 10};
   p.external_force = 0.2;
   return p;

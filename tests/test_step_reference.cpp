@@ -15,6 +15,7 @@
 #include <cmath>
 
 #include "reference_step.hpp"
+#include "engine_defaults.hpp"
 #include "support.hpp"
 
 namespace gd {
@@ -45,7 +46,7 @@ Worst compare(const System& s, const test::ReferenceState& r) {
 TEST(StepVsReference, SameTrajectoryThroughRebuildsAndWraps) {
   for (int threads : {1, 2}) {
     omp_set_num_threads(threads);
-    EngineParams p;
+    EngineParams p = test::default_engine();
     p.cylinder = Cylinder{3.5, 10.0};
     p.law = ContactLaw{1.0, 0.3};
     p.external_force = 2.0;
@@ -73,7 +74,7 @@ TEST(StepVsReference, SameTrajectoryThroughRebuildsAndWraps) {
 // across the periodic seam.
 TEST(StepVsReference, HeldIntruder) {
   omp_set_num_threads(2);
-  EngineParams p;
+  EngineParams p = test::default_engine();
   p.cylinder = Cylinder{3.5, 10.0};
   p.hold_intruder = true;
   System s = test::relaxed_system(p, 0.58, 2.0, 0.8, 7);

@@ -7,13 +7,14 @@
 
 #include "bumpy_wall.hpp"
 #include "observables.hpp"
+#include "engine_defaults.hpp"
 #include "support.hpp"
 
 namespace gd {
 namespace {
 
 TEST(Gravity, AxialMomentumGrowsByTheWeightAndTheDrive) {
-  EngineParams p;
+  EngineParams p = test::default_engine();
   p.cylinder = Cylinder{4.0, 12.0};
   p.external_force = 0.05;
   p.gravity = {2e-4, -1e-4, 0.0};
@@ -74,7 +75,7 @@ TEST(BumpyWall, BumpListAgainstAllPairs) {
 // wall holds it.
 TEST(BumpyWall, HoldsAPackingThatTheSmoothWallLetsSlide) {
   for (auto wall : {EngineParams::Wall::Smooth, EngineParams::Wall::Bumpy}) {
-    EngineParams p;
+    EngineParams p = test::default_engine();
     p.cylinder = Cylinder{4.0, 12.0};
     p.law = ContactLaw{1.0, 0.5};
     p.dt = 0.005;

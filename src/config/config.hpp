@@ -10,7 +10,7 @@
 #include <string_view>
 #include <vector>
 
-#include "system.hpp"
+#include "engine_params.hpp"
 
 namespace gd {
 

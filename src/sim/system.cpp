@@ -90,6 +90,9 @@ HistoryLists System::history_lists() const {
 void System::check_params() const {
   if (!(p_.skin > 0.0)) throw std::invalid_argument("neighbour skin must be positive");
   if (!(p_.dt > 0.0)) throw std::invalid_argument("time step must be positive");
+  if (!(p_.law.k > 0.0)) throw std::invalid_argument("contact spring k must be positive");
+  if (p_.law.frictional() && !(p_.law.kt > 0.0))
+    throw std::invalid_argument("friction needs a positive tangential spring kt");
 }
 
 void System::set_body_force() {

@@ -12,6 +12,7 @@
 #include "bumpy_wall.hpp"
 #include "cell_list.hpp"
 #include "contact.hpp"
+#include "engine_params.hpp"
 #include "forces.hpp"
 #include "geometry.hpp"
 #include "grain_shares.hpp"
@@ -30,27 +31,6 @@ namespace gd {
 inline constexpr const char* kForcePath = "full";
 // engine.strategy names: throws std::invalid_argument unless `name` is kForcePath.
 void check_force_path(std::string_view name);
-
-struct EngineParams {
-  Cylinder cylinder;
-  ContactLaw law;
-  double dt = 1e-3;
-  double skin = 0.05;
-  double external_force = 0.0;  // along +x, on the intruder
-  // The momentum-conserving drive: -external_force / N along x on every grain as well,
-  // so the total force is zero and the system's centre of mass stays at rest.
-  bool counterforce = false;
-  bool hold_intruder = false;   // intruder fixed in place (packing preparation)
-  // Gravity: the weight m g on every grain (mass 1) and on the intruder (mass m0).
-  std::array<double, 3> gravity{0.0, 0.0, 0.0};
-  // The wall: smooth (radial forces only) or lined with fixed grains (bumpy_wall.hpp). The
-  // intruder meets the smooth wall at radius R in both cases.
-  enum class Wall { Smooth, Bumpy } wall = Wall::Smooth;
-  // Where the fused passes write the next state: Auto streams it to memory past the
-  // caches once the arrays a step reads (System::memory_bytes()) outgrow kStreamFloor;
-  // Cached or Streamed fix it. The trajectory is the same in every case.
-  enum class Stores { Auto, Cached, Streamed } stores = Stores::Auto;
-};
 
 // Below this size of the arrays a step reads streamed stores are not used: the state
 // then stays in the caches of any recent machine, and streaming it to memory cost 11-13%
