@@ -57,16 +57,16 @@ want = {
                 "packing.max_iterations", "packing.from", "packing.protocol", "packing.start_phi",
                 "packing.stages"],
     "point": ["system.phi", "system.intruder_diameter", "drive.force"],
-    "tuning": ["run.threads", "engine.skin", "engine.strategy", "engine.steps_per_sweep"],
+    "tuning": ["run.threads", "engine.skin"],
     "output": ["output.sample_every", "output.snapshot_every", "output.checkpoint_every"],
 }
 for r, ks in want.items():
     if role(r) != ks:
         bad.append(f"role {r}: {role(r)}, expected {ks}")
 if by["run.dt"]["default"] != 0.001 or by["system.phi"]["default"] is not None \
-        or not by["system.phi"]["required"] or by["engine.strategy"].get("choices") != \
-        ["full"] or by["engine.skin"]["max"] != 1.0:
-    bad.append(f"defaults or ranges: {by['run.dt']}, {by['system.phi']}, {by['engine.strategy']}")
+        or not by["system.phi"]["required"] or by["system.wall"].get("choices") != \
+        ["smooth", "bumpy"] or by["engine.skin"]["max"] != 1.0:
+    bad.append(f"defaults or ranges: {by['run.dt']}, {by['system.phi']}, {by['system.wall']}")
 # docs/USAGE.md's table of keys and defaults: `name` (default ...) in the row of [section];
 # every key of the section named in its row.
 import re

@@ -52,12 +52,30 @@ TEST(Config, IntegersAreAcceptedAsReals) {
 
 TEST(Config, SetOverridesFileValuesWithTomlTyping) {
   const Config c = parse_config(kMinimal, "t",
-                                {"system.phi=0.62", "engine.strategy=full", "run.seed=7",
+                                {"system.phi=0.62", "packing.protocol=compress", "run.seed=7",
                                  "packing.from=\"pack.h5\""});
   EXPECT_EQ(c.system.phi, 0.62);
-  EXPECT_EQ(c.engine.strategy, "full");  // a bare word is a string
+  EXPECT_EQ(c.packing.protocol, "compress");  // a bare word is a string
   EXPECT_EQ(c.run.seed, 7);
   EXPECT_EQ(c.packing.from, "pack.h5");
+}
+
+// A retired key: refused in a config a user writes (file or --set), with its reason; in
+// a stored config (an older run file's) dropped at its old values, refused at others.
+TEST(Config, RetiredKeysReadOnlyInStoredConfigs) {
+  const std::string old_engine = "[engine]\nstrategy = \"full\"\nsteps_per_sweep = 0\n";
+  const std::string strategy = "[engine]\nstrategy = \"full\"\n";
+  EXPECT_NE(error_of(kMinimal + strategy).find("key 'engine.strategy': retired: one force path"),
+            std::string::npos)
+      << error_of(kMinimal + strategy);
+  EXPECT_NE(error_of(kMinimal, {"engine.steps_per_sweep=1"}).find("retired"), std::string::npos);
+  const Config stored = parse_stored_config(kMinimal + old_engine, "run.h5:/parameters/config");
+  EXPECT_EQ(stored.to_toml(), parse_config(kMinimal, "t").to_toml());  // nothing else changed
+  EXPECT_EQ(stored.to_toml().find("strategy"), std::string::npos);     // and not written again
+  EXPECT_THROW(parse_stored_config(kMinimal + "[engine]\nstrategy = \"half-stored\"\n", "s"),
+               ConfigError);
+  EXPECT_THROW(parse_stored_config(kMinimal + "[engine]\nsteps_per_sweep = 2\n", "s"), ConfigError);
+  EXPECT_THROW(parse_stored_config(kMinimal + "[engine]\nno_such_key = 1\n", "s"), ConfigError);
 }
 
 TEST(Config, SetCanSupplyARequiredKey) {

@@ -79,7 +79,6 @@ TEST(ConfigKeys, ConfigDefaultsAreTheTables) {
   // and the table's defaults are those docs/CONTRACTS.md / docs/USAGE.md promise
   EXPECT_EQ(c.run.dt, 1e-3);
   EXPECT_EQ(c.engine.skin, 0.05);
-  EXPECT_EQ(c.engine.strategy, "full");
   EXPECT_EQ(c.output.sample_every, 100);
 }
 
@@ -146,11 +145,14 @@ TEST(ConfigKeys, ValuesOutsideTheRangeAreRefusedNamingTheKey) {
   EXPECT_EQ(msg, "test.toml: key 'engine.skin': must lie in (0, 1], got 2.0");
 }
 
-TEST(ConfigKeys, StrategyChoicesAreTheEnginesPaths) {
-  const ConfigKey* k = find_config_key("engine.strategy");
-  ASSERT_NE(k, nullptr);
-  for (std::string_view name : k->choices) EXPECT_NO_THROW(check_force_path(name)) << name;
-  EXPECT_THROW(check_force_path("half-stored"), std::invalid_argument);
+// The retired keys are not in the table: a config cannot set them, `config --keys` does
+// not list them.
+TEST(ConfigKeys, RetiredKeysAreNotKeys) {
+  for (const RetiredKey& r : retired_keys()) {
+    EXPECT_EQ(find_config_key(r.section, r.name), nullptr) << r.name;
+    EXPECT_FALSE(r.values.empty());
+    EXPECT_FALSE(r.why.empty());
+  }
 }
 
 // The keys a resumed run could change before the roles were in the table

@@ -291,8 +291,8 @@ TEST(DragTable, KeysThatDoNotChangeThePhysicsMayDiffer) {
   Planted p;
   const std::string a = write_run(tmp, "a.h5", p);
   p.seed = 2;
-  p.sets = {"engine.strategy=full",      "engine.skin=0.2",        "run.threads=1",
-            "output.checkpoint_every=5", "packing.tolerance=1e-6", "run.steps=5000"};
+  p.sets = {"engine.skin=0.2", "run.threads=1", "output.checkpoint_every=5",
+            "packing.tolerance=1e-6", "run.steps=5000"};
   const std::string b = write_run(tmp, "b.h5", p);
   const DragTable t = build_drag_table({a, b});
   ASSERT_EQ(t.rows.size(), 1u);

@@ -123,7 +123,7 @@ DragTable build_drag_table(const std::vector<std::string>& paths, const DragTabl
   std::vector<Config> configs;
   for (const std::string& path : paths) {
     const RunRecord r = read_run(path);
-    const Config c = parse_config(r.config_toml, path + ":/parameters/config");
+    const Config c = parse_stored_config(r.config_toml, path + ":/parameters/config");
     if (!r.status.complete && !opt.allow_incomplete)
       throw DragTableError(
           fmt::format("{}: incomplete run ({} of {} steps); pass --allow-incomplete "

@@ -5,7 +5,7 @@
 namespace gd {
 
 RunSettings run_settings(const RunRecord& r, const std::string& path) {
-  const Config c = parse_config(r.config_toml, path + ":/parameters/config");
+  const Config c = parse_stored_config(r.config_toml, path + ":/parameters/config");
   RunSettings s;
   s.sample_every = c.output.sample_every;
   s.k = c.contact.k;

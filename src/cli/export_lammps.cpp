@@ -17,7 +17,7 @@ int export_lammps_command(const std::string& pack_h5, const std::string& out, bo
   // packing has none, and the smooth wall needs no atoms.
   std::optional<BumpyWall> wall;
   if (!p.config_toml.empty() &&
-      parse_config(p.config_toml, pack_h5 + ":/parameters/config").system.wall == "bumpy")
+      parse_stored_config(p.config_toml, pack_h5 + ":/parameters/config").system.wall == "bumpy")
     wall = make_bumpy_wall(p.cylinder);
   write_lammps_data(out, p, force ? Overwrite::Allow : Overwrite::Refuse, wall ? &*wall : nullptr);
   const double half = wall ? 2 * p.cylinder.radius : p.cylinder.radius;  // lammps_data.hpp

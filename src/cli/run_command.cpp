@@ -83,7 +83,7 @@ int run_command(const Config& c, const RunOptions& o, int argc, char** argv) {
   RunStatus st;
   if (o.resume) {
     const RunRecord prev = read_run(o.output);
-    const Config stored = parse_config(prev.config_toml, o.output + ":/parameters/config");
+    const Config stored = parse_stored_config(prev.config_toml, o.output + ":/parameters/config");
     check_same_run(stored, c, o.output);
     sys.emplace(p, read_restart(o.output));
     st = prev.status;
@@ -107,7 +107,7 @@ int run_command(const Config& c, const RunOptions& o, int argc, char** argv) {
     sys.emplace(p, std::move(pk.grains), pk.intruder);
     st = initial_status(c, long(sys->grains().size()), threads);
     st.initial_hash = hash_hex(sys->hash());  // what `granudrag verify` rebuilds first
-    st.force_path = c.engine.strategy;  // the driver records the starting state as the first sample
+    st.force_path = kForcePath;  // the driver records the starting state as the first sample
   }
   st.threads = threads;
 

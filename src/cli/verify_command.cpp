@@ -115,12 +115,12 @@ bool same_bits_any_threads(const std::string& path) { return path != "half-buffe
 
 int verify_command(const VerifyArgs& a, int argc, char** argv) {
   const RunRecord rec = read_run(a.run_file);
-  Config c = parse_config(rec.config_toml, a.run_file + ":/parameters/config");
+  Config c = parse_stored_config(rec.config_toml, a.run_file + ":/parameters/config");
   const std::vector<CheckpointRecord> points = recorded_points(rec, a.run_file);
   const std::size_t target = chosen_point(a, points);
   const int threads = a.threads > 0 ? a.threads : std::max(1, points.front().threads);
   omp_set_num_threads(threads);
-  const std::string force_path = rec.status.force_path.empty() ? c.engine.strategy : rec.status.force_path;
+  const std::string force_path = rec.status.force_path.empty() ? kForcePath : rec.status.force_path;
   fmt::print("granudrag verify {}: phi = {}, D = {}, F_ex = {}, N = {}; force path {}, threads {}\n", a.run_file,
              c.system.phi, c.system.intruder_diameter, c.drive.force, rec.status.n, force_path, threads);
 

@@ -96,8 +96,24 @@ void check(const Config& c, const std::vector<std::string>& overridden) {
 
 }  // namespace
 
-Config parse_config(std::string_view text, const std::string& source,
-                    const std::vector<std::string>& overrides) {
+namespace {
+// A key the table does not have: a retired one is dropped where `stored` and its value is
+// an old one, refused with its reason otherwise; any other is unknown.
+void not_a_key(const std::string& source, const std::string& sec, std::string_view name,
+               const toml::node* value, bool stored) {
+  const std::string key = sec + "." + std::string(name);
+  const RetiredKey* r = find_retired_key(sec, name);
+  if (!r) fail(source, key, "unknown key");
+  std::string text;
+  if (value && value->is_string()) text = value->as_string()->get();
+  if (value && value->is_integer()) text = std::to_string(value->as_integer()->get());
+  const bool old_value = std::find(r->values.begin(), r->values.end(), text) != r->values.end();
+  if (stored && old_value) return;
+  fail(source, key, "retired: " + std::string(r->why) + "; remove the key");
+}
+
+Config parse(std::string_view text, const std::string& source,
+             const std::vector<std::string>& overrides, bool stored) {
   toml::table doc;
   try {
     doc = toml::parse(text, source);
@@ -115,7 +131,10 @@ Config parse_config(std::string_view text, const std::string& source,
     if (!t) fail(source, sec, "expected a [" + sec + "] table");
     for (auto&& [kname, knode] : *t) {
       const ConfigKey* f = find_config_key(sec, kname.str());
-      if (!f) fail(source, sec + "." + std::string(kname.str()), "unknown key");
+      if (!f) {
+        not_a_key(source, sec, kname.str(), &knode, stored);
+        continue;
+      }
       assign(*f, c, knode, source);
     }
   }
@@ -126,7 +145,7 @@ Config parse_config(std::string_view text, const std::string& source,
       throw ConfigError("--set " + o + ": expected section.key=value");
     const std::string sec = o.substr(0, dot), key = o.substr(dot + 1, eq - dot - 1);
     const ConfigKey* f = find_config_key(sec, key);
-    if (!f) fail("--set", sec + "." + key, "unknown key");
+    if (!f) not_a_key("--set", sec, key, nullptr, false);
     const std::string value = o.substr(eq + 1);
     toml::table one;
     try {
@@ -145,6 +164,16 @@ Config parse_config(std::string_view text, const std::string& source,
   }
   check(c, given);
   return c;
+}
+}  // namespace
+
+Config parse_config(std::string_view text, const std::string& source,
+                    const std::vector<std::string>& overrides) {
+  return parse(text, source, overrides, false);
+}
+
+Config parse_stored_config(std::string_view text, const std::string& source) {
+  return parse(text, source, {}, true);
 }
 
 Config load_config(const std::string& path, const std::vector<std::string>& overrides) {

@@ -68,11 +68,7 @@ struct Config {
   } packing;
   struct Engine {
     double skin{};
-    std::string strategy;
     double max_overlap{};  // a larger overlap stops a run (health.hpp): a grain swallowed
-    // Retired: one fused step per sweep is the only one left (0 or 1, kept so that the
-    // configs stored in older run files still read).
-    long steps_per_sweep{};
   } engine;
 
   Config();  // every key at its default (keys.cpp)
@@ -90,6 +86,10 @@ struct Config {
 Config parse_config(std::string_view text, const std::string& source,
                     const std::vector<std::string>& overrides = {});
 Config load_config(const std::string& path, const std::vector<std::string>& overrides = {});
+// The config a run or packing file stored (/parameters/config): as parse_config(), but a
+// retired key (keys.hpp: retired_keys()) at one of its old values is dropped, so that the
+// files of older versions still read.
+Config parse_stored_config(std::string_view text, const std::string& source);
 
 // The keys ("section.key") whose values differ between two configs, in table order
 // (keys.hpp says which of them a resumed run or a drag table may differ in).

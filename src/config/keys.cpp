@@ -185,24 +185,11 @@ const std::vector<ConfigKey>& table() {
        .roles = tuning,
        .description = "neighbour-list skin (grain diameters)",
        .bind = member<&Config::engine, &Config::Engine::skin>},
-      {.section = "engine", .name = "strategy", .def = std::string_view("full"),
-       .choices = {"full"},
-       .roles = tuning,
-       .description = "the force path: full (the half-list paths half-buffers and half-stored "
-                      "were retired at 0.70x its speed, bench/LOG.md)",
-       .bind = member<&Config::engine, &Config::Engine::strategy>},
       {.section = "engine", .name = "max_overlap", .def = 1.0,
        .min = 0.0, .max = 5.0, .min_open = true,
        .roles = limit,
        .description = "a larger overlap (grain diameters) stops the run: a grain swallowed",
        .bind = member<&Config::engine, &Config::Engine::max_overlap>},
-      {.section = "engine", .name = "steps_per_sweep", .def = 0L,
-       .min = 0.0, .max = 1.0,
-       .roles = tuning,
-       .description = "retired (one fused step per sweep is the only one left; two were "
-                      "0.92-0.95x its speed, bench/LOG.md): 0 or 1, kept so that older run "
-                      "files' configs read",
-       .bind = member<&Config::engine, &Config::Engine::steps_per_sweep>},
   };
   return keys;
 }
@@ -274,6 +261,24 @@ const char* type_name(KeyType t) {
 }
 
 std::span<const ConfigKey> config_keys() { return table(); }
+
+std::span<const RetiredKey> retired_keys() {
+  static const RetiredKey keys[] = {
+      {"engine", "strategy", {"full"},
+       "one force path is left (the full list; the half-list paths were retired at 0.70x its "
+       "speed, bench/LOG.md)"},
+      {"engine", "steps_per_sweep", {"0", "1"},
+       "one fused step per sweep is the only one left (two were 0.92-0.95x its speed, "
+       "bench/LOG.md)"},
+  };
+  return keys;
+}
+
+const RetiredKey* find_retired_key(std::string_view section, std::string_view name) {
+  for (const RetiredKey& k : retired_keys())
+    if (k.section == section && k.name == name) return &k;
+  return nullptr;
+}
 
 const ConfigKey* find_config_key(std::string_view section, std::string_view name) {
   for (const ConfigKey& k : table())

@@ -84,6 +84,18 @@ struct ConfigKey {
 std::span<const ConfigKey> config_keys();
 // "section.name" -> its entry, nullptr if unknown.
 const ConfigKey* find_config_key(std::string_view key);
+
+// A key that is gone: the configs stored in older run files hold it, at a value that
+// meant what the code does now (`values`, as TOML writes them: a string's text, an
+// integer's digits). Reading such a stored config drops it; a config a user writes is
+// refused with `why`.
+struct RetiredKey {
+  std::string_view section, name;
+  std::vector<std::string_view> values;
+  std::string_view why;
+};
+std::span<const RetiredKey> retired_keys();
+const RetiredKey* find_retired_key(std::string_view section, std::string_view name);
 const ConfigKey* find_config_key(std::string_view section, std::string_view name);
 // Whether the key ("section.name") has the role; false for an unknown key.
 bool key_has_role(std::string_view key, unsigned r);

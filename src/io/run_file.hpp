@@ -71,7 +71,7 @@ struct RunStatus {
   std::string state_hash;
   long threads = 0;
   std::string initial_hash;  // of the state at step 0, built from the packing
-  std::string force_path;    // engine.strategy
+  std::string force_path;    // kForcePath (system.hpp)
 };
 
 // A row of /checkpoints.

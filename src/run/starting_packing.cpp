@@ -69,7 +69,7 @@ void check_wall(const Packing& p, const Config& c, std::vector<std::string>& war
   if (p.config_toml.empty()) return;  // imported: no record of its wall
   std::string made;
   try {
-    made = parse_config(p.config_toml, p.source).system.wall;
+    made = parse_stored_config(p.config_toml, p.source).system.wall;
   } catch (const ConfigError&) {
     return;  // a record this build does not read: nothing to compare
   }

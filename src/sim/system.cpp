@@ -14,15 +14,6 @@
 
 namespace gd {
 
-void check_force_path(std::string_view name) {
-  if (name == kForcePath) return;
-  if (name == "half-buffers" || name == "half-stored")
-    throw std::invalid_argument("force strategy '" + std::string(name) +
-                                "' was retired (0.70x the speed of 'full', bench/LOG.md); "
-                                "the one force path is 'full'");
-  throw std::invalid_argument("unknown force strategy '" + std::string(name) + "' (full)");
-}
-
 System::System(const EngineParams& params, Grains grains, Intruder intruder)
     : p_(params),
       g_(std::move(grains)),

@@ -29,8 +29,6 @@ namespace gd {
 // count). The half-list paths were retired: 0.70x its speed with AVX-512 lanes, 0.43-0.47x
 // with AVX2 lanes (bench/LOG.md, 2026-12-17).
 inline constexpr const char* kForcePath = "full";
-// engine.strategy names: throws std::invalid_argument unless `name` is kForcePath.
-void check_force_path(std::string_view name);
 
 // Below this size of the arrays a step reads streamed stores are not used: the state
 // then stays in the caches of any recent machine, and streaming it to memory cost 11-13%
