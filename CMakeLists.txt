@@ -42,7 +42,7 @@ add_library(granudrag_kernels STATIC
 # The frictional contact is written so that both sides of a pair round alike (friction.hpp):
 # no multiply-add may be fused behind its back.
 set_source_files_properties(kernels/friction.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
-target_include_directories(granudrag_kernels PUBLIC kernels)
+target_include_directories(granudrag_kernels PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(granudrag_kernels PUBLIC OpenMP::OpenMP_CXX PRIVATE granudrag_warnings)
 
 # The plain data the engine, the files and the analysis share, headers only:
@@ -50,7 +50,7 @@ target_link_libraries(granudrag_kernels PUBLIC OpenMP::OpenMP_CXX PRIVATE granud
 # src/sim/restart_state.hpp. Its include folders hold engine headers too; what links
 # against it alone must not call them (the analysis tests link no engine library).
 add_library(granudrag_data INTERFACE)
-target_include_directories(granudrag_data INTERFACE kernels src/sim)
+target_include_directories(granudrag_data INTERFACE ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
 
 # The closed-form results of docs/MODEL.md (contact time, restitution, the drag models).
 add_library(granudrag_models STATIC src/sim/models.cpp)
@@ -59,13 +59,13 @@ target_link_libraries(granudrag_models PUBLIC granudrag_data PRIVATE granudrag_w
 # Everything the time loop stands on: state, observables, initial states.
 add_library(granudrag_core STATIC
   src/sim/system.cpp src/sim/observables.cpp src/sim/health.cpp src/setup/packing.cpp src/setup/fire.cpp)
-target_include_directories(granudrag_core PUBLIC src/sim src/setup)
+target_include_directories(granudrag_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(granudrag_core PUBLIC granudrag_kernels granudrag_models PRIVATE fmt::fmt granudrag_warnings)
 
 # The run configuration: the table of keys (defaults, ranges, roles), TOML file + --set
 # overrides, validated.
 add_library(granudrag_config STATIC src/config/keys.cpp src/config/config.cpp)
-target_include_directories(granudrag_config PUBLIC src/config)
+target_include_directories(granudrag_config PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(granudrag_config PUBLIC granudrag_core PRIVATE tomlplusplus::tomlplusplus fmt::fmt granudrag_warnings)
 
 # Files: HDF5 layouts (packings, runs), atomic writes, provenance, LAMMPS data files.
@@ -80,19 +80,19 @@ configure_file(src/io/build_info.hpp.in ${CMAKE_BINARY_DIR}/generated/build_info
 # provenance, the run file's records and reader, XDMF.
 add_library(granudrag_files STATIC
   src/io/h5.cpp src/io/atomic_file.cpp src/io/provenance.cpp src/io/run_file.cpp src/io/xdmf.cpp)
-target_include_directories(granudrag_files PUBLIC src/io PRIVATE ${CMAKE_BINARY_DIR}/generated)
+target_include_directories(granudrag_files PUBLIC ${PROJECT_SOURCE_DIR}/src PRIVATE ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(granudrag_files PUBLIC granudrag_data HDF5::HDF5 PRIVATE fmt::fmt granudrag_warnings)
 
 # Files written from the engine's state: the run file's writer, packings, LAMMPS data files.
 add_library(granudrag_io STATIC
   src/io/run_writer.cpp src/io/pack_file.cpp src/io/lammps_data.cpp)
-target_include_directories(granudrag_io PUBLIC src/io PRIVATE ${CMAKE_BINARY_DIR}/generated)
+target_include_directories(granudrag_io PUBLIC ${PROJECT_SOURCE_DIR}/src PRIVATE ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(granudrag_io PUBLIC granudrag_files granudrag_core PRIVATE fmt::fmt granudrag_warnings)
 
 # The run driver: the time loop of `granudrag run` (samples, snapshots, checkpoints,
 # health, the stop request) over a System and a RunWriter.
 add_library(granudrag_run STATIC src/run/driver.cpp src/run/starting_packing.cpp)
-target_include_directories(granudrag_run PUBLIC src/run)
+target_include_directories(granudrag_run PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(granudrag_run PUBLIC granudrag_io granudrag_core granudrag_config PRIVATE fmt::fmt granudrag_warnings)
 
 # The analysis of one stored run: reads run files without the engine (links no
@@ -101,7 +101,7 @@ add_library(granudrag_analysis STATIC
   src/analysis/blocking.cpp src/analysis/steady_state.cpp src/analysis/summary.cpp
   src/analysis/displacement.cpp src/analysis/spectrum.cpp src/analysis/segments.cpp
   src/analysis/frame.cpp src/analysis/fields.cpp src/analysis/analysis_file.cpp src/analysis/structure.cpp)
-target_include_directories(granudrag_analysis PUBLIC src/analysis)
+target_include_directories(granudrag_analysis PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(granudrag_analysis PUBLIC granudrag_files granudrag_models nlohmann_json::nlohmann_json
                       PRIVATE PkgConfig::FFTW3 OpenMP::OpenMP_CXX fmt::fmt granudrag_warnings)
 
@@ -117,7 +117,7 @@ add_executable(granudrag src/cli/main.cpp src/cli/progress.cpp src/cli/common.cp
   src/cli/pack_command.cpp src/cli/run_command.cpp src/cli/analyze_command.cpp
   src/cli/packing_structure.cpp src/cli/export_lammps.cpp
   src/cli/drag_table_command.cpp src/cli/verify_command.cpp src/cli/config_command.cpp)
-target_include_directories(granudrag PRIVATE src/cli)
+target_include_directories(granudrag PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(granudrag PRIVATE granudrag_config granudrag_io granudrag_run granudrag_analysis_config
                       CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json granudrag_warnings)
 target_compile_definitions(granudrag PRIVATE GRANUDRAG_VERSION="${PROJECT_VERSION}")

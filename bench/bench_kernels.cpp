@@ -12,15 +12,15 @@
 #include <map>
 #include <memory>
 
-#include "cell_list.hpp"
-#include "forces.hpp"
-#include "grain_shares.hpp"
-#include "pair_kernel.hpp"
-#include "step.hpp"
-#include "neighbor_list.hpp"
-#include "fire.hpp"
-#include "packing.hpp"
-#include "system.hpp"
+#include "kernels/cell_list.hpp"
+#include "kernels/forces.hpp"
+#include "kernels/grain_shares.hpp"
+#include "kernels/pair_kernel.hpp"
+#include "kernels/step.hpp"
+#include "kernels/neighbor_list.hpp"
+#include "setup/fire.hpp"
+#include "setup/packing.hpp"
+#include "sim/system.hpp"
 
 namespace gd {
 namespace {

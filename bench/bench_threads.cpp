@@ -20,7 +20,7 @@
 #include <string>
 #include <thread>
 
-#include "team.hpp"
+#include "kernels/team.hpp"
 
 namespace gd {
 namespace {

@@ -1,10 +1,10 @@
-#include "bumpy_wall.hpp"
+#include "kernels/bumpy_wall.hpp"
 
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
 
-#include "contact.hpp"
+#include "kernels/contact.hpp"
 
 namespace gd {
 

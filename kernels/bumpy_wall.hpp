@@ -16,9 +16,9 @@
 #include <span>
 #include <vector>
 
-#include "aligned.hpp"
-#include "geometry.hpp"
-#include "particles.hpp"
+#include "kernels/aligned.hpp"
+#include "kernels/geometry.hpp"
+#include "kernels/particles.hpp"
 
 namespace gd {
 

@@ -17,8 +17,8 @@
 #include <span>
 #include <vector>
 
-#include "geometry.hpp"
-#include "particles.hpp"
+#include "kernels/geometry.hpp"
+#include "kernels/particles.hpp"
 
 namespace gd {
 

@@ -8,9 +8,9 @@
 #pragma once
 #include <cmath>
 
-#include "contact_law.hpp"
-#include "geometry.hpp"
-#include "lanes.hpp"
+#include "kernels/contact_law.hpp"
+#include "kernels/geometry.hpp"
+#include "kernels/lanes.hpp"
 
 namespace gd {
 

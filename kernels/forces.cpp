@@ -1,4 +1,4 @@
-#include "forces.hpp"
+#include "kernels/forces.hpp"
 
 namespace gd {
 

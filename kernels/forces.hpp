@@ -5,11 +5,11 @@
 #include <cstddef>
 #include <span>
 
-#include "aligned.hpp"
-#include "contact.hpp"
-#include "friction.hpp"
-#include "geometry.hpp"
-#include "particles.hpp"
+#include "kernels/aligned.hpp"
+#include "kernels/contact.hpp"
+#include "kernels/friction.hpp"
+#include "kernels/geometry.hpp"
+#include "kernels/particles.hpp"
 
 namespace gd {
 

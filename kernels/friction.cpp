@@ -1,15 +1,15 @@
-#include "avx512.hpp"  // first: see there
-#include "friction.hpp"
+#include "kernels/avx512.hpp"  // first: see there
+#include "kernels/friction.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 
-#include "columns4.hpp"
-#include "history.hpp"
-#include "neighbor_list.hpp"
-#include "pair_kernel.hpp"
+#include "kernels/columns4.hpp"
+#include "kernels/history.hpp"
+#include "kernels/neighbor_list.hpp"
+#include "kernels/pair_kernel.hpp"
 
 // The lanes of the rows' loop: eight where AVX-512 is there, else four (AVX2 with FMA),
 // as lanes.hpp's (whose min image they share), or one.

@@ -18,12 +18,12 @@
 // compiled without contraction of multiply-adds, so that no product is fused differently
 // on the two sides).
 #pragma once
-#include "aligned.hpp"
-#include "contact.hpp"
-#include "geometry.hpp"
-#include "history.hpp"
-#include "particles.hpp"
-#include "rows.hpp"
+#include "kernels/aligned.hpp"
+#include "kernels/contact.hpp"
+#include "kernels/geometry.hpp"
+#include "kernels/history.hpp"
+#include "kernels/particles.hpp"
+#include "kernels/rows.hpp"
 
 namespace gd {
 

@@ -3,7 +3,7 @@
 #pragma once
 #include <cmath>
 
-#include "lanes.hpp"
+#include "kernels/lanes.hpp"
 
 namespace gd {
 

@@ -1,10 +1,10 @@
-#include "grain_shares.hpp"
+#include "kernels/grain_shares.hpp"
 
 #include <omp.h>
 
 #include <algorithm>
 
-#include "neighbor_list.hpp"
+#include "kernels/neighbor_list.hpp"
 
 namespace gd {
 

@@ -1,4 +1,4 @@
-#include "history.hpp"
+#include "kernels/history.hpp"
 
 #include <algorithm>
 #include <limits>

@@ -13,9 +13,9 @@
 #include <span>
 #include <vector>
 
-#include "aligned.hpp"
-#include "history_records.hpp"
-#include "neighbor_list.hpp"
+#include "kernels/aligned.hpp"
+#include "kernels/history_records.hpp"
+#include "kernels/neighbor_list.hpp"
 
 namespace gd {
 

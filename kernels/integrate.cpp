@@ -1,14 +1,14 @@
-#include "integrate.hpp"
+#include "kernels/integrate.hpp"
 
 #include <omp.h>
 
 #include <algorithm>
 
-#include "contact.hpp"
-#include "geometry.hpp"
-#include "neighbor_list.hpp"
-#include "pair_kernel.hpp"
-#include "team.hpp"
+#include "kernels/contact.hpp"
+#include "kernels/geometry.hpp"
+#include "kernels/neighbor_list.hpp"
+#include "kernels/pair_kernel.hpp"
+#include "kernels/team.hpp"
 
 namespace gd {
 

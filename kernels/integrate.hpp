@@ -2,9 +2,9 @@
 // Forces are evaluated with the half-step velocities, as LAMMPS's fix nve does, so the
 // dashpot sees v(t + dt/2).
 #pragma once
-#include "aligned.hpp"
-#include "grain_shares.hpp"
-#include "particles.hpp"
+#include "kernels/aligned.hpp"
+#include "kernels/grain_shares.hpp"
+#include "kernels/particles.hpp"
 
 namespace gd {
 

@@ -1,5 +1,5 @@
-#include "avx512.hpp"
-#include "neighbor_list.hpp"
+#include "kernels/avx512.hpp"
+#include "kernels/neighbor_list.hpp"
 
 #include <omp.h>
 

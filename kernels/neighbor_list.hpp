@@ -7,9 +7,9 @@
 #include <span>
 #include <vector>
 
-#include "cell_list.hpp"
-#include "geometry.hpp"
-#include "particles.hpp"
+#include "kernels/cell_list.hpp"
+#include "kernels/geometry.hpp"
+#include "kernels/particles.hpp"
 
 namespace gd {
 

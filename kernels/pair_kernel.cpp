@@ -1,9 +1,9 @@
-#include "avx512.hpp"
-#include "pair_kernel.hpp"
+#include "kernels/avx512.hpp"
+#include "kernels/pair_kernel.hpp"
 
-#include "columns4.hpp"
+#include "kernels/columns4.hpp"
 
-#include "neighbor_list.hpp"
+#include "kernels/neighbor_list.hpp"
 
 #include <algorithm>
 

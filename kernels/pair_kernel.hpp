@@ -8,11 +8,11 @@
 // most of the kernel (bench/LOG.md). Packed, one grain's position and velocity are
 // one 64-byte line: eight vector loads and a transpose give eight pairs' inputs.
 #pragma once
-#include "aligned.hpp"
-#include "contact.hpp"
-#include "geometry.hpp"
-#include "particles.hpp"
-#include "rows.hpp"
+#include "kernels/aligned.hpp"
+#include "kernels/contact.hpp"
+#include "kernels/geometry.hpp"
+#include "kernels/particles.hpp"
+#include "kernels/rows.hpp"
 
 namespace gd {
 

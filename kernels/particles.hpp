@@ -8,7 +8,7 @@
 #include <span>
 #include <vector>
 
-#include "aligned.hpp"
+#include "kernels/aligned.hpp"
 
 namespace gd {
 

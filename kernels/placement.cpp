@@ -1,5 +1,5 @@
 // kernels/placement.cpp: see placement.hpp.
-#include "placement.hpp"
+#include "kernels/placement.hpp"
 
 #include <omp.h>
 

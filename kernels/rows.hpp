@@ -2,7 +2,7 @@
 // instead of raw pointers: the packed grain state with the blocked full list (RowsView),
 // the grains a call covers (GrainRange) and where their forces go (ChunkForces).
 #pragma once
-#include "geometry.hpp"
+#include "kernels/geometry.hpp"
 
 namespace gd {
 

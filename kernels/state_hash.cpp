@@ -1,4 +1,4 @@
-#include "state_hash.hpp"
+#include "kernels/state_hash.hpp"
 
 #include <bit>
 #include <vector>

@@ -6,10 +6,10 @@
 #include <cstdint>
 #include <string>
 
-#include "geometry.hpp"
-#include "hash_hex.hpp"
-#include "history_records.hpp"
-#include "particles.hpp"
+#include "kernels/geometry.hpp"
+#include "kernels/hash_hex.hpp"
+#include "kernels/history_records.hpp"
+#include "kernels/particles.hpp"
 
 namespace gd {
 

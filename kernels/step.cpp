@@ -1,4 +1,4 @@
-#include "step.hpp"
+#include "kernels/step.hpp"
 
 #include <omp.h>
 
@@ -6,10 +6,10 @@
 #include <stdexcept>
 #include <utility>
 
-#include "friction.hpp"
-#include "integrate.hpp"
-#include "pair_kernel.hpp"
-#include "team.hpp"
+#include "kernels/friction.hpp"
+#include "kernels/integrate.hpp"
+#include "kernels/pair_kernel.hpp"
+#include "kernels/team.hpp"
 
 namespace gd {
 

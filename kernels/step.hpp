@@ -22,15 +22,15 @@
 #pragma once
 #include <span>
 
-#include "aligned.hpp"
-#include "bumpy_wall.hpp"
-#include "contact.hpp"
-#include "forces.hpp"
-#include "geometry.hpp"
-#include "grain_shares.hpp"
-#include "history.hpp"
-#include "neighbor_list.hpp"
-#include "particles.hpp"
+#include "kernels/aligned.hpp"
+#include "kernels/bumpy_wall.hpp"
+#include "kernels/contact.hpp"
+#include "kernels/forces.hpp"
+#include "kernels/geometry.hpp"
+#include "kernels/grain_shares.hpp"
+#include "kernels/history.hpp"
+#include "kernels/neighbor_list.hpp"
+#include "kernels/particles.hpp"
 
 namespace gd {
 

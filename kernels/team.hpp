@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "placement.hpp"
+#include "kernels/placement.hpp"
 
 namespace gd {
 

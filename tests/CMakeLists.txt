@@ -23,14 +23,14 @@ endforeach()
 
 # The analysis of one run without the engine: these link granudrag_analysis alone (no
 # granudrag_core, granudrag_kernels or granudrag_config), so a call from it into the
-# engine fails their link. (src/setup for the header-only rng.hpp; support.hpp's engine
-# headers want OpenMP to compile, not to link.)
+# engine fails their link. (support.hpp's engine headers want OpenMP to compile, not to
+# link.)
 set(GRANUDRAG_ENGINE_FREE_TEST_SOURCES
   test_analysis.cpp test_statistics.cpp test_spectrum.cpp test_segments.cpp test_structure.cpp)
 foreach(src IN LISTS GRANUDRAG_ENGINE_FREE_TEST_SOURCES)
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src/setup)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE granudrag_analysis OpenMP::OpenMP_CXX GTest::gtest_main granudrag_warnings)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()

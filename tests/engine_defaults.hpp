@@ -1,6 +1,6 @@
 // tests/engine_defaults.hpp: the engine's parameters at the config's defaults.
 #pragma once
-#include "config.hpp"
+#include "config/config.hpp"
 
 namespace gd::test {
 

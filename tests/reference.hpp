@@ -8,7 +8,7 @@
 #include <functional>
 #include <vector>
 
-#include "system.hpp"
+#include "sim/system.hpp"
 
 namespace gd::test {
 

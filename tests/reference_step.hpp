@@ -4,7 +4,7 @@
 // in id order, no lists, no packing, no threads, no periodic wrap (the reference loops
 // take the minimum image of every separation).
 #pragma once
-#include "pack_file.hpp"
+#include "io/pack_file.hpp"
 #include "reference.hpp"
 
 namespace gd::test {

@@ -8,10 +8,10 @@
 #include <string>
 #include <vector>
 
-#include "fire.hpp"
-#include "packing.hpp"
-#include "rng.hpp"
-#include "system.hpp"
+#include "setup/fire.hpp"
+#include "setup/packing.hpp"
+#include "setup/rng.hpp"
+#include "sim/system.hpp"
 
 namespace gd::test {
 

@@ -4,9 +4,9 @@
 #include <cmath>
 #include <vector>
 
-#include "blocking.hpp"
-#include "rng.hpp"
-#include "steady_state.hpp"
+#include "analysis/blocking.hpp"
+#include "setup/rng.hpp"
+#include "analysis/steady_state.hpp"
 
 namespace gd {
 namespace {

@@ -6,7 +6,7 @@
 #include <numeric>
 #include <set>
 
-#include "cell_list.hpp"
+#include "kernels/cell_list.hpp"
 #include "support.hpp"
 
 namespace gd {

@@ -15,7 +15,7 @@
 #include <cmath>
 #include <functional>
 
-#include "models.hpp"
+#include "sim/models.hpp"
 #include "engine_defaults.hpp"
 #include "support.hpp"
 

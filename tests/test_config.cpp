@@ -5,7 +5,7 @@
 #include <cmath>
 #include <string>
 
-#include "config.hpp"
+#include "config/config.hpp"
 
 namespace gd {
 namespace {

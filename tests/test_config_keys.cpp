@@ -10,9 +10,9 @@
 #include <type_traits>
 #include <variant>
 
-#include "config.hpp"
-#include "keys.hpp"
-#include "system.hpp"
+#include "config/config.hpp"
+#include "config/keys.hpp"
+#include "sim/system.hpp"
 
 namespace gd {
 namespace {

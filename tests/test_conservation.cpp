@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "observables.hpp"
+#include "sim/observables.hpp"
 #include "engine_defaults.hpp"
 #include "support.hpp"
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "state_hash.hpp"
+#include "kernels/state_hash.hpp"
 #include "engine_defaults.hpp"
 #include "support.hpp"
 

@@ -8,8 +8,8 @@
 #include <cmath>
 #include <vector>
 
-#include "drag_fit.hpp"
-#include "rng.hpp"
+#include "analysis/drag_fit.hpp"
+#include "setup/rng.hpp"
 
 namespace gd {
 namespace {

@@ -11,17 +11,17 @@
 #include <functional>
 #include <sstream>
 
-#include "config.hpp"
-#include "drag_fit.hpp"
-#include "drag_table.hpp"
-#include "frame.hpp"
-#include "h5.hpp"
-#include "models.hpp"
-#include "rng.hpp"
-#include "run_file.hpp"
-#include "run_writer.hpp"
-#include "summary.hpp"
-#include "state_hash.hpp"
+#include "config/config.hpp"
+#include "analysis/drag_fit.hpp"
+#include "analysis/drag_table.hpp"
+#include "analysis/frame.hpp"
+#include "io/h5.hpp"
+#include "sim/models.hpp"
+#include "setup/rng.hpp"
+#include "io/run_file.hpp"
+#include "io/run_writer.hpp"
+#include "analysis/summary.hpp"
+#include "kernels/state_hash.hpp"
 #include "support.hpp"
 
 namespace gd {

@@ -6,12 +6,12 @@
 #include <filesystem>
 #include <optional>
 
-#include "driver.hpp"
-#include "observables.hpp"
-#include "packing.hpp"
-#include "run_file.hpp"
-#include "run_writer.hpp"
-#include "state_hash.hpp"
+#include "run/driver.hpp"
+#include "sim/observables.hpp"
+#include "setup/packing.hpp"
+#include "io/run_file.hpp"
+#include "io/run_writer.hpp"
+#include "kernels/state_hash.hpp"
 #include "engine_defaults.hpp"
 #include "support.hpp"
 

@@ -14,8 +14,8 @@
 #include "reference.hpp"
 #include <fmt/core.h>
 
-#include "config.hpp"
-#include "packing.hpp"
+#include "config/config.hpp"
+#include "setup/packing.hpp"
 #include "engine_defaults.hpp"
 #include "support.hpp"
 

@@ -7,9 +7,9 @@
 
 #include <cmath>
 
-#include "frame.hpp"
-#include "observables.hpp"
-#include "summary.hpp"
+#include "analysis/frame.hpp"
+#include "sim/observables.hpp"
+#include "analysis/summary.hpp"
 #include "engine_defaults.hpp"
 #include "support.hpp"
 

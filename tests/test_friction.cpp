@@ -9,9 +9,9 @@
 #include <map>
 #include <utility>
 
-#include "friction.hpp"
-#include "observables.hpp"
-#include "pack_file.hpp"
+#include "kernels/friction.hpp"
+#include "sim/observables.hpp"
+#include "io/pack_file.hpp"
 #include "engine_defaults.hpp"
 #include "support.hpp"
 

@@ -6,10 +6,10 @@
 
 #include <cstring>
 
-#include "cell_list.hpp"
-#include "grain_shares.hpp"
-#include "pair_kernel.hpp"
-#include "step.hpp"
+#include "kernels/cell_list.hpp"
+#include "kernels/grain_shares.hpp"
+#include "kernels/pair_kernel.hpp"
+#include "kernels/step.hpp"
 #include "support.hpp"
 
 namespace gd {

@@ -8,8 +8,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "health.hpp"
-#include "observables.hpp"
+#include "sim/health.hpp"
+#include "sim/observables.hpp"
 #include "reference.hpp"
 #include "engine_defaults.hpp"
 #include "support.hpp"

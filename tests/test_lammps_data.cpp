@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "h5.hpp"
-#include "lammps_data.hpp"
-#include "pack_file.hpp"
+#include "io/h5.hpp"
+#include "io/lammps_data.hpp"
+#include "io/pack_file.hpp"
 #include "support.hpp"
 
 namespace gd {

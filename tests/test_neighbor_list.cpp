@@ -6,8 +6,8 @@
 #include <set>
 #include <utility>
 
-#include "cell_list.hpp"
-#include "neighbor_list.hpp"
+#include "kernels/cell_list.hpp"
+#include "kernels/neighbor_list.hpp"
 #include "support.hpp"
 
 namespace gd {

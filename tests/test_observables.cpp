@@ -7,7 +7,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "observables.hpp"
+#include "sim/observables.hpp"
 #include "reference.hpp"
 #include "engine_defaults.hpp"
 #include "support.hpp"

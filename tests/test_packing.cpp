@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "observables.hpp"
+#include "sim/observables.hpp"
 #include "support.hpp"
 
 namespace gd {

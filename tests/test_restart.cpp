@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
-#include "observables.hpp"
+#include "sim/observables.hpp"
 #include "engine_defaults.hpp"
 #include "support.hpp"
 

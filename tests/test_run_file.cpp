@@ -8,11 +8,11 @@
 #include <filesystem>
 #include <fstream>
 
-#include "h5.hpp"
-#include "observables.hpp"
-#include "pack_file.hpp"
-#include "run_file.hpp"
-#include "run_writer.hpp"
+#include "io/h5.hpp"
+#include "sim/observables.hpp"
+#include "io/pack_file.hpp"
+#include "io/run_file.hpp"
+#include "io/run_writer.hpp"
 #include "engine_defaults.hpp"
 #include "support.hpp"
 

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <vector>
 
-#include "rng.hpp"
-#include "segments.hpp"
+#include "setup/rng.hpp"
+#include "analysis/segments.hpp"
 
 namespace gd {
 namespace {

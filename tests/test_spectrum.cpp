@@ -7,8 +7,8 @@
 #include <cmath>
 #include <vector>
 
-#include "rng.hpp"
-#include "spectrum.hpp"
+#include "setup/rng.hpp"
+#include "analysis/spectrum.hpp"
 #include "support.hpp"
 
 namespace gd {

@@ -9,8 +9,8 @@
 #include <stdexcept>
 #include <vector>
 
-#include "displacement.hpp"
-#include "rng.hpp"
+#include "analysis/displacement.hpp"
+#include "setup/rng.hpp"
 #include "support.hpp"
 
 namespace gd {

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <vector>
 
-#include "rng.hpp"
-#include "structure.hpp"
+#include "setup/rng.hpp"
+#include "analysis/structure.hpp"
 
 namespace gd {
 namespace {

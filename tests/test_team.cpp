@@ -14,7 +14,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "team.hpp"
+#include "kernels/team.hpp"
 
 namespace gd {
 namespace {

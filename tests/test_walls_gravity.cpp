@@ -5,8 +5,8 @@
 
 #include <cmath>
 
-#include "bumpy_wall.hpp"
-#include "observables.hpp"
+#include "kernels/bumpy_wall.hpp"
+#include "sim/observables.hpp"
 #include "engine_defaults.hpp"
 #include "support.hpp"
 

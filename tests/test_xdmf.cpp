@@ -9,8 +9,8 @@
 #include <sstream>
 #include <vector>
 
-#include "h5.hpp"
-#include "xdmf.hpp"
+#include "io/h5.hpp"
+#include "io/xdmf.hpp"
 #include "support.hpp"
 
 namespace gd {

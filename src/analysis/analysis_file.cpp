@@ -1,4 +1,4 @@
-#include "analysis_file.hpp"
+#include "analysis/analysis_file.hpp"
 
 #include <fmt/core.h>
 #include <omp.h>
@@ -10,10 +10,10 @@
 #include <span>
 #include <stdexcept>
 
-#include "fields.hpp"
-#include "frame.hpp"
-#include "h5.hpp"
-#include "provenance.hpp"
+#include "analysis/fields.hpp"
+#include "analysis/frame.hpp"
+#include "io/h5.hpp"
+#include "io/provenance.hpp"
 
 namespace gd {
 

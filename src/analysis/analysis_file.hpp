@@ -18,13 +18,13 @@
 #include <string>
 #include <vector>
 
-#include "atomic_file.hpp"
-#include "displacement.hpp"
-#include "run_file.hpp"
-#include "run_settings.hpp"
-#include "segments.hpp"
-#include "spectrum.hpp"
-#include "summary.hpp"
+#include "io/atomic_file.hpp"
+#include "analysis/displacement.hpp"
+#include "io/run_file.hpp"
+#include "analysis/run_settings.hpp"
+#include "analysis/segments.hpp"
+#include "analysis/spectrum.hpp"
+#include "analysis/summary.hpp"
 
 namespace gd {
 

@@ -1,4 +1,4 @@
-#include "blocking.hpp"
+#include "analysis/blocking.hpp"
 
 #include <algorithm>
 #include <cmath>

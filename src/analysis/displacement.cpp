@@ -1,4 +1,4 @@
-#include "displacement.hpp"
+#include "analysis/displacement.hpp"
 
 #include <fmt/core.h>
 
@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "spectrum.hpp"
+#include "analysis/spectrum.hpp"
 
 namespace gd {
 

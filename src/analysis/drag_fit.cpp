@@ -1,4 +1,4 @@
-#include "drag_fit.hpp"
+#include "analysis/drag_fit.hpp"
 
 #include <fmt/core.h>
 
@@ -13,7 +13,7 @@
 #include <numeric>
 #include <tuple>
 
-#include "h5.hpp"
+#include "io/h5.hpp"
 
 namespace gd {
 

@@ -43,7 +43,7 @@
 #include <string>
 #include <vector>
 
-#include "drag_table.hpp"
+#include "analysis/drag_table.hpp"
 
 namespace gd {
 

@@ -1,6 +1,6 @@
-#include "drag_table.hpp"
+#include "analysis/drag_table.hpp"
 
-#include "frame.hpp"
+#include "analysis/frame.hpp"
 
 #include <fmt/core.h>
 
@@ -11,11 +11,11 @@
 #include <map>
 #include <tuple>
 
-#include "h5.hpp"
-#include "keys.hpp"
-#include "models.hpp"
-#include "run_file.hpp"
-#include "summary.hpp"
+#include "io/h5.hpp"
+#include "config/keys.hpp"
+#include "sim/models.hpp"
+#include "io/run_file.hpp"
+#include "analysis/summary.hpp"
 
 namespace gd {
 

@@ -39,11 +39,11 @@
 #include <string>
 #include <vector>
 
-#include "atomic_file.hpp"
-#include "blocking.hpp"
-#include "config.hpp"
-#include "models.hpp"
-#include "provenance.hpp"
+#include "io/atomic_file.hpp"
+#include "analysis/blocking.hpp"
+#include "config/config.hpp"
+#include "sim/models.hpp"
+#include "io/provenance.hpp"
 
 namespace gd {
 

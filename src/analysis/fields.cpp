@@ -1,4 +1,4 @@
-#include "fields.hpp"
+#include "analysis/fields.hpp"
 
 #include <fmt/core.h>
 
@@ -7,8 +7,8 @@
 #include <array>
 #include <type_traits>
 
-#include "analysis_file.hpp"
-#include "h5.hpp"
+#include "analysis/analysis_file.hpp"
+#include "io/h5.hpp"
 
 namespace gd {
 

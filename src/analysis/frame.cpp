@@ -1,4 +1,4 @@
-#include "frame.hpp"
+#include "analysis/frame.hpp"
 
 #include <fmt/core.h>
 

@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "run_file.hpp"
+#include "io/run_file.hpp"
 
 namespace gd {
 

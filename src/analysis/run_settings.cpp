@@ -1,6 +1,6 @@
-#include "run_settings.hpp"
+#include "analysis/run_settings.hpp"
 
-#include "config.hpp"
+#include "config/config.hpp"
 
 namespace gd {
 

@@ -3,7 +3,7 @@
 #pragma once
 #include <string>
 
-#include "run_file.hpp"
+#include "io/run_file.hpp"
 
 namespace gd {
 

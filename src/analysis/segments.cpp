@@ -1,4 +1,4 @@
-#include "segments.hpp"
+#include "analysis/segments.hpp"
 
 #include <fmt/core.h>
 

@@ -29,7 +29,7 @@
 #include <string>
 #include <vector>
 
-#include "displacement.hpp"
+#include "analysis/displacement.hpp"
 
 namespace gd {
 

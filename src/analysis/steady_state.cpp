@@ -1,4 +1,4 @@
-#include "steady_state.hpp"
+#include "analysis/steady_state.hpp"
 
 #include <vector>
 

@@ -1,4 +1,4 @@
-#include "structure.hpp"
+#include "analysis/structure.hpp"
 
 #include <algorithm>
 #include <array>

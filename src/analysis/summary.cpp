@@ -1,12 +1,12 @@
-#include "summary.hpp"
+#include "analysis/summary.hpp"
 
 #include <fmt/core.h>
 
 #include <cmath>
 #include <vector>
 
-#include "models.hpp"
-#include "steady_state.hpp"
+#include "sim/models.hpp"
+#include "analysis/steady_state.hpp"
 
 namespace gd {
 

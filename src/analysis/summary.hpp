@@ -4,11 +4,11 @@
 #pragma once
 #include <string>
 
-#include "models.hpp"
+#include "sim/models.hpp"
 
-#include "blocking.hpp"
-#include "frame.hpp"
-#include "run_file.hpp"
+#include "analysis/blocking.hpp"
+#include "analysis/frame.hpp"
+#include "io/run_file.hpp"
 
 namespace gd {
 

@@ -1,4 +1,4 @@
-#include "analyze_command.hpp"
+#include "cli/analyze_command.hpp"
 
 #include <fmt/core.h>
 
@@ -6,13 +6,13 @@
 #include <optional>
 #include <stdexcept>
 
-#include "analysis_file.hpp"
-#include "atomic_file.hpp"
-#include "fields.hpp"
-#include "packing_structure.hpp"
-#include "run_file.hpp"
-#include "run_settings.hpp"
-#include "xdmf.hpp"
+#include "analysis/analysis_file.hpp"
+#include "io/atomic_file.hpp"
+#include "analysis/fields.hpp"
+#include "cli/packing_structure.hpp"
+#include "io/run_file.hpp"
+#include "analysis/run_settings.hpp"
+#include "io/xdmf.hpp"
 
 namespace gd {
 

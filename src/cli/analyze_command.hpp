@@ -13,7 +13,7 @@
 
 #include <string>
 
-#include "segments.hpp"
+#include "analysis/segments.hpp"
 
 namespace gd {
 

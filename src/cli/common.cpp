@@ -1,12 +1,12 @@
-#include "common.hpp"
+#include "cli/common.hpp"
 
 #include <fmt/core.h>
 #include <omp.h>
 
 #include <cstdio>
 
-#include "progress.hpp"
-#include "team.hpp"
+#include "cli/progress.hpp"
+#include "kernels/team.hpp"
 
 namespace gd {
 

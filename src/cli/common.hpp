@@ -1,10 +1,10 @@
 // src/cli/common.hpp: what the subcommands share: the thread count, and getting a
 // packing (src/run/starting_packing.hpp) with its progress and warnings shown.
 #pragma once
-#include "config.hpp"
-#include "packing.hpp"
-#include "provenance.hpp"
-#include "starting_packing.hpp"
+#include "config/config.hpp"
+#include "setup/packing.hpp"
+#include "io/provenance.hpp"
+#include "run/starting_packing.hpp"
 
 namespace gd {
 

@@ -1,4 +1,4 @@
-#include "config_command.hpp"
+#include "cli/config_command.hpp"
 
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
@@ -9,8 +9,8 @@
 #include <type_traits>
 #include <variant>
 
-#include "config.hpp"
-#include "keys.hpp"
+#include "config/config.hpp"
+#include "config/keys.hpp"
 
 namespace gd {
 

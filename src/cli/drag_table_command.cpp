@@ -1,15 +1,15 @@
-#include "drag_table_command.hpp"
+#include "cli/drag_table_command.hpp"
 
 #include <fmt/core.h>
 
 #include <cmath>
 #include <filesystem>
 
-#include "config.hpp"
-#include "drag_fit.hpp"
-#include "drag_table.hpp"
-#include "h5.hpp"
-#include "provenance.hpp"
+#include "config/config.hpp"
+#include "analysis/drag_fit.hpp"
+#include "analysis/drag_table.hpp"
+#include "io/h5.hpp"
+#include "io/provenance.hpp"
 
 namespace gd {
 

@@ -1,13 +1,13 @@
-#include "export_lammps.hpp"
+#include "cli/export_lammps.hpp"
 
 #include <fmt/core.h>
 
 #include <optional>
 
-#include "bumpy_wall.hpp"
-#include "config.hpp"
-#include "lammps_data.hpp"
-#include "pack_file.hpp"
+#include "kernels/bumpy_wall.hpp"
+#include "config/config.hpp"
+#include "io/lammps_data.hpp"
+#include "io/pack_file.hpp"
 
 namespace gd {
 

@@ -3,15 +3,15 @@
 
 #include <cstdio>
 
-#include "config.hpp"
-#include "analyze_command.hpp"
-#include "config_command.hpp"
-#include "drag_table_command.hpp"
-#include "export_lammps.hpp"
-#include "h5.hpp"
-#include "pack_command.hpp"
-#include "run_command.hpp"
-#include "verify_command.hpp"
+#include "config/config.hpp"
+#include "cli/analyze_command.hpp"
+#include "cli/config_command.hpp"
+#include "cli/drag_table_command.hpp"
+#include "cli/export_lammps.hpp"
+#include "io/h5.hpp"
+#include "cli/pack_command.hpp"
+#include "cli/run_command.hpp"
+#include "cli/verify_command.hpp"
 
 namespace {
 // Exit codes: 0 success, 1 runtime failure, 2 bad input (command line, config, files that

@@ -1,9 +1,9 @@
-#include "pack_command.hpp"
+#include "cli/pack_command.hpp"
 
 #include <fmt/core.h>
 
-#include "common.hpp"
-#include "pack_file.hpp"
+#include "cli/common.hpp"
+#include "io/pack_file.hpp"
 
 namespace gd {
 

@@ -2,7 +2,7 @@
 #pragma once
 #include <string>
 
-#include "config.hpp"
+#include "config/config.hpp"
 
 namespace gd {
 int pack_command(const Config& c, const std::string& out, bool force, int argc, char** argv);

@@ -1,11 +1,11 @@
-#include "packing_structure.hpp"
+#include "cli/packing_structure.hpp"
 
 #include <fmt/core.h>
 
 #include <nlohmann/json.hpp>
 
-#include "pack_file.hpp"
-#include "structure.hpp"
+#include "io/pack_file.hpp"
+#include "analysis/structure.hpp"
 
 namespace gd {
 

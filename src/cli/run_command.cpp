@@ -1,4 +1,4 @@
-#include "run_command.hpp"
+#include "cli/run_command.hpp"
 
 #include <algorithm>
 #include <fmt/core.h>
@@ -6,16 +6,16 @@
 #include <csignal>
 #include <optional>
 
-#include "common.hpp"
-#include "driver.hpp"
-#include "h5.hpp"
-#include "keys.hpp"
-#include "pack_file.hpp"
-#include "progress.hpp"
-#include "run_file.hpp"
-#include "run_writer.hpp"
-#include "state_hash.hpp"
-#include "xdmf.hpp"
+#include "cli/common.hpp"
+#include "run/driver.hpp"
+#include "io/h5.hpp"
+#include "config/keys.hpp"
+#include "io/pack_file.hpp"
+#include "cli/progress.hpp"
+#include "io/run_file.hpp"
+#include "io/run_writer.hpp"
+#include "kernels/state_hash.hpp"
+#include "io/xdmf.hpp"
 
 namespace gd {
 

@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "config.hpp"
+#include "config/config.hpp"
 
 namespace gd {
 

@@ -1,4 +1,4 @@
-#include "verify_command.hpp"
+#include "cli/verify_command.hpp"
 
 #include <fmt/core.h>
 #include <omp.h>
@@ -8,12 +8,12 @@
 #include <optional>
 #include <vector>
 
-#include "common.hpp"
-#include "config.hpp"
-#include "progress.hpp"
-#include "run_file.hpp"
-#include "state_hash.hpp"
-#include "system.hpp"
+#include "cli/common.hpp"
+#include "config/config.hpp"
+#include "cli/progress.hpp"
+#include "io/run_file.hpp"
+#include "kernels/state_hash.hpp"
+#include "sim/system.hpp"
 
 namespace gd {
 

@@ -1,7 +1,7 @@
-#include "config.hpp"
+#include "config/config.hpp"
 
-#include "keys.hpp"
-#include "models.hpp"
+#include "config/keys.hpp"
+#include "sim/models.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -10,7 +10,7 @@
 #include <string_view>
 #include <vector>
 
-#include "engine_params.hpp"
+#include "sim/engine_params.hpp"
 
 namespace gd {
 

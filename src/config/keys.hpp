@@ -12,7 +12,7 @@
 #include <variant>
 #include <vector>
 
-#include "config.hpp"
+#include "config/config.hpp"
 
 namespace gd {
 

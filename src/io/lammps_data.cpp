@@ -1,4 +1,4 @@
-#include "lammps_data.hpp"
+#include "io/lammps_data.hpp"
 
 #include <fmt/core.h>
 
@@ -16,8 +16,8 @@
 #include <vector>
 
 #include "build_info.hpp"
-#include "h5.hpp"
-#include "pack_file.hpp"
+#include "io/h5.hpp"
+#include "io/pack_file.hpp"
 
 namespace gd {
 

@@ -15,9 +15,9 @@
 #pragma once
 #include <string>
 
-#include "atomic_file.hpp"
-#include "bumpy_wall.hpp"
-#include "packing.hpp"
+#include "io/atomic_file.hpp"
+#include "kernels/bumpy_wall.hpp"
+#include "setup/packing.hpp"
 
 namespace gd {
 

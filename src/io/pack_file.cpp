@@ -1,8 +1,8 @@
-#include "pack_file.hpp"
+#include "io/pack_file.hpp"
 
 #include <vector>
 
-#include "h5.hpp"
+#include "io/h5.hpp"
 
 namespace gd {
 

@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "atomic_file.hpp"
-#include "packing.hpp"
-#include "provenance.hpp"
+#include "io/atomic_file.hpp"
+#include "setup/packing.hpp"
+#include "io/provenance.hpp"
 
 namespace gd {
 

@@ -1,6 +1,6 @@
-#include "provenance.hpp"
+#include "io/provenance.hpp"
 
-#include "hash_hex.hpp"
+#include "kernels/hash_hex.hpp"
 
 #include <unistd.h>
 
@@ -10,7 +10,7 @@
 #include <fstream>
 
 #include "build_info.hpp"
-#include "h5.hpp"
+#include "io/h5.hpp"
 
 namespace gd {
 

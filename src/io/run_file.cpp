@@ -1,7 +1,7 @@
-#include "run_file.hpp"
+#include "io/run_file.hpp"
 
-#include "h5.hpp"
-#include "run_layout.hpp"
+#include "io/h5.hpp"
+#include "io/run_layout.hpp"
 
 namespace gd {
 

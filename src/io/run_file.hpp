@@ -31,9 +31,9 @@
 #include <string>
 #include <vector>
 
-#include "particles.hpp"
-#include "provenance.hpp"
-#include "restart_state.hpp"
+#include "kernels/particles.hpp"
+#include "io/provenance.hpp"
+#include "sim/restart_state.hpp"
 
 namespace gd {
 

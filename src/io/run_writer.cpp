@@ -1,10 +1,10 @@
-#include "run_writer.hpp"
+#include "io/run_writer.hpp"
 
 #include <filesystem>
 
-#include "h5.hpp"
-#include "run_layout.hpp"
-#include "state_hash.hpp"
+#include "io/h5.hpp"
+#include "io/run_layout.hpp"
+#include "kernels/state_hash.hpp"
 
 namespace gd {
 

@@ -6,10 +6,10 @@
 #include <string>
 #include <vector>
 
-#include "atomic_file.hpp"
-#include "provenance.hpp"
-#include "restart_state.hpp"
-#include "run_file.hpp"
+#include "io/atomic_file.hpp"
+#include "io/provenance.hpp"
+#include "sim/restart_state.hpp"
+#include "io/run_file.hpp"
 
 namespace gd {
 

@@ -1,4 +1,4 @@
-#include "xdmf.hpp"
+#include "io/xdmf.hpp"
 
 #include <fmt/core.h>
 
@@ -6,7 +6,7 @@
 #include <fstream>
 #include <vector>
 
-#include "h5.hpp"
+#include "io/h5.hpp"
 
 namespace gd {
 

@@ -19,7 +19,7 @@
 #pragma once
 #include <string>
 
-#include "atomic_file.hpp"
+#include "io/atomic_file.hpp"
 
 namespace gd {
 

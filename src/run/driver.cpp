@@ -1,4 +1,4 @@
-#include "driver.hpp"
+#include "run/driver.hpp"
 
 #include <fmt/core.h>
 
@@ -6,10 +6,10 @@
 #include <chrono>
 #include <stdexcept>
 
-#include "health.hpp"
-#include "observables.hpp"
-#include "pack_file.hpp"
-#include "state_hash.hpp"
+#include "sim/health.hpp"
+#include "sim/observables.hpp"
+#include "io/pack_file.hpp"
+#include "kernels/state_hash.hpp"
 
 namespace gd {
 

@@ -8,10 +8,10 @@
 #include <functional>
 #include <string>
 
-#include "provenance.hpp"
-#include "run_file.hpp"
-#include "run_writer.hpp"
-#include "system.hpp"
+#include "io/provenance.hpp"
+#include "io/run_file.hpp"
+#include "io/run_writer.hpp"
+#include "sim/system.hpp"
 
 namespace gd {
 

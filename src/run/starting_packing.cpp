@@ -1,12 +1,12 @@
-#include "starting_packing.hpp"
+#include "run/starting_packing.hpp"
 
 #include <fmt/core.h>
 
 #include <cmath>
 #include <filesystem>
 
-#include "lammps_data.hpp"
-#include "pack_file.hpp"
+#include "io/lammps_data.hpp"
+#include "io/pack_file.hpp"
 
 namespace gd {
 

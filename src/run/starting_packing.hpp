@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "config.hpp"
-#include "packing.hpp"
-#include "provenance.hpp"
+#include "config/config.hpp"
+#include "setup/packing.hpp"
+#include "io/provenance.hpp"
 
 namespace gd {
 

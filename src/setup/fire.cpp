@@ -1,10 +1,10 @@
-#include "fire.hpp"
+#include "setup/fire.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "observables.hpp"
-#include "reduce.hpp"
+#include "sim/observables.hpp"
+#include "kernels/reduce.hpp"
 
 namespace gd {
 

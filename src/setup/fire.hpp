@@ -4,8 +4,8 @@
 #pragma once
 #include <functional>
 
-#include "particles.hpp"
-#include "system.hpp"
+#include "kernels/particles.hpp"
+#include "sim/system.hpp"
 
 namespace gd {
 

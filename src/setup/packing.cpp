@@ -1,11 +1,11 @@
-#include "packing.hpp"
+#include "setup/packing.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
-#include "contact.hpp"
-#include "rng.hpp"
+#include "kernels/contact.hpp"
+#include "setup/rng.hpp"
 
 namespace gd {
 

@@ -7,9 +7,9 @@
 #include <string>
 #include <utility>
 
-#include "fire.hpp"
-#include "geometry.hpp"
-#include "particles.hpp"
+#include "setup/fire.hpp"
+#include "kernels/geometry.hpp"
+#include "kernels/particles.hpp"
 
 namespace gd {
 

@@ -4,8 +4,8 @@
 #pragma once
 #include <array>
 
-#include "contact_law.hpp"
-#include "geometry.hpp"
+#include "kernels/contact_law.hpp"
+#include "kernels/geometry.hpp"
 
 namespace gd {
 

@@ -1,10 +1,10 @@
-#include "health.hpp"
+#include "sim/health.hpp"
 
 #include <fmt/core.h>
 
 #include <cmath>
 
-#include "observables.hpp"
+#include "sim/observables.hpp"
 
 namespace gd {
 

@@ -7,7 +7,7 @@
 #include <array>
 #include <string>
 
-#include "system.hpp"
+#include "sim/system.hpp"
 
 namespace gd {
 

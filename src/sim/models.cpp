@@ -1,4 +1,4 @@
-#include "models.hpp"
+#include "sim/models.hpp"
 
 #include <cmath>
 #include <limits>

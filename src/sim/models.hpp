@@ -1,7 +1,7 @@
 // src/sim/models.hpp: the closed-form results of docs/MODEL.md: the damped-oscillator contact
 // of two bodies of reduced mass mu, and the two drag laws the paper compares with.
 #pragma once
-#include "contact.hpp"
+#include "kernels/contact.hpp"
 
 namespace gd {
 

@@ -1,10 +1,10 @@
-#include "observables.hpp"
+#include "sim/observables.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "friction.hpp"
-#include "reduce.hpp"
+#include "kernels/friction.hpp"
+#include "kernels/reduce.hpp"
 
 namespace gd {
 

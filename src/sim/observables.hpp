@@ -5,7 +5,7 @@
 #include <array>
 #include <vector>
 
-#include "system.hpp"
+#include "sim/system.hpp"
 
 namespace gd {
 

@@ -4,8 +4,8 @@
 #include <array>
 #include <cstdint>
 
-#include "history_records.hpp"
-#include "particles.hpp"
+#include "kernels/history_records.hpp"
+#include "kernels/particles.hpp"
 
 namespace gd {
 

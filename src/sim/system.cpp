@@ -1,4 +1,4 @@
-#include "system.hpp"
+#include "sim/system.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,11 +6,11 @@
 #include <string>
 #include <utility>
 
-#include "friction.hpp"
-#include "integrate.hpp"
-#include "pair_kernel.hpp"
-#include "state_hash.hpp"
-#include "team.hpp"
+#include "kernels/friction.hpp"
+#include "kernels/integrate.hpp"
+#include "kernels/pair_kernel.hpp"
+#include "kernels/state_hash.hpp"
+#include "kernels/team.hpp"
 
 namespace gd {
 

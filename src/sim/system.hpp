@@ -9,18 +9,18 @@
 #include <string_view>
 #include <vector>
 
-#include "bumpy_wall.hpp"
-#include "cell_list.hpp"
-#include "contact.hpp"
-#include "engine_params.hpp"
-#include "forces.hpp"
-#include "geometry.hpp"
-#include "grain_shares.hpp"
-#include "history.hpp"
-#include "neighbor_list.hpp"
-#include "particles.hpp"
-#include "restart_state.hpp"
-#include "step.hpp"
+#include "kernels/bumpy_wall.hpp"
+#include "kernels/cell_list.hpp"
+#include "kernels/contact.hpp"
+#include "sim/engine_params.hpp"
+#include "kernels/forces.hpp"
+#include "kernels/geometry.hpp"
+#include "kernels/grain_shares.hpp"
+#include "kernels/history.hpp"
+#include "kernels/neighbor_list.hpp"
+#include "kernels/particles.hpp"
+#include "sim/restart_state.hpp"
+#include "kernels/step.hpp"
 
 namespace gd {
 
