@@ -66,7 +66,7 @@ target_link_libraries(granudrag_core PUBLIC granudrag_kernels granudrag_models P
 # overrides, validated.
 add_library(granudrag_config STATIC src/config/keys.cpp src/config/config.cpp)
 target_include_directories(granudrag_config PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(granudrag_config PUBLIC granudrag_core PRIVATE tomlplusplus::tomlplusplus fmt::fmt granudrag_warnings)
+target_link_libraries(granudrag_config PUBLIC granudrag_data granudrag_models PRIVATE tomlplusplus::tomlplusplus fmt::fmt granudrag_warnings)
 
 # Files: HDF5 layouts (packings, runs), atomic writes, provenance, LAMMPS data files.
 string(TOUPPER "${CMAKE_BUILD_TYPE}" _bt)

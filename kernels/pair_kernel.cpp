@@ -53,6 +53,20 @@ void unpack_state(const Doubles& packed, Grains& g) {
 }
 
 namespace {
+// A RowsView's fields as locals (the domain copied: stores through the force pointers
+// cannot alias it, so its 1 / length is hoisted out of the loops).
+struct RowLocals {
+  const double* packed;
+  const int *block_start, *block_index;
+  int n, ahead;
+  Cylinder cyl;
+};
+inline RowLocals unpack(const RowsView& r) {
+  return {r.packed, r.block_start, r.block_index, r.n, r.ahead, r.cyl};
+}
+// One past the last block holding a grain of `range`.
+inline int end_block(GrainRange range) { return (range.last + kGrainBlock - 1) / kGrainBlock; }
+
 // Asks for the rows of slots [first, first + kGrainBlock) (at most the sentinel, n) to be
 // brought into cache; it changes no result.
 inline void prefetch_rows(const double* packed, int first, int n) {
@@ -200,12 +214,8 @@ static_assert(kGrainBlock == 8, "one grain per lane of a 512-bit vector");
 
 void full_block_forces(const ContactLaw& law, const RowsView& rows, GrainRange range,
                        const ChunkForces& out) {
-  const double* packed = rows.packed;
-  const int *block_start = rows.block_start, *block_index = rows.block_index;
-  const int n = rows.n, ahead = rows.ahead;
-  const Cylinder cyl = rows.cyl;
-  const int block_end = (range.last + kGrainBlock - 1) / kGrainBlock;
-  for (int b = range.first / kGrainBlock; b < block_end; ++b) {
+  const auto [packed, block_start, block_index, n, ahead, cyl] = unpack(rows);
+  for (int b = range.first / kGrainBlock; b < end_block(range); ++b) {
     const int i0 = b * kGrainBlock;
     if (ahead > 0) prefetch_rows(packed, i0 + ahead, n);
     int ids[kGrainBlock];
@@ -253,13 +263,9 @@ const char* pair_kernel_isa() { return "avx2"; }
 void full_block_forces(const ContactLaw& law, const RowsView& rows, GrainRange range,
                        const ChunkForces& out) {
   using lanes::Lanes4;
-  const double* packed = rows.packed;
-  const int *block_start = rows.block_start, *block_index = rows.block_index;
-  const int n = rows.n, ahead = rows.ahead;
-  const Cylinder cyl = rows.cyl;
+  const auto [packed, block_start, block_index, n, ahead, cyl] = unpack(rows);
   const Lanes4 dij{_mm256_set1_pd(kGrainDiameter)};
-  const int block_end = (range.last + kGrainBlock - 1) / kGrainBlock;
-  for (int b = range.first / kGrainBlock; b < block_end; ++b) {
+  for (int b = range.first / kGrainBlock; b < end_block(range); ++b) {
     const int i0 = b * kGrainBlock;
     if (ahead > 0) prefetch_rows(packed, i0 + ahead, n);
     for (int half = 0; half < kGrainBlock / 4 && i0 + 4 * half < n; ++half) {
@@ -295,12 +301,8 @@ const char* pair_kernel_isa() { return "portable"; }
 
 void full_block_forces(const ContactLaw& law, const RowsView& rows, GrainRange range,
                        const ChunkForces& out) {
-  const double* packed = rows.packed;
-  const int *block_start = rows.block_start, *block_index = rows.block_index;
-  const int n = rows.n, ahead = rows.ahead;
-  const Cylinder cyl = rows.cyl;
-  const int block_end = (range.last + kGrainBlock - 1) / kGrainBlock;
-  for (int b = range.first / kGrainBlock; b < block_end; ++b) {
+  const auto [packed, block_start, block_index, n, ahead, cyl] = unpack(rows);
+  for (int b = range.first / kGrainBlock; b < end_block(range); ++b) {
     if (ahead > 0) prefetch_rows(packed, b * kGrainBlock + ahead, n);
     for (int l = 0; l < kGrainBlock && b * kGrainBlock + l < n; ++l) {
       const int i = b * kGrainBlock + l;
