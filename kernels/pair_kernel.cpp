@@ -173,7 +173,10 @@ inline void transpose8(__m512d r[8]) {
 }
 }  // namespace
 
-double kick_kick_drift_rows(const DriftRows& d, const ChunkForces& f, GrainRange range) {
+double kick_kick_drift_rows(const DriftRows& rows, const ChunkForces& f, GrainRange range) {
+  // Local copies: the vector stores may alias anything (__m512d), so fields read through
+  // the references would be loaded again after each of them.
+  const DriftRows d = rows;
   const __m512d vh = _mm512_set1_pd(d.h), vdt = _mm512_set1_pd(d.dt);
   const double *fx = f.fx, *fy = f.fy, *fz = f.fz, *x0 = d.x0, *y0 = d.y0, *z0 = d.z0;
   const int first = range.first;
@@ -215,6 +218,7 @@ static_assert(kGrainBlock == 8, "one grain per lane of a 512-bit vector");
 void full_block_forces(const ContactLaw& law, const RowsView& rows, GrainRange range,
                        const ChunkForces& out) {
   const auto [packed, block_start, block_index, n, ahead, cyl] = unpack(rows);
+  double *fx = out.fx, *fy = out.fy, *fz = out.fz;  // (as kick_kick_drift_rows())
   for (int b = range.first / kGrainBlock; b < end_block(range); ++b) {
     const int i0 = b * kGrainBlock;
     if (ahead > 0) prefetch_rows(packed, i0 + ahead, n);
@@ -226,9 +230,9 @@ void full_block_forces(const ContactLaw& law, const RowsView& rows, GrainRange r
       pair_lanes(law, cyl, a, load_columns(packed, block_index + kGrainBlock * k), sums);
     const __mmask8 keep = n - i0 >= kGrainBlock ? 0xFF : __mmask8((1u << (n - i0)) - 1);
     const int o = i0 - range.first;
-    _mm512_mask_storeu_pd(out.fx + o, keep, sums[0]);
-    _mm512_mask_storeu_pd(out.fy + o, keep, sums[1]);
-    _mm512_mask_storeu_pd(out.fz + o, keep, sums[2]);
+    _mm512_mask_storeu_pd(fx + o, keep, sums[0]);
+    _mm512_mask_storeu_pd(fy + o, keep, sums[1]);
+    _mm512_mask_storeu_pd(fz + o, keep, sums[2]);
   }
 }
 
