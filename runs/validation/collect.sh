@@ -142,7 +142,8 @@ per_packing_tables() {
 # docs/validation/READINGS.md: the readings' drag runs (runs/sweeps/readings_*.yaml), over
 # their packings and per packing, each with its figure.
 for sweep in readings_plateau readings_plateau_compress readings_equal_distance readings_yield_bumpy \
-             readings_collision_bumpy readings_linear_bumpy readings_zeta_bumpy; do
+             readings_collision_bumpy readings_linear_bumpy readings_zeta_bumpy \
+             readings_collision_compress readings_linear_compress readings_zeta_compress; do
   runs_of $sweep || continue
   options=() plot=drag_law mixed=()
   case $sweep in
@@ -153,6 +154,9 @@ for sweep in readings_plateau readings_plateau_compress readings_equal_distance 
     readings_collision_bumpy) title="phi 0.55 and 0.60, D 1-5, bumpy wall" ;;
     readings_linear_bumpy) title="phi 0.62, D 1 and 5, bumpy wall" ;;
     readings_zeta_bumpy) title="zeta 0.1, 1, 10, phi 0.55 and 0.62, D 5, bumpy wall"; plot=zeta mixed=(--allow-mixed) ;;
+    readings_collision_compress) title="phi 0.55 and 0.60, D 1-5, compression protocol" ;;
+    readings_linear_compress) title="phi 0.62, D 1 and 5, compression protocol" ;;
+    readings_zeta_compress) title="zeta 0.1, 1, 10, phi 0.55 and 0.62, D 5, compression protocol"; plot=zeta mixed=(--allow-mixed) ;;
   esac
   per_packing_tables $sweep "${mixed[@]}"
   "$py" plots.$plot "$docs/$sweep.csv" "$work/$sweep.h5" -o "$docs/$sweep.png" "${options[@]}" \

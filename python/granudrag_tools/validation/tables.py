@@ -9,6 +9,7 @@ Prints each table; with --fill, replaces the report's table blocks (the lines be
 `<!-- table NAME -->` and `<!-- end -->`) with them.
 """
 import argparse
+import functools
 import math
 import os
 import re
@@ -261,11 +262,11 @@ def readings_equal_distance(d):
     return markdown(["F_ex", "V, default, phi 0.62 (packings)", "V, bumpy, phi 0.635", "ratio"], cells)
 
 
-def readings_collision_bumpy(d):
+def readings_collision(d, sweep):
     """Claim 1d: the drag over Eq. 5 ((1 + e) m_r (D + 1)^2 phi V^2, e the grain pair's) at
     the measured V, in the packing's frame (V) and in the lab (V_lab), criterion 0.7-1.4."""
     cells = []
-    for r in rows(os.path.join(d, "readings_collision_bumpy.csv")):
+    for r in rows(os.path.join(d, f"{sweep}.csv")):
         phi, D, F = float(r["phi"]), float(r["D"]), float(r["F_ex"])
         V, e, VL = float(r["V"]), float(r["V_err"]), float(r["V_lab"])
         pack = F / float(r["collision_model_F"])
@@ -277,11 +278,11 @@ def readings_collision_bumpy(d):
                      "F / Eq. 5, lab frame"], cells)
 
 
-def readings_zeta_bumpy(d):
+def readings_zeta(d, sweep):
     """Claim 5: V at zeta 1 and 10 over V at zeta 0.1, same force (criterion: 0.35-0.65 and
     <= 0.1)."""
     by = {}
-    for r in rows(os.path.join(d, "readings_zeta_bumpy.csv")):
+    for r in rows(os.path.join(d, f"{sweep}.csv")):
         by.setdefault((float(r["phi"]), float(r["D"]), float(r["F_ex"])), {})[round(float(r["zeta"]), 6)] = r
     cells = []
     for (phi, D, F), z in sorted(by.items()):
@@ -298,11 +299,11 @@ def readings_zeta_bumpy(d):
                      "V(10) / V(0.1)"], cells)
 
 
-def readings_linear_bumpy(d):
+def readings_linear(d, sweep):
     """Claim 1b: the local exponent d ln F / d ln V between successive forces (packings'
     mean V), criterion 0.8-1.2 throughout."""
     by = {}
-    for r in rows(os.path.join(d, "readings_linear_bumpy.csv")):
+    for r in rows(os.path.join(d, f"{sweep}.csv")):
         by.setdefault((float(r["phi"]), float(r["D"])), []).append((float(r["F_ex"]), float(r["V"]), float(r["V_err"])))
     cells = []
     for (phi, D), pts in sorted(by.items()):
@@ -320,8 +321,11 @@ TABLES = {"protocol": protocol, "dt": dt, "transients": transients,
           "readings_jamming": readings_jamming, "readings_jamming_point": readings_jamming_point,
           "readings_plateau": readings_plateau, "readings_plateau_compress": readings_plateau_compress,
           "readings_yield_bumpy": readings_yield_bumpy, "readings_equal_distance": readings_equal_distance,
-          "readings_collision_bumpy": readings_collision_bumpy, "readings_zeta_bumpy": readings_zeta_bumpy,
-          "readings_linear_bumpy": readings_linear_bumpy}
+          # Claims 1d, 5 and 1b per reading: the same table of another sweep's runs.
+          **{f"readings_{claim}_{reading}": functools.partial(fn, sweep=f"readings_{claim}_{reading}")
+             for claim, fn in (("collision", readings_collision), ("zeta", readings_zeta),
+                               ("linear", readings_linear))
+             for reading in ("bumpy", "compress")}}
 
 
 def main():
