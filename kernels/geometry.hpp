@@ -7,9 +7,10 @@
 
 namespace gd {
 
+// Plain data without defaults (the config's, src/config/keys.cpp, are the run's).
 struct Cylinder {
-  double radius = 7.5;
-  double length = 60.0;
+  double radius = 0.0;
+  double length = 0.0;
 
   // Minimum image of an axial separation. rint is symmetric (rint(-u) == -rint(u)),
   // so the image of -dx is exactly the negated image of dx: pair forces stay exactly

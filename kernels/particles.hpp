@@ -35,8 +35,8 @@ struct Intruder {
   long long image = 0;
   double vx = 0, vy = 0, vz = 0;
   double fx = 0, fy = 0, fz = 0;
-  double diameter = 5.0;
-  double mass = 125.0;
+  double diameter = 0.0;  // set by whoever places it (random_placement: D, mass D^3)
+  double mass = 0.0;
   // Rotation, used only with friction: angular velocity and torque (a solid sphere).
   double wx = 0, wy = 0, wz = 0;
   double tx = 0, ty = 0, tz = 0;

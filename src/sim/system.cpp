@@ -82,6 +82,10 @@ void System::check_params() const {
   if (!(p_.skin > 0.0)) throw std::invalid_argument("neighbour skin must be positive");
   if (!(p_.dt > 0.0)) throw std::invalid_argument("time step must be positive");
   if (!(p_.law.k > 0.0)) throw std::invalid_argument("contact spring k must be positive");
+  if (!(p_.cylinder.radius > 0.0 && p_.cylinder.length > 0.0))
+    throw std::invalid_argument("the cylinder needs a positive radius and length");
+  if (!(in_.diameter > 0.0 && in_.mass > 0.0))
+    throw std::invalid_argument("the intruder needs a positive diameter and mass");
   if (p_.law.frictional() && !(p_.law.kt > 0.0))
     throw std::invalid_argument("friction needs a positive tangential spring kt");
 }
