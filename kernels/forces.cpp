@@ -10,7 +10,7 @@ ContactPair intruder_grain_pair(const Cylinder& cyl, const Intruder& in, const d
                                 const double* w) {
   return {intruder_contact_distance(in.diameter),
           {0.5 * in.diameter, {in.wx, in.wy, in.wz}},
-          {kGrainRadius, {w ? w[0] : 0.0, w ? w[1] : 0.0, w ? w[2] : 0.0}},
+          spin_side(kGrainRadius, w),
           {cyl.min_image(in.x - q[0]), in.y - q[1], in.z - q[2]},
           {in.vx - q[3], in.vy - q[4], in.vz - q[5]}};
 }

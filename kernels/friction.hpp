@@ -32,6 +32,11 @@ struct SpinSide {
   double radius;
   double w[3];  // angular velocity
 };
+// A side whose spin is read from a row of kSpinWidth (w), or at rest where w is null (a
+// wall grain, or any grain without friction).
+inline SpinSide spin_side(double radius, const double* w) {
+  return w ? SpinSide{radius, {w[0], w[1], w[2]}} : SpinSide{radius, {0.0, 0.0, 0.0}};
+}
 
 // The geometry of one contact, side i against side j: the contact distance dij, the
 // separation d = r_i - r_j (minimum image) and relative velocity dv = v_i - v_j.

@@ -41,7 +41,7 @@ int select_in_range(const Candidates& c, const Cylinder& cyl, double r2max, int 
   using lanes::Lanes8;
   const __m512d vx = _mm512_set1_pd(xi), vy = _mm512_set1_pd(yi), vz = _mm512_set1_pd(zi);
   const __m512d limit = _mm512_set1_pd(r2max);
-  const __m256i vi = _mm256_set1_epi32(i), vfirst = _mm256_set1_epi32(0);
+  const __m256i vi = _mm256_set1_epi32(i);
   for (int q = 0; q < c.count; q += 8) {
     const Lanes8 dx = cyl.min_image(Lanes8{_mm512_sub_pd(vx, _mm512_loadu_pd(c.x.data() + q))});
     const Lanes8 dy{_mm512_sub_pd(vy, _mm512_loadu_pd(c.y.data() + q))};
@@ -50,7 +50,7 @@ int select_in_range(const Candidates& c, const Cylinder& cyl, double r2max, int 
     const __m256i j = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(c.j.data() + q));
     const __mmask8 take = _mm512_cmp_pd_mask(r2, limit, _CMP_LT_OQ) &
                           _mm256_cmpneq_epi32_mask(j, vi) &
-                          _mm256_cmpge_epi32_mask(j, vfirst);
+                          _mm256_cmpge_epi32_mask(j, _mm256_setzero_si256());
     _mm256_storeu_si256(reinterpret_cast<__m256i*>(out + k), _mm256_maskz_compress_epi32(take, j));
     k += __builtin_popcount(take);
   }

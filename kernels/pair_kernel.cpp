@@ -53,17 +53,6 @@ void unpack_state(const Doubles& packed, Grains& g) {
 }
 
 namespace {
-// A RowsView's fields as locals (the domain copied: stores through the force pointers
-// cannot alias it, so its 1 / length is hoisted out of the loops).
-struct RowLocals {
-  const double* packed;
-  const int *block_start, *block_index;
-  int n, ahead;
-  Cylinder cyl;
-};
-inline RowLocals unpack(const RowsView& r) {
-  return {r.packed, r.block_start, r.block_index, r.n, r.ahead, r.cyl};
-}
 // One past the last block holding a grain of `range`.
 inline int end_block(GrainRange range) { return (range.last + kGrainBlock - 1) / kGrainBlock; }
 
@@ -74,7 +63,7 @@ inline void prefetch_rows(const double* packed, int first, int n) {
     __builtin_prefetch(packed + std::size_t(kPackedWidth) * std::min(first + l, n));
 }
 
-// Grain i of kick_kick_drift_rows() (k = i - range.first), as forces_stored() and
+// Grain i of kick_kick_drift_rows() (k = i - range.first), as close_pass()'s kick and
 // kick_drift() write it.
 inline double kick_kick_drift_row(const DriftRows& d, const ChunkForces& f, int i, int k) {
   const double* a = d.cur + std::size_t(kPackedWidth) * i;
@@ -217,7 +206,9 @@ static_assert(kGrainBlock == 8, "one grain per lane of a 512-bit vector");
 
 void full_block_forces(const ContactLaw& law, const RowsView& rows, GrainRange range,
                        const ChunkForces& out) {
-  const auto [packed, block_start, block_index, n, ahead, cyl] = unpack(rows);
+  // A local copy of the view (stores through the force pointers cannot then alias its
+  // fields, and the domain's 1 / length is hoisted out of the loops).
+  [[maybe_unused]] const auto [packed, spins, block_start, block_index, n, ahead, cyl] = rows;
   double *fx = out.fx, *fy = out.fy, *fz = out.fz;  // (as kick_kick_drift_rows())
   for (int b = range.first / kGrainBlock; b < end_block(range); ++b) {
     const int i0 = b * kGrainBlock;
@@ -267,7 +258,8 @@ const char* pair_kernel_isa() { return "avx2"; }
 void full_block_forces(const ContactLaw& law, const RowsView& rows, GrainRange range,
                        const ChunkForces& out) {
   using lanes::Lanes4;
-  const auto [packed, block_start, block_index, n, ahead, cyl] = unpack(rows);
+  // A local copy of the view, as in the AVX-512 kernel.
+  [[maybe_unused]] const auto [packed, spins, block_start, block_index, n, ahead, cyl] = rows;
   const Lanes4 dij{_mm256_set1_pd(kGrainDiameter)};
   for (int b = range.first / kGrainBlock; b < end_block(range); ++b) {
     const int i0 = b * kGrainBlock;
@@ -305,7 +297,8 @@ const char* pair_kernel_isa() { return "portable"; }
 
 void full_block_forces(const ContactLaw& law, const RowsView& rows, GrainRange range,
                        const ChunkForces& out) {
-  const auto [packed, block_start, block_index, n, ahead, cyl] = unpack(rows);
+  // A local copy of the view, as in the AVX-512 kernel.
+  [[maybe_unused]] const auto [packed, spins, block_start, block_index, n, ahead, cyl] = rows;
   for (int b = range.first / kGrainBlock; b < end_block(range); ++b) {
     if (ahead > 0) prefetch_rows(packed, b * kGrainBlock + ahead, n);
     for (int l = 0; l < kGrainBlock && b * kGrainBlock + l < n; ++l) {

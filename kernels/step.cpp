@@ -99,11 +99,10 @@ void bumpy_wall(const StepContext& ctx, const RowsView& rows, GrainRange range,
   for (const int* c = near.begin; near.in(c); ++c) {
     const std::size_t k = std::size_t(c - near.list);
     const double* a = rows.packed + std::size_t(kPackedWidth) * *c;
-    const double* spin = spin_of(rows, *c);
-    const SpinSide grain{kGrainRadius, {spin ? spin[0] : 0.0, spin ? spin[1] : 0.0, spin ? spin[2] : 0.0}};
+    const SpinSide grain = spin_side(kGrainRadius, spin_of(rows, *c));
     for (int e = ctx.bump_start[k]; e < ctx.bump_start[k + 1]; ++e) {
       const int b = ctx.bump_index[e];
-      const ContactPair pair{kGrainDiameter, grain, {kGrainRadius, {0.0, 0.0, 0.0}},
+      const ContactPair pair{kGrainDiameter, grain, spin_side(kGrainRadius, nullptr),
                              {ctx.cyl.min_image(a[0] - w.x[b]), a[1] - w.y[b], a[2] - w.z[b]},
                              {a[4], a[5], a[6]}};
       Model::bump(ctx, pair, e, *c - range.first, out);
