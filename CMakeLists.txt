@@ -34,11 +34,12 @@ if(GRANUDRAG_NATIVE)
 endif()
 
 # The hot loops: no I/O, no allocation in a step.
-add_library(granudrag_kernels STATIC
+set(GRANUDRAG_KERNEL_SOURCES
   kernels/particles.cpp kernels/cell_list.cpp kernels/neighbor_list.cpp
   kernels/forces.cpp kernels/pair_kernel.cpp kernels/step.cpp kernels/integrate.cpp kernels/state_hash.cpp
   kernels/grain_shares.cpp kernels/friction.cpp kernels/history.cpp kernels/bumpy_wall.cpp
   kernels/placement.cpp)
+add_library(granudrag_kernels STATIC ${GRANUDRAG_KERNEL_SOURCES})
 # The frictional contact is written so that both sides of a pair round alike (friction.hpp):
 # no multiply-add may be fused behind its back.
 set_source_files_properties(kernels/friction.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

@@ -6,21 +6,11 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "kernels/columns4.hpp"
+#include "kernels/columns.hpp"
 #include "kernels/history.hpp"
 #include "kernels/neighbor_list.hpp"
 #include "kernels/pair_kernel.hpp"
-
-// The lanes of the rows' loop: eight where AVX-512 is there, else four (AVX2 with FMA),
-// as lanes.hpp's (whose min image they share), or one.
-#if defined(__AVX512F__)
-#define GD_FRICTION_LANES 8
-#elif defined(__AVX2__) && defined(__FMA__)
-#define GD_FRICTION_LANES 4
-#include <immintrin.h>
-#else
-#define GD_FRICTION_LANES 1  // one contact at a time
-#endif
+#include "kernels/row_loop.hpp"
 
 namespace gd {
 
@@ -34,30 +24,8 @@ constexpr double kFrameEpsilon = 1e-10;
 // (double, bool masks) and for a vector of them (Lanes8 with bit masks, Lanes4 with
 // all-ones lane masks). Each is one IEEE operation (this file is compiled without
 // contraction), so the lanes give the scalar contact's bits.
-using lanes::absolute, lanes::any, lanes::both, lanes::greater, lanes::less, lanes::none,
-    lanes::nonzero, lanes::select, lanes::splat, lanes::sqrt;
-
-#if GD_FRICTION_LANES == 4
-// What the rows' loop needs of a lane type besides the law's operations.
-using Lanes = lanes::Lanes4;
-using lanes::load, lanes::store;
-// Columns 0, 1, 2 of the rows base + stride ids[l], l = 0..3.
-inline void columns(const double* base, std::size_t stride, const int* ids, Lanes out[3]) {
-  load_columns4(base, stride, ids, out[0].v, out[1].v, out[2].v);
-}
-#endif
-
-#if GD_FRICTION_LANES == 8
-using Lanes = lanes::Lanes8;
-using lanes::load, lanes::store;
-// Columns 0, 1, 2 of the rows base + stride ids[l], l = 0..7: two 4x4 transposes.
-inline void columns(const double* base, std::size_t stride, const int* ids, Lanes out[3]) {
-  __m256d lo[3], hi[3];
-  load_columns4(base, stride, ids, lo[0], lo[1], lo[2]);
-  load_columns4(base, stride, ids + 4, hi[0], hi[1], hi[2]);
-  for (int c = 0; c < 3; ++c) out[c].v = _mm512_insertf64x4(_mm512_castpd256_pd512(lo[c]), hi[c], 1);
-}
-#endif
+using lanes::absolute, lanes::any, lanes::both, lanes::greater, lanes::less, lanes::load,
+    lanes::none, lanes::nonzero, lanes::select, lanes::splat, lanes::sqrt, lanes::store;
 
 template <class T>
 inline T dot(const T a[3], const T b[3]) {
@@ -202,132 +170,93 @@ bool frictional_contact(const ContactLaw& law_, const ContactPair& c, double xi[
 }
 
 namespace {
-// The pair histories a row loop reads and writes, and how it treats them.
-struct RowHistory {
+// The frictional contact model of the row loop (row_loop.hpp). A slot is loaded in two
+// steps: the partners' positions, and only where a lane touches, their velocities, spins
+// and the slot's histories. The rows are nearest first (NeighborList::build()), so the
+// contacts sit in the first slots: beyond the last slot that had one (ContactHistory::held,
+// per four grains; one lane visits every slot) the histories are 0 and are left untouched.
+template <class V>
+struct TangentialRows {
+  static constexpr int W = lanes::kWidth<V>;
+  RowJob job;
   double* xi;  // ContactHistory::pairs
+  int* held;   // ContactHistory::held
   HistoryStep step;
-};
+  TangentialRows(const RowJob& j, ContactHistory& h, const HistoryStep& s)
+      : job(j), xi(h.pairs.data()), held(h.held.data()), step(s) {}
 
-// One grain's row, one contact at a time (the lanes' fallback, and the tail of a block):
-// grain i's force and torque to its place in `out`.
-void row_scalar(const ContactLaw& L, const RowsView& rows, const RowHistory& hist, GrainRange range,
-                int i, const ChunkForces& out) {
-  const int b = i / kGrainBlock, l = i % kGrainBlock;
-  const double* p = rows.packed + std::size_t(kPackedWidth) * i;
-  const double* wi = rows.spins + kSpinWidth * std::size_t(i);
-  double f[3] = {0, 0, 0}, t[3] = {0, 0, 0};
-  for (int k = rows.block_start[b]; k < rows.block_start[b + 1]; ++k) {
-    const int j = rows.block_index[std::size_t(kGrainBlock) * k + l];
-    if (j >= rows.n) continue;  // the padding's sentinel
-    const double* q = rows.packed + std::size_t(kPackedWidth) * j;
-    const LanePair<double> c{kGrainDiameter, kGrainRadius, kGrainRadius,
-                             {rows.cyl.min_image(p[0] - q[0]), p[1] - q[1], p[2] - q[2]},
-                             {p[4] - q[4], p[5] - q[5], p[6] - q[6]}, wi,
-                             rows.spins + kSpinWidth * std::size_t(j)};
-    double h[3];
-    LaneForce<double> o;
-    double* e = hist.xi + pair_history_offset(k, l);
-    for (int m = 0; m < 3; ++m) h[m] = e[m * kGrainBlock];
-    if (law(L, c, h, hist.step.update, hist.step.dt, o)) {
-      double nxf[3];
-      cross(o.n, o.ft, nxf);
-      for (int m = 0; m < 3; ++m) f[m] += o.f[m], t[m] += o.li * nxf[m];
+  struct Group {
+    V p[6], w[3];  // own position, velocity and spin
+    V f[3], t[3];  // sums of force and torque
+    int lane0;     // the first grain's lane in the block
+    int k0, held_end, last_contact;
+  };
+  Group open(const int* self) const {
+    const RowsView& rows = job.rows;
+    Group g;
+    columns3(rows.packed, kPackedWidth, self, g.p);
+    columns3(rows.packed + 4, kPackedWidth, self, g.p + 3);
+    columns3(rows.spins, kSpinWidth, self, g.w);
+    const V zero = splat(0.0, V{});
+    for (int m = 0; m < 3; ++m) g.f[m] = g.t[m] = zero;
+    const int b = self[0] / kGrainBlock;
+    g.lane0 = self[0] % kGrainBlock;
+    g.k0 = rows.block_start[b];
+    const int slots = rows.block_start[b + 1] - g.k0;
+    int reach = slots;
+    if constexpr (W % 4 == 0) {
+      reach = 0;
+      for (int q = 0; q < W / 4; ++q) reach = std::max(reach, held[self[0] / 4 + q]);
     }
-    for (int m = 0; m < 3; ++m) e[m * kGrainBlock] = h[m];
+    g.held_end = g.k0 + std::min(reach, slots);
+    g.last_contact = g.k0 - 1;
+    return g;
   }
-  const int o = i - range.first;
-  out.fx[o] = f[0], out.fy[o] = f[1], out.fz[o] = f[2];
-  out.tx[o] = t[0], out.ty[o] = t[1], out.tz[o] = t[2];
-}
+  void contact(Group& g, int k, const int* ids) const {
+    const RowsView& rows = job.rows;
+    const V zero = splat(0.0, V{}), dij = splat(kGrainDiameter, zero);
+    const V a = splat(kGrainRadius, zero);
+    V q[6], wj[3];
+    columns3(rows.packed, kPackedWidth, ids, q);
+    LanePair<V> c{dij, a, a, {rows.cyl.min_image(g.p[0] - q[0]), g.p[1] - q[1], g.p[2] - q[2]},
+                  {}, g.w, wj};
+    double* e = xi + pair_history_offset(k, g.lane0);
+    // No lane in contact (the padding of short rows, pairs in the skin): no force, no
+    // history (the law would give exactly these zeros).
+    if (!any(less(dot(c.d, c.d), dij * dij))) {
+      if (k < g.held_end)
+        for (int m = 0; m < 3; ++m) store(e + m * kGrainBlock, zero);
+      return;
+    }
+    g.last_contact = k;
+    columns3(rows.packed + 4, kPackedWidth, ids, q + 3);
+    columns3(rows.spins, kSpinWidth, ids, wj);  // row n: the sentinel's 0
+    for (int m = 0; m < 3; ++m) c.dv[m] = g.p[3 + m] - q[3 + m];
+    V hk[3] = {load(e, zero), load(e + kGrainBlock, zero), load(e + 2 * kGrainBlock, zero)};
+    LaneForce<V> o;
+    law(job.law, c, hk, step.update, splat(step.dt, zero), o);
+    V nxf[3];
+    cross(o.n, o.ft, nxf);
+    for (int m = 0; m < 3; ++m) {
+      g.f[m] = g.f[m] + o.f[m];
+      g.t[m] = g.t[m] + o.li * nxf[m];
+      store(e + m * kGrainBlock, hk[m]);
+    }
+  }
+  void close(const Group& g, int i0) const {
+    if constexpr (W % 4 == 0)
+      for (int q = 0; q < W / 4; ++q) held[i0 / 4 + q] = g.last_contact + 1 - g.k0;
+    const int o = i0 - job.range.first;
+    const ChunkForces& out = job.out;
+    store(out.fx + o, g.f[0]), store(out.fy + o, g.f[1]), store(out.fz + o, g.f[2]);
+    store(out.tx + o, g.t[0]), store(out.ty + o, g.t[1]), store(out.tz + o, g.t[2]);
+  }
+};
 }  // namespace
 
-#if GD_FRICTION_LANES > 1
-
-// W grains of a block per vector (W = 8: the whole block; W = 4: its two halves in turn),
-// slot by slot: per lane the operations of row_scalar(), so the same bits, the sums in the
-// same order.
-void friction_rows(const ContactLaw& L, const RowsView& rows, ContactHistory& h, HistoryStep step,
+void friction_rows(const ContactLaw& law, const RowsView& rows, ContactHistory& h, HistoryStep step,
                    GrainRange range, const ChunkForces& out) {
-  using V = Lanes;
-  constexpr int W = GD_FRICTION_LANES;
-  static_assert(W % 4 == 0 && kGrainBlock % W == 0, "lanes: whole fours of a block");
-  const double *packed = rows.packed, *spins = rows.spins;
-  const int* block_start = rows.block_start;
-  double* xi = h.pairs.data();
-  int* held = h.held.data();
-  const RowHistory hist{xi, step};
-  const V zero = splat(0.0, V{}), dij = splat(kGrainDiameter, zero);
-  const V a = splat(kGrainRadius, zero), vdt = splat(step.dt, zero);
-  // A local copy: the history stores below cannot alias it, so its 1 / length is hoisted.
-  const Cylinder box = rows.cyl;
-  for (int i0 = range.first; i0 < range.last; i0 += W) {
-    const int b = i0 / kGrainBlock, l0 = i0 % kGrainBlock;
-    if (i0 + W > range.last || i0 + W > rows.n) {  // a partial group: one grain at a time
-      for (int i = i0; i < range.last; ++i) row_scalar(L, rows, hist, range, i, out);
-      break;
-    }
-    int self[W];
-    for (int q = 0; q < W; ++q) self[q] = i0 + q;
-    V p[6], wi[3];
-    columns(packed, kPackedWidth, self, p);
-    columns(packed + 4, kPackedWidth, self, p + 3);
-    columns(spins, kSpinWidth, self, wi);
-    V f[3] = {zero, zero, zero}, t[3] = {zero, zero, zero};
-    // Rows nearest first (NeighborList::build()): the contacts sit in the first slots;
-    // beyond the last slot that had one (held, per four grains), the histories are 0 and
-    // are left untouched.
-    const int k0 = block_start[b];
-    int reach = 0;
-    for (int q = 0; q < W / 4; ++q) reach = std::max(reach, held[i0 / 4 + q]);
-    const int held_end = k0 + std::min(reach, block_start[b + 1] - k0);
-    int last_contact = k0 - 1;
-    for (int k = k0; k < block_start[b + 1]; ++k) {
-      const int* ids = rows.block_index + std::size_t(kGrainBlock) * k + l0;
-      V q[6], wj[3];
-      columns(packed, kPackedWidth, ids, q);
-      LanePair<V> c{dij, a, a, {box.min_image(p[0] - q[0]), p[1] - q[1], p[2] - q[2]}, {}, wi, wj};
-      double* e = xi + pair_history_offset(k, l0);
-      // No lane in contact (the padding of short rows, pairs in the skin): no force, no
-      // history (the law would give exactly these zeros).
-      if (!any(less(dot(c.d, c.d), dij * dij))) {
-        if (k < held_end)
-          for (int m = 0; m < 3; ++m) store(e + m * kGrainBlock, zero);
-        continue;
-      }
-      last_contact = k;
-      columns(packed + 4, kPackedWidth, ids, q + 3);
-      columns(spins, kSpinWidth, ids, wj);  // row n: the sentinel's 0
-      for (int m = 0; m < 3; ++m) c.dv[m] = p[3 + m] - q[3 + m];
-      V hk[3] = {load(e, zero), load(e + kGrainBlock, zero), load(e + 2 * kGrainBlock, zero)};
-      LaneForce<V> o;
-      law(L, c, hk, step.update, vdt, o);
-      V nxf[3];
-      cross(o.n, o.ft, nxf);
-      for (int m = 0; m < 3; ++m) {
-        f[m] = f[m] + o.f[m];
-        t[m] = t[m] + o.li * nxf[m];
-        store(e + m * kGrainBlock, hk[m]);
-      }
-    }
-    for (int q = 0; q < W / 4; ++q) held[i0 / 4 + q] = last_contact + 1 - k0;
-    double sums[6][W];
-    for (int m = 0; m < 3; ++m) store(sums[m], f[m]), store(sums[3 + m], t[m]);
-    for (int q = 0; q < W; ++q) {
-      const int o = i0 + q - range.first;
-      out.fx[o] = sums[0][q], out.fy[o] = sums[1][q], out.fz[o] = sums[2][q];
-      out.tx[o] = sums[3][q], out.ty[o] = sums[4][q], out.tz[o] = sums[5][q];
-    }
-  }
+  row_loop<TangentialRows>(law, rows, range, out, h, step);
 }
-
-#else
-
-void friction_rows(const ContactLaw& L, const RowsView& rows, ContactHistory& h, HistoryStep step,
-                   GrainRange range, const ChunkForces& out) {
-  // Every slot is visited: h.held is not needed.
-  for (int i = range.first; i < range.last; ++i) row_scalar(L, rows, {h.pairs.data(), step}, range, i, out);
-}
-
-#endif
 
 }  // namespace gd

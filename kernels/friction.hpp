@@ -79,9 +79,10 @@ void pack_spins(const Grains& g, Doubles& rows);
 // The spins of the rows back into the grain arrays.
 void unpack_spins(const Doubles& rows, Grains& g);
 
-// The frictional full-list forces of the grains of `range` of rows.packed with rows.spins,
-// to out's forces and torques. The entries' histories h.pairs (pair_history_offset()),
-// held how far h.held says, are updated.
+// The frictional rows: the row loop (row_loop.hpp) with the normal and tangential parts.
+// The forces and torques of the grains of `range` of rows.packed with rows.spins, to out.
+// The entries' histories h.pairs (pair_history_offset()), held how far h.held says, are
+// updated.
 void friction_rows(const ContactLaw& law, const RowsView& rows, ContactHistory& h, HistoryStep step,
                    GrainRange range, const ChunkForces& out);
 

@@ -59,7 +59,10 @@ inline bool greater(double a, double b) { return a > b; }
 inline bool nonzero(double a) { return a != 0.0; }
 inline bool both(bool a, bool b) { return a && b; }
 inline bool none(bool m) { return !m; }
+inline bool any(bool m) { return m; }
 inline double absolute(double a) { return std::abs(a); }
+inline double load(const double* a, double) { return *a; }
+inline void store(double* a, double x) { *a = x; }
 
 #if defined(__AVX512F__)
 struct Lanes8 {
@@ -139,5 +142,17 @@ inline Lanes4 absolute(Lanes4 a) { return {_mm256_andnot_pd(_mm256_set1_pd(-0.0)
 inline Lanes4 load(const double* a, Lanes4) { return {_mm256_loadu_pd(a)}; }
 inline void store(double* a, Lanes4 x) { _mm256_storeu_pd(a, x.v); }
 #endif
+
+// The widest lane type of this build, what the row loop runs (row_loop.hpp), and the
+// number of grains a lane type holds.
+#if defined(__AVX512F__)
+using Wide = Lanes8;
+#elif defined(__AVX2__) && defined(__FMA__)
+using Wide = Lanes4;
+#else
+using Wide = double;
+#endif
+template <class V>
+inline constexpr int kWidth = int(sizeof(V) / sizeof(double));
 
 }  // namespace gd::lanes

@@ -1,9 +1,9 @@
 #include "kernels/avx512.hpp"
 #include "kernels/pair_kernel.hpp"
 
-#include "kernels/columns4.hpp"
-
+#include "kernels/columns.hpp"
 #include "kernels/neighbor_list.hpp"
+#include "kernels/row_loop.hpp"
 
 #include <algorithm>
 
@@ -53,15 +53,41 @@ void unpack_state(const Doubles& packed, Grains& g) {
 }
 
 namespace {
-// One past the last block holding a grain of `range`.
-inline int end_block(GrainRange range) { return (range.last + kGrainBlock - 1) / kGrainBlock; }
-
-// Asks for the rows of slots [first, first + kGrainBlock) (at most the sentinel, n) to be
-// brought into cache; it changes no result.
-inline void prefetch_rows(const double* packed, int first, int n) {
-  for (int l = 0; l < kGrainBlock; ++l)
-    __builtin_prefetch(packed + std::size_t(kPackedWidth) * std::min(first + l, n));
-}
+// The frictionless contact model of the row loop (row_loop.hpp): both rows whole, the
+// normal force of contact.hpp (contact_scale()), summed by fused multiply-adds in slot
+// order.
+template <class V>
+struct NormalRows {
+  RowJob job;
+  explicit NormalRows(const RowJob& j) : job(j) {}
+  // The sums are named, not an array: GCC 12 kept two of three array elements in memory
+  // (a store and a load per contact on the loop's critical path, 5-10% of the step).
+  struct Group {
+    GrainColumns<V> a;
+    V sx, sy, sz;
+  };
+  Group open(const int* self) const {
+    const V zero = lanes::splat(0.0, V{});
+    return {load_grains<V>(job.rows.packed, self), zero, zero, zero};
+  }
+  void contact(Group& g, int /*k*/, const int* ids) const {
+    using lanes::sub;
+    const GrainColumns<V> b = load_grains<V>(job.rows.packed, ids);
+    const V d[3] = {job.rows.cyl.min_image(sub(g.a.x[0], b.x[0])), sub(g.a.x[1], b.x[1]),
+                    sub(g.a.x[2], b.x[2])};
+    const V dv[3] = {sub(g.a.v[0], b.v[0]), sub(g.a.v[1], b.v[1]), sub(g.a.v[2], b.v[2])};
+    const V s = contact_scale(job.law, lanes::splat(kGrainDiameter, V{}), d, dv);
+    g.sx = lanes::fmadd(s, d[0], g.sx);
+    g.sy = lanes::fmadd(s, d[1], g.sy);
+    g.sz = lanes::fmadd(s, d[2], g.sz);
+  }
+  void close(const Group& g, int i0) const {
+    const int o = i0 - job.range.first;
+    lanes::store(job.out.fx + o, g.sx);
+    lanes::store(job.out.fy + o, g.sy);
+    lanes::store(job.out.fz + o, g.sz);
+  }
+};
 
 // Grain i of kick_kick_drift_rows() (k = i - range.first), as close_pass()'s kick and
 // kick_drift() write it.
@@ -97,70 +123,6 @@ inline double kick_kick_drift_tail(const DriftRows& d, const ChunkForces& f, Gra
 
 const char* pair_kernel_isa() { return "avx512"; }
 
-namespace {
-struct Columns {
-  __m512d x, y, z, vx, vy, vz;
-};
-
-// The states of grains ids[0..7]: eight rows of the packed array, transposed to columns.
-// Three shuffle stages; the two padding columns are never formed (20 shuffles).
-inline Columns load_columns(const double* packed, const int* ids) {
-  const __m512d r0 = _mm512_load_pd(packed + kPackedWidth * ids[0]);
-  const __m512d r1 = _mm512_load_pd(packed + kPackedWidth * ids[1]);
-  const __m512d r2 = _mm512_load_pd(packed + kPackedWidth * ids[2]);
-  const __m512d r3 = _mm512_load_pd(packed + kPackedWidth * ids[3]);
-  const __m512d r4 = _mm512_load_pd(packed + kPackedWidth * ids[4]);
-  const __m512d r5 = _mm512_load_pd(packed + kPackedWidth * ids[5]);
-  const __m512d r6 = _mm512_load_pd(packed + kPackedWidth * ids[6]);
-  const __m512d r7 = _mm512_load_pd(packed + kPackedWidth * ids[7]);
-  // t0 = (r0[0] r1[0] | r0[2] r1[2] | r0[4] r1[4] | r0[6] r1[6]), t1 the odd columns.
-  const __m512d t0 = _mm512_unpacklo_pd(r0, r1), t1 = _mm512_unpackhi_pd(r0, r1);
-  const __m512d t2 = _mm512_unpacklo_pd(r2, r3), t3 = _mm512_unpackhi_pd(r2, r3);
-  const __m512d t4 = _mm512_unpacklo_pd(r4, r5), t5 = _mm512_unpackhi_pd(r4, r5);
-  const __m512d t6 = _mm512_unpacklo_pd(r6, r7), t7 = _mm512_unpackhi_pd(r6, r7);
-  // 0x88 takes 128-bit lanes 0 and 2 of each source, 0xDD lanes 1 and 3.
-  // u0 = (r0[0] r1[0] | r0[4] r1[4] | r2[0] r3[0] | r2[4] r3[4]) and so on.
-  const __m512d u0 = _mm512_shuffle_f64x2(t0, t2, 0x88), u4 = _mm512_shuffle_f64x2(t4, t6, 0x88);
-  const __m512d u1 = _mm512_shuffle_f64x2(t1, t3, 0x88), u5 = _mm512_shuffle_f64x2(t5, t7, 0x88);
-  const __m512d u2 = _mm512_shuffle_f64x2(t0, t2, 0xDD), u6 = _mm512_shuffle_f64x2(t4, t6, 0xDD);
-  return {_mm512_shuffle_f64x2(u0, u4, 0x88), _mm512_shuffle_f64x2(u1, u5, 0x88),
-          _mm512_shuffle_f64x2(u2, u6, 0x88), _mm512_shuffle_f64x2(u0, u4, 0xDD),
-          _mm512_shuffle_f64x2(u1, u5, 0xDD), _mm512_shuffle_f64x2(u2, u6, 0xDD)};
-}
-
-// contact_scale() of contact.hpp on eight pairs, the law itself in eight lanes, added to
-// the rows' sums by fused multiply-adds, as the scalar and AVX2 loops add.
-inline void pair_lanes(const ContactLaw& law, const Cylinder& cyl, const Columns& a,
-                       const Columns& b, __m512d sums[3]) {
-  using lanes::Lanes8;
-  const Lanes8 d[3] = {cyl.min_image(Lanes8{_mm512_sub_pd(a.x, b.x)}), {_mm512_sub_pd(a.y, b.y)},
-                       {_mm512_sub_pd(a.z, b.z)}};
-  const Lanes8 dv[3] = {{_mm512_sub_pd(a.vx, b.vx)}, {_mm512_sub_pd(a.vy, b.vy)},
-                        {_mm512_sub_pd(a.vz, b.vz)}};
-  const Lanes8 s = contact_scale(law, lanes::splat(kGrainDiameter, d[0]), d, dv);
-  for (int c = 0; c < 3; ++c) sums[c] = _mm512_fmadd_pd(s.v, d[c].v, sums[c]);
-}
-
-}  // namespace
-
-namespace {
-// In place 8x8 transpose: rows to columns and back (the network of load_columns, all
-// eight outputs; 24 shuffles).
-inline void transpose8(__m512d r[8]) {
-  const __m512d t0 = _mm512_unpacklo_pd(r[0], r[1]), t1 = _mm512_unpackhi_pd(r[0], r[1]);
-  const __m512d t2 = _mm512_unpacklo_pd(r[2], r[3]), t3 = _mm512_unpackhi_pd(r[2], r[3]);
-  const __m512d t4 = _mm512_unpacklo_pd(r[4], r[5]), t5 = _mm512_unpackhi_pd(r[4], r[5]);
-  const __m512d t6 = _mm512_unpacklo_pd(r[6], r[7]), t7 = _mm512_unpackhi_pd(r[6], r[7]);
-  const __m512d u0 = _mm512_shuffle_f64x2(t0, t2, 0x88), u4 = _mm512_shuffle_f64x2(t4, t6, 0x88);
-  const __m512d u1 = _mm512_shuffle_f64x2(t1, t3, 0x88), u5 = _mm512_shuffle_f64x2(t5, t7, 0x88);
-  const __m512d u2 = _mm512_shuffle_f64x2(t0, t2, 0xDD), u6 = _mm512_shuffle_f64x2(t4, t6, 0xDD);
-  const __m512d u3 = _mm512_shuffle_f64x2(t1, t3, 0xDD), u7 = _mm512_shuffle_f64x2(t5, t7, 0xDD);
-  r[0] = _mm512_shuffle_f64x2(u0, u4, 0x88), r[4] = _mm512_shuffle_f64x2(u0, u4, 0xDD);
-  r[1] = _mm512_shuffle_f64x2(u1, u5, 0x88), r[5] = _mm512_shuffle_f64x2(u1, u5, 0xDD);
-  r[2] = _mm512_shuffle_f64x2(u2, u6, 0x88), r[6] = _mm512_shuffle_f64x2(u2, u6, 0xDD);
-  r[3] = _mm512_shuffle_f64x2(u3, u7, 0x88), r[7] = _mm512_shuffle_f64x2(u3, u7, 0xDD);
-}
-}  // namespace
 
 double kick_kick_drift_rows(const DriftRows& rows, const ChunkForces& f, GrainRange range) {
   // Local copies: the vector stores may alias anything (__m512d), so fields read through
@@ -202,31 +164,6 @@ double kick_kick_drift_rows(const DriftRows& rows, const ChunkForces& f, GrainRa
   return std::max(_mm512_reduce_max_pd(worst), kick_kick_drift_tail(d, f, range, i));
 }
 
-static_assert(kGrainBlock == 8, "one grain per lane of a 512-bit vector");
-
-void full_block_forces(const ContactLaw& law, const RowsView& rows, GrainRange range,
-                       const ChunkForces& out) {
-  // A local copy of the view (stores through the force pointers cannot then alias its
-  // fields, and the domain's 1 / length is hoisted out of the loops).
-  [[maybe_unused]] const auto [packed, spins, block_start, block_index, n, ahead, cyl] = rows;
-  double *fx = out.fx, *fy = out.fy, *fz = out.fz;  // (as kick_kick_drift_rows())
-  for (int b = range.first / kGrainBlock; b < end_block(range); ++b) {
-    const int i0 = b * kGrainBlock;
-    if (ahead > 0) prefetch_rows(packed, i0 + ahead, n);
-    int ids[kGrainBlock];
-    for (int l = 0; l < kGrainBlock; ++l) ids[l] = std::min(i0 + l, n);  // n: the sentinel
-    const Columns a = load_columns(packed, ids);
-    __m512d sums[3] = {_mm512_setzero_pd(), _mm512_setzero_pd(), _mm512_setzero_pd()};
-    for (int k = block_start[b]; k < block_start[b + 1]; ++k)
-      pair_lanes(law, cyl, a, load_columns(packed, block_index + kGrainBlock * k), sums);
-    const __mmask8 keep = n - i0 >= kGrainBlock ? 0xFF : __mmask8((1u << (n - i0)) - 1);
-    const int o = i0 - range.first;
-    _mm512_mask_storeu_pd(fx + o, keep, sums[0]);
-    _mm512_mask_storeu_pd(fy + o, keep, sums[1]);
-    _mm512_mask_storeu_pd(fz + o, keep, sums[2]);
-  }
-}
-
 #else
 
 double kick_kick_drift_rows(const DriftRows& d, const ChunkForces& f, GrainRange range) {
@@ -234,92 +171,16 @@ double kick_kick_drift_rows(const DriftRows& d, const ChunkForces& f, GrainRange
 }
 
 #if defined(__AVX2__) && defined(__FMA__)
-
-namespace {
-struct Columns4 {
-  lanes::Lanes4 x, y, z, vx, vy, vz;
-};
-
-// The states of grains ids[0..3]: the two halves of four packed rows, each a 4x4
-// transpose (x y z 0 -> columns x, y, z; vx vy vz 0 -> vx, vy, vz).
-inline Columns4 load_columns4(const double* packed, const int* ids) {
-  Columns4 c;
-  gd::load_columns4(packed, kPackedWidth, ids, c.x.v, c.y.v, c.z.v);
-  gd::load_columns4(packed + 4, kPackedWidth, ids, c.vx.v, c.vy.v, c.vz.v);
-  return c;
-}
-}  // namespace
-
 const char* pair_kernel_isa() { return "avx2"; }
-
-// Four grains per vector, the two halves of a block in turn: per lane the same
-// operations in the same order as the scalar loop below (contact.hpp's law in lanes, the
-// row summed by fused multiply-adds in slot order), so the same bits.
-void full_block_forces(const ContactLaw& law, const RowsView& rows, GrainRange range,
-                       const ChunkForces& out) {
-  using lanes::Lanes4;
-  // A local copy of the view, as in the AVX-512 kernel.
-  [[maybe_unused]] const auto [packed, spins, block_start, block_index, n, ahead, cyl] = rows;
-  const Lanes4 dij{_mm256_set1_pd(kGrainDiameter)};
-  for (int b = range.first / kGrainBlock; b < end_block(range); ++b) {
-    const int i0 = b * kGrainBlock;
-    if (ahead > 0) prefetch_rows(packed, i0 + ahead, n);
-    for (int half = 0; half < kGrainBlock / 4 && i0 + 4 * half < n; ++half) {
-      int ids[4];
-      for (int l = 0; l < 4; ++l) ids[l] = std::min(i0 + 4 * half + l, n);  // n: the sentinel
-      const Columns4 a = load_columns4(packed, ids);
-      Lanes4 sx{_mm256_setzero_pd()}, sy = sx, sz = sx;
-      for (int k = block_start[b]; k < block_start[b + 1]; ++k) {
-        const Columns4 o = load_columns4(packed, block_index + kGrainBlock * k + 4 * half);
-        const Lanes4 d[3] = {cyl.min_image(lanes::sub(a.x, o.x)), lanes::sub(a.y, o.y),
-                             lanes::sub(a.z, o.z)};
-        const Lanes4 dv[3] = {lanes::sub(a.vx, o.vx), lanes::sub(a.vy, o.vy), lanes::sub(a.vz, o.vz)};
-        const Lanes4 s = contact_scale(law, dij, d, dv);
-        sx = lanes::fmadd(s, d[0], sx);
-        sy = lanes::fmadd(s, d[1], sy);
-        sz = lanes::fmadd(s, d[2], sz);
-      }
-      alignas(32) double sums[3][4];
-      _mm256_store_pd(sums[0], sx.v);
-      _mm256_store_pd(sums[1], sy.v);
-      _mm256_store_pd(sums[2], sz.v);
-      for (int l = 0; l < 4 && i0 + 4 * half + l < n; ++l) {
-        const int o = i0 + 4 * half + l - range.first;
-        out.fx[o] = sums[0][l], out.fy[o] = sums[1][l], out.fz[o] = sums[2][l];
-      }
-    }
-  }
-}
-
 #else
-
 const char* pair_kernel_isa() { return "portable"; }
-
-void full_block_forces(const ContactLaw& law, const RowsView& rows, GrainRange range,
-                       const ChunkForces& out) {
-  // A local copy of the view, as in the AVX-512 kernel.
-  [[maybe_unused]] const auto [packed, spins, block_start, block_index, n, ahead, cyl] = rows;
-  for (int b = range.first / kGrainBlock; b < end_block(range); ++b) {
-    if (ahead > 0) prefetch_rows(packed, b * kGrainBlock + ahead, n);
-    for (int l = 0; l < kGrainBlock && b * kGrainBlock + l < n; ++l) {
-      const int i = b * kGrainBlock + l;
-      const double* a = packed + std::size_t(kPackedWidth) * i;
-      double sx = 0, sy = 0, sz = 0;
-      for (int k = block_start[b]; k < block_start[b + 1]; ++k) {
-        const double* o = packed + std::size_t(kPackedWidth) * block_index[kGrainBlock * k + l];
-        const double d[3] = {cyl.min_image(a[0] - o[0]), a[1] - o[1], a[2] - o[2]};
-        const double dv[3] = {a[4] - o[4], a[5] - o[5], a[6] - o[6]};
-        const double s = contact_scale(law, kGrainDiameter, d, dv);
-        sx = lanes::fmadd(s, d[0], sx), sy = lanes::fmadd(s, d[1], sy), sz = lanes::fmadd(s, d[2], sz);
-      }
-      const int o = i - range.first;
-      out.fx[o] = sx, out.fy[o] = sy, out.fz[o] = sz;
-    }
-  }
-}
-
 #endif  // AVX2
 
 #endif
+
+void full_block_forces(const ContactLaw& law, const RowsView& rows, GrainRange range,
+                       const ChunkForces& out) {
+  row_loop<NormalRows>(law, rows, range, out);
+}
 
 }  // namespace gd

@@ -1,6 +1,7 @@
-// kernels/pair_kernel.hpp: the inner loops of the step's passes (step.hpp): the pair
-// forces of the full list, eight grains at a time, and the fused kicks and drift, reading
-// and writing a packed copy of the grain state.
+// kernels/pair_kernel.hpp: the inner loops of the step's passes (step.hpp): the
+// frictionless pair forces of the full list (the row loop, row_loop.hpp, one grain per
+// vector lane) and the fused kicks and drift, reading and writing a packed copy of the
+// grain state.
 //
 // Why packed: the rows of a Verlet list address grains at random, so reading them from
 // the structure-of-arrays store takes six gathers per side. On the AMD cores measured
@@ -27,17 +28,16 @@ void size_packed(Doubles& packed, std::size_t n);
 // The positions and velocities of a packed state back into the grain arrays.
 void unpack_state(const Doubles& packed, Grains& g);
 
-// The full-list kernel on the blocked list (NeighborList::block_start/block_index): for
-// the grains of range.first's block up to the block of range.last - 1, f_i = sum over its
-// row, in row order, one grain per vector lane, stored at out.fx[i - range.first] (and
-// fy, fz). Each grain's sum is its own, so the result does not depend on the thread count;
-// f_ji is computed as exactly -f_ij (every operation is odd in r_ij and v_ij), so momentum
-// is conserved to the last bit. With rows.ahead > 0, each block first asks for the rows
-// `ahead` slots further on to be brought into cache (see prefetch_ahead()).
+// The frictionless rows: the row loop (row_loop.hpp) with the normal law alone. For the
+// grains i of `range` (range.first a whole block), f_i = the sum over its row of the
+// blocked list (NeighborList::block_start/block_index), in row order, stored at
+// out.fx[i - range.first] (and fy, fz). Each grain's sum is its own, so the result does not
+// depend on the thread count; f_ji is computed as exactly -f_ij (every operation is odd in
+// r_ij and v_ij), so momentum is conserved to the last bit.
 void full_block_forces(const ContactLaw& law, const RowsView& rows, GrainRange range,
                        const ChunkForces& out);
 
-// How far ahead of its own rows the full-list kernel prefetches, for a list whose sweep
+// How far ahead of its own rows the row loop prefetches, for a list whose sweep
 // touches grains up to `reach` slots ahead (NeighborList::reach()): just beyond that
 // leading edge, so that every row arrives before its first use. Where the grains are in
 // slabs the edge runs about two slabs ahead and moves through memory in order, but the

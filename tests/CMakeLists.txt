@@ -11,7 +11,7 @@ set(GRANUDRAG_TEST_SOURCES
   test_restart.cpp test_lammps_data.cpp test_run_file.cpp test_xdmf.cpp
   test_drag_table.cpp test_drag_fit.cpp test_health.cpp test_grain_shares.cpp
   test_step_reference.cpp test_team.cpp test_frame.cpp test_observables.cpp test_driver.cpp
-  test_friction.cpp test_walls_gravity.cpp)
+  test_friction.cpp test_walls_gravity.cpp test_row_loop.cpp)
 foreach(src IN LISTS GRANUDRAG_TEST_SOURCES)
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
@@ -20,6 +20,22 @@ foreach(src IN LISTS GRANUDRAG_TEST_SOURCES)
                         granudrag_warnings)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
+
+# The kernels as a machine without AVX builds them (one lane: lanes::Wide is double), with
+# the row loop's test on them: every other test runs this machine's vector lanes, so the
+# one-lane build would otherwise go unbuilt.
+list(TRANSFORM GRANUDRAG_KERNEL_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/ OUTPUT_VARIABLE _kernels)
+add_library(granudrag_kernels_portable STATIC ${_kernels})
+set_source_files_properties(${PROJECT_SOURCE_DIR}/kernels/friction.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+set(GRANUDRAG_PORTABLE_FLAGS -march=x86-64 -mtune=generic -Wall -Wextra -Wpedantic -Wshadow -fno-math-errno)
+target_compile_options(granudrag_kernels_portable PRIVATE ${GRANUDRAG_PORTABLE_FLAGS})
+target_include_directories(granudrag_kernels_portable PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(granudrag_kernels_portable PUBLIC OpenMP::OpenMP_CXX)
+add_executable(test_row_loop_portable test_row_loop.cpp)
+target_compile_options(test_row_loop_portable PRIVATE ${GRANUDRAG_PORTABLE_FLAGS})
+target_include_directories(test_row_loop_portable PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(test_row_loop_portable PRIVATE granudrag_kernels_portable granudrag_config GTest::gtest_main)
+gtest_discover_tests(test_row_loop_portable TEST_PREFIX portable. DISCOVERY_TIMEOUT 60)
 
 # The analysis of one run without the engine: these link granudrag_analysis alone (no
 # granudrag_core, granudrag_kernels or granudrag_config), so a call from it into the
