@@ -79,7 +79,7 @@ inline void transpose8(__m512d r[8]) {
 }
 
 // Eight whole rows by one transpose; the two padding columns are never read, so 20
-// shuffles (two calls of columns3 would take 8 more loads and 12 more shuffles).
+// shuffles (two calls of columns3 would take 8 more loads and 34 shuffles and inserts).
 template <>
 inline GrainColumns<lanes::Lanes8> load_grains(const double* packed, const int* ids) {
   __m512d r[8];

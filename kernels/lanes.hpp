@@ -1,5 +1,5 @@
 // kernels/lanes.hpp: the arithmetic the contact laws are written in, for one lane (double)
-// and, in AVX-512 builds, eight lanes (Lanes8), in AVX2 builds four (Lanes4). contact.hpp
+// and, in AVX-512 builds, eight lanes (Lanes8), in AVX2 builds with FMA four (Lanes4). contact.hpp
 // writes the frictionless law in the named operations (fmadd, mul, ...); friction.cpp
 // writes the frictional one in the operators and masks below (+ - * /, select, less, ...),
 // compiled without contraction so that each is one IEEE operation. Every loop

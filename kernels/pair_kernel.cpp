@@ -60,8 +60,6 @@ template <class V>
 struct NormalRows {
   RowJob job;
   explicit NormalRows(const RowJob& j) : job(j) {}
-  // The sums are named, not an array: GCC 12 kept two of three array elements in memory
-  // (a store and a load per contact on the loop's critical path, 5-10% of the step).
   struct Group {
     GrainColumns<V> a;
     V sx, sy, sz;

@@ -1,7 +1,7 @@
 // kernels/row_loop.hpp: the one loop over the rows of the blocked full list, for every
 // contact model. Each grain sums its own row (no writes to another grain's sums), one grain
 // per vector lane: the widest lane type of the build (lanes::Wide: 8 lanes with AVX-512, 4
-// with AVX2) over the whole groups of a block, one lane for the rest of a range. Every
+// with AVX2 and FMA) over the whole groups of a block, one lane for the rest of a range. Every
 // lane type does the same operations, so a grain's sum has the same bits either way.
 //
 // The contact model is the loop's template parameter: a class template Model<V> over the
@@ -15,6 +15,7 @@
 // own contraction rule.
 #pragma once
 #include <algorithm>
+#include <cassert>
 #include <cstddef>
 
 #include "kernels/contact_law.hpp"
@@ -69,15 +70,18 @@ template <class Model>
 // view.ahead > 0 each block first asks for the rows `ahead` slots further on
 // (prefetch_ahead(), pair_kernel.hpp).
 //
-// The RowJob is built here from the caller's long-lived law, view and out, and copied to a
-// model in memory only where a range ends inside a group: a struct stored just before and
-// read back by wider loads than its stores cannot take its values from the store queue;
-// behind the previous chunk's streamed stores (kick_kick_drift_rows()) such a read waited
-// for them to drain, 20% of the step at 100,000 grains (bench/LOG.md).
+// The RowJob is built here from the caller's long-lived law, view and out, and the tail's
+// model (whose address leaves the loop, so it lives in memory) only where a range ends
+// inside a group: a struct stored just before and read back by wider loads than its
+// stores cannot take its values from the store queue; behind the previous chunk's streamed
+// stores (kick_kick_drift_rows()) such a read waited for them to drain, 20% of the step at
+// 100,000 grains (bench/LOG.md). range.first must be a whole block (asserted in debug
+// builds): the sums are stored at out[i - range.first].
 template <template <class> class Model, class... Extra>
 void row_loop(const ContactLaw& law, const RowsView& view, GrainRange range, const ChunkForces& out,
               Extra&... extra) {
   using namespace row_loop_detail;
+  assert(range.first % kGrainBlock == 0);
   const RowJob job{law, view, range, out};
   using V = lanes::Wide;
   constexpr int W = lanes::kWidth<V>;

@@ -7,7 +7,8 @@
 // written out, one contact at a time, through the law's scalar entry points. The lane
 // check runs a range that ends inside a group, so its last grains go through the one-lane
 // path, and a second range starting at the same block, where the same grains fill a whole
-// group of the build's widest lanes: every bit must agree.
+// group of the build's widest lanes: every bit must agree (in a build without vector
+// lanes both are one lane, and only the range's end is tested).
 #include <gtest/gtest.h>
 
 #include <vector>
@@ -61,7 +62,7 @@ struct Rows {
 struct Sums {
   std::vector<double> f[6];
   explicit Sums(int n) {
-    for (auto& c : f) c.assign(std::size_t(n) + 8, 0.0);  // + 8: a whole last group
+    for (auto& c : f) c.assign(std::size_t(n), 0.0);
   }
   ChunkForces out() { return {f[0].data(), f[1].data(), f[2].data(), f[3].data(), f[4].data(), f[5].data()}; }
 };
@@ -92,49 +93,69 @@ TEST(RowLoop, FrictionlessRowsAreTheSlotOrderSumOfTheLaw) {
   EXPECT_GT(touching, kGrains) << "the configuration must have contacts";
 }
 
+// Two passes, the grains moved between them so that contacts open and close: the second
+// pass runs on the histories and the held bounds (ContactHistory::held) the first left,
+// and a slot whose contact opened must come back zeroed. Every slot's history is compared,
+// touching or not.
 TEST(RowLoop, FrictionalRowsAreTheSlotOrderSumOfTheLaw) {
   Rows r(12);
   ContactHistory h;
   h.size_for(r.nl.block_index().size(), kGrains, 0, 0);
+  std::vector<double> ref(h.pairs.size(), 0.0);  // the reference's histories, same layout
   const HistoryStep step{true, 0.01};
-  Sums s(kGrains);
-  friction_rows(r.law, r.view(true), h, step, {0, kGrains}, s.out());
   const auto& start = r.nl.block_start();
   const auto& index = r.nl.block_index();
-  int held = 0, touching = 0;
-  for (int i = 0; i < kGrains; ++i) {
-    const int b = i / kGrainBlock, l = i % kGrainBlock;
-    const double* a = row_of(r.packed, kPackedWidth, i);
-    double f[3] = {0, 0, 0}, t[3] = {0, 0, 0};
-    for (int k = start[b]; k < start[b + 1]; ++k) {
-      const int j = index[std::size_t(kGrainBlock) * k + l];
-      const double* o = row_of(r.packed, kPackedWidth, j);
-      const ContactPair c{kGrainDiameter,
-                          spin_side(kGrainRadius, row_of(r.spins, kSpinWidth, i)),
-                          spin_side(kGrainRadius, row_of(r.spins, kSpinWidth, j)),
-                          {kCyl.min_image(a[0] - o[0]), a[1] - o[1], a[2] - o[2]},
-                          {a[4] - o[4], a[5] - o[5], a[6] - o[6]}};
-      double xi[3] = {0, 0, 0};
-      if (!frictional_contact(r.law, c, xi, step, {f, t, nullptr})) continue;
-      ++touching;
-      const double* e = h.pairs.data() + pair_history_offset(k, l);
-      for (int m = 0; m < 3; ++m) ASSERT_EQ(e[m * kGrainBlock], xi[m]) << "history of grain " << i;
-      held += tangential_energy(r.law, xi) > 0.0;
+  std::vector<char> touched(ref.size() / 3, 0);
+  int opened = 0, held = 0, touching = 0;
+  for (int pass = 0; pass < 2; ++pass) {
+    if (pass == 1) {
+      Rng rng(99);
+      for (int i = 0; i < kGrains; ++i)
+        r.g.x[i] += rng.uniform(-0.1, 0.1), r.g.y[i] += rng.uniform(-0.1, 0.1), r.g.z[i] += rng.uniform(-0.1, 0.1);
+      pack_state(r.g, r.packed);
     }
-    for (int m = 0; m < 3; ++m) {
-      ASSERT_EQ(s.f[m][i], f[m]) << "force of grain " << i;
-      ASSERT_EQ(s.f[3 + m][i], t[m]) << "torque of grain " << i;
+    Sums s(kGrains);
+    friction_rows(r.law, r.view(true), h, step, {0, kGrains}, s.out());
+    for (int i = 0; i < kGrains; ++i) {
+      const int b = i / kGrainBlock, l = i % kGrainBlock;
+      const double* a = row_of(r.packed, kPackedWidth, i);
+      double f[3] = {0, 0, 0}, t[3] = {0, 0, 0};
+      for (int k = start[b]; k < start[b + 1]; ++k) {
+        const int j = index[std::size_t(kGrainBlock) * k + l];
+        const double* o = row_of(r.packed, kPackedWidth, j);
+        const ContactPair c{kGrainDiameter,
+                            spin_side(kGrainRadius, row_of(r.spins, kSpinWidth, i)),
+                            spin_side(kGrainRadius, row_of(r.spins, kSpinWidth, j)),
+                            {kCyl.min_image(a[0] - o[0]), a[1] - o[1], a[2] - o[2]},
+                            {a[4] - o[4], a[5] - o[5], a[6] - o[6]}};
+        const std::size_t e = pair_history_offset(k, l);
+        double xi[3] = {ref[e], ref[e + kGrainBlock], ref[e + 2 * kGrainBlock]};
+        const bool now = frictional_contact(r.law, c, xi, step, {f, t, nullptr});
+        for (int m = 0; m < 3; ++m) ref[e + std::size_t(m) * kGrainBlock] = xi[m];
+        char& was = touched[std::size_t(k) * kGrainBlock + std::size_t(l)];
+        if (pass == 1) opened += was && !now;
+        was = now;
+        touching += now;
+        held += tangential_energy(r.law, xi) > 0.0;
+        for (int m = 0; m < 3; ++m)
+          ASSERT_EQ(h.pairs[e + std::size_t(m) * kGrainBlock], xi[m]) << "history of grain " << i << ", pass " << pass;
+      }
+      for (int m = 0; m < 3; ++m) {
+        ASSERT_EQ(s.f[m][i], f[m]) << "force of grain " << i << ", pass " << pass;
+        ASSERT_EQ(s.f[3 + m][i], t[m]) << "torque of grain " << i << ", pass " << pass;
+      }
     }
   }
-  EXPECT_GT(touching, kGrains) << "the configuration must have contacts";
+  EXPECT_GT(touching, 2 * kGrains) << "the configuration must have contacts";
   EXPECT_GT(held, touching / 2) << "the tangential part must act";
+  EXPECT_GT(opened, 50) << "the second pass must open contacts";
 }
 
 // A range that ends inside a group (its last grains in one lane) and one from the same
 // block to the end (the same grains in a whole group): the same bits.
 TEST(RowLoop, EveryLaneTypeGivesTheSameBits) {
   Rows r(13);
-  for (const int cut : {3, 8 * 40 + 5, 8 * 60 + 2, 8 * 87 + 1}) {
+  for (const int cut : {3, 8 * 40 + 5, 8 * 60 + 2, 8 * 86 + 7}) {
     const int from = cut / kGrainBlock * kGrainBlock;
     for (const bool spin : {false, true}) {
       Sums head(cut), tail(kGrains - from);

@@ -220,7 +220,8 @@ std::string number_text(double v) {
 std::string number_text(long v) { return fmt::format("{}", v); }
 
 std::string number_text(const Vec3& v) {
-  return "[" + number_text(v[0]) + ", " + number_text(v[1]) + ", " + number_text(v[2]) + "]";
+  // (One format, not "[" + ...: GCC 12 warns falsely on that chain, -Wrestrict.)
+  return fmt::format("[{}, {}, {}]", number_text(v[0]), number_text(v[1]), number_text(v[2]));
 }
 
 std::string quoted(std::string_view s) {
