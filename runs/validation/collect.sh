@@ -142,7 +142,7 @@ per_packing_tables() {
 # docs/validation/READINGS.md: the readings' drag runs (runs/sweeps/readings_*.yaml), over
 # their packings and per packing, each with its figure.
 for sweep in readings_plateau readings_plateau_compress readings_equal_distance readings_yield_bumpy \
-             readings_collision_bumpy readings_linear_bumpy readings_zeta_bumpy \
+             readings_yield_compress readings_collision_bumpy readings_linear_bumpy readings_zeta_bumpy \
              readings_collision_compress readings_linear_compress readings_zeta_compress; do
   runs_of $sweep || continue
   options=() plot=drag_law mixed=()
@@ -151,6 +151,7 @@ for sweep in readings_plateau readings_plateau_compress readings_equal_distance 
     readings_plateau_compress) title="phi 0.635, D 1, compression protocol"; options=(--log-law) ;;
     readings_equal_distance) title="phi 0.62, D 1, default reading (its jamming point)"; options=(--log-law) ;;
     readings_yield_bumpy) title="phi 0.645 and 0.6487, D 5, bumpy wall" ;;
+    readings_yield_compress) title="phi 0.645 and 0.6487, D 5, compression protocol" ;;
     readings_collision_bumpy) title="phi 0.55 and 0.60, D 1-5, bumpy wall" ;;
     readings_linear_bumpy) title="phi 0.62, D 1 and 5, bumpy wall" ;;
     readings_zeta_bumpy) title="zeta 0.1, 1, 10, phi 0.55 and 0.62, D 5, bumpy wall"; plot=zeta mixed=(--allow-mixed) ;;

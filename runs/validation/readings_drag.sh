@@ -15,7 +15,7 @@ gd=$(realpath "${GRANUDRAG:-build/release/granudrag}")
 sweeps=("$@")
 [ ${#sweeps[@]} -gt 0 ] || sweeps=(readings_plateau readings_plateau_compress readings_yield_bumpy
   readings_collision_bumpy readings_equal_distance readings_zeta_bumpy readings_linear_bumpy
-  readings_collision_compress readings_zeta_compress readings_linear_compress)
+  readings_collision_compress readings_zeta_compress readings_linear_compress readings_yield_compress)
 for s in "${sweeps[@]}"; do
   echo "== $s ($(date -u +%H:%M))"
   snakemake -s runs/Snakefile --cores "$cores" --config sweep="$s" granudrag="$gd" --keep-going

@@ -244,8 +244,8 @@ def readings_plateau_compress(d):
     return packings_table(d, "readings_plateau_compress", cases=False)
 
 
-def readings_yield_bumpy(d):
-    return packings_table(d, "readings_yield_bumpy")
+def readings_yield(d, sweep):
+    return packings_table(d, sweep)
 
 
 def readings_equal_distance(d):
@@ -320,11 +320,12 @@ TABLES = {"protocol": protocol, "dt": dt, "transients": transients,
           "yield_brackets": yield_brackets, "yield_speeds": yield_speeds, "yield_drag": yield_drag,
           "readings_jamming": readings_jamming, "readings_jamming_point": readings_jamming_point,
           "readings_plateau": readings_plateau, "readings_plateau_compress": readings_plateau_compress,
-          "readings_yield_bumpy": readings_yield_bumpy, "readings_equal_distance": readings_equal_distance,
-          # Claims 1d, 5 and 1b per reading: the same table of another sweep's runs.
+          "readings_equal_distance": readings_equal_distance,
+          # Claims 3 (i) above jamming, 1d, 5 and 1b per reading: the same table of another
+          # sweep's runs.
           **{f"readings_{claim}_{reading}": functools.partial(fn, sweep=f"readings_{claim}_{reading}")
-             for claim, fn in (("collision", readings_collision), ("zeta", readings_zeta),
-                               ("linear", readings_linear))
+             for claim, fn in (("yield", readings_yield), ("collision", readings_collision),
+                               ("zeta", readings_zeta), ("linear", readings_linear))
              for reading in ("bumpy", "compress")}}
 
 
