@@ -43,14 +43,15 @@ def test_no_yield_criterion_per_packing(docs):
     rs = files.rows(str(path))
     for r in rs:
         if float(r["F_ex"]) == 0.005:
-            r.update(V="1e-05", V_err="2e-05", V_run="1e-05", V_lab_run="1e-05")
+            r.update(V="1e-05", V_err="2e-05", V_run="0.00019", V_lab_run="1e-05")
     with open(path, "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(rs[0]))
         w.writeheader()
         w.writerows(rs)
     by_F = {float(r[0]): r for r in cells(tables.readings_plateau(str(docs)))}
     assert set(by_F) == {0.005, 0.036}
-    assert by_F[0.005][3] == "2 of 3" and "s3: 1e-05 +- 2e-05 (0 d) held" in by_F[0.005][1]
+    # 0.95 d of travel over 5,000 t.u.: short of 1 d, and printed so (not rounded to 1).
+    assert by_F[0.005][3] == "2 of 3" and "s3: 1e-05 +- 2e-05 (0.95 d) held" in by_F[0.005][1]
     assert by_F[0.036][3] == "3 of 3" and "held" not in by_F[0.036][1]
     # Travel = V_run x the sweep's run length at that force: 5,000 t.u. below 0.015.
     s1 = next(float(r["V_run"]) for r in files.rows(str(docs / "readings_plateau_s1.csv"))

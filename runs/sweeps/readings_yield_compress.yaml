@@ -5,7 +5,7 @@
 # 0.003 (V ~ 1e-3 travels 5 diameters), 2,000 above. Cost: 24 runs of 13,000 grains,
 # ~1.5 core-hours at 22 ns per particle-step (AVX-512, one core), plus 6 compressions.
 description: "Readings: is there a yield force at phi 0.645 and 0.6487, D 5, compression protocol?"
-cases: [[0.645, 5]]
+cases: [[0.645, 5], [0.6487, 5]]
 base: runs/table/phi0.645_D5.toml
 F_norm: [0.001, 0.003, 0.01, 0.02]
 seeds: [1, 2, 3]

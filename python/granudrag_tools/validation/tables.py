@@ -227,7 +227,11 @@ def packings_table(d, name, cases=True):
             travel = Vr * T
             ok = V > 3 * e and travel >= 1.0
             moving_n += ok
-            texts.append(f"s{s}: {V:.3g} +- {e:.2g} ({travel:.0f} d){'' if ok else ' held'}")
+            # Below 1 d cut (not rounded) to two decimals, so that a packing short of the
+            # criterion's 1 d never reads "1"; one decimal up to 10 d.
+            dist = (f"{int(travel * 100) / 100:.2f}" if abs(travel) < 1
+                    else f"{travel:.1f}" if abs(travel) < 10 else f"{travel:.0f}")
+            texts.append(f"s{s}: {V:.3g} +- {e:.2g} ({dist} d){'' if ok else ' held'}")
             labs.append(f"{float(r['V_lab_run']):.3g}")
         head = [f"{phi:.4g}", g(D), g(F), g(F / physics.normaliser(phi, D), 3)] if cases else [g(F)]
         cells.append(head + ["; ".join(texts), " / ".join(labs), f"{moving_n} of {len(by)}"])
