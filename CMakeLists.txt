@@ -23,10 +23,11 @@ find_package(fmt REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
+# -fno-math-errno: sqrt and rint never need to set errno here; without it GCC guards every
+# sqrt with a branch.
+set(GRANUDRAG_COMMON_FLAGS -Wall -Wextra -Wpedantic -Wshadow -fno-math-errno)
 add_library(granudrag_warnings INTERFACE)
-target_compile_options(granudrag_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow)
-# sqrt and rint never need to set errno here; without this GCC guards every sqrt with a branch.
-target_compile_options(granudrag_warnings INTERFACE -fno-math-errno)
+target_compile_options(granudrag_warnings INTERFACE ${GRANUDRAG_COMMON_FLAGS})
 if(GRANUDRAG_NATIVE)
   # -ffp-contract=fast (GCC's default) fuses multiply-adds: results are bitwise
   # reproducible for one binary, not between builds with different flags.
@@ -45,6 +46,16 @@ add_library(granudrag_kernels STATIC ${GRANUDRAG_KERNEL_SOURCES})
 set_source_files_properties(kernels/friction.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 target_include_directories(granudrag_kernels PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(granudrag_kernels PUBLIC OpenMP::OpenMP_CXX PRIVATE granudrag_warnings)
+if(GRANUDRAG_TESTS)
+  # The same kernels as a machine without AVX builds them (one lane: lanes::Wide is double),
+  # for tests/test_row_loop.cpp: every other test runs this machine's vector lanes, so the
+  # one-lane build would otherwise go unbuilt.
+  set(GRANUDRAG_PORTABLE_FLAGS ${GRANUDRAG_COMMON_FLAGS} -march=x86-64 -mtune=generic)
+  add_library(granudrag_kernels_portable STATIC ${GRANUDRAG_KERNEL_SOURCES})
+  target_compile_options(granudrag_kernels_portable PRIVATE ${GRANUDRAG_PORTABLE_FLAGS})
+  target_include_directories(granudrag_kernels_portable PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(granudrag_kernels_portable PUBLIC OpenMP::OpenMP_CXX)
+endif()
 
 # The plain data the engine, the files and the analysis share, headers only:
 # kernels/particles.hpp (Grains, Intruder), kernels/contact.hpp (ContactLaw),

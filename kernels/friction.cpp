@@ -4,12 +4,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
-#include <cstdint>
 
 #include "kernels/columns.hpp"
 #include "kernels/history.hpp"
 #include "kernels/neighbor_list.hpp"
-#include "kernels/pair_kernel.hpp"
 #include "kernels/row_loop.hpp"
 
 namespace gd {
@@ -186,7 +184,8 @@ struct TangentialRows {
       : job(j), xi(h.pairs.data()), held(h.held.data()), step(s) {}
 
   struct Group {
-    V p[6], w[3];  // own position, velocity and spin
+    GrainColumns<V> a;  // own position and velocity
+    V w[3];             // own spin
     V f[3], t[3];  // sums of force and torque
     int lane0;     // the first grain's lane in the block
     int k0, held_end, last_contact;
@@ -194,8 +193,7 @@ struct TangentialRows {
   Group open(const int* self) const {
     const RowsView& rows = job.rows;
     Group g;
-    columns3(rows.packed, kPackedWidth, self, g.p);
-    columns3(rows.packed + 4, kPackedWidth, self, g.p + 3);
+    g.a = load_grains<V>(rows.packed, self);
     columns3(rows.spins, kSpinWidth, self, g.w);
     const V zero = splat(0.0, V{});
     for (int m = 0; m < 3; ++m) g.f[m] = g.t[m] = zero;
@@ -216,9 +214,9 @@ struct TangentialRows {
     const RowsView& rows = job.rows;
     const V zero = splat(0.0, V{}), dij = splat(kGrainDiameter, zero);
     const V a = splat(kGrainRadius, zero);
-    V q[6], wj[3];
+    V q[3], wj[3];
     columns3(rows.packed, kPackedWidth, ids, q);
-    LanePair<V> c{dij, a, a, {rows.cyl.min_image(g.p[0] - q[0]), g.p[1] - q[1], g.p[2] - q[2]},
+    LanePair<V> c{dij, a, a, {rows.cyl.min_image(g.a.x[0] - q[0]), g.a.x[1] - q[1], g.a.x[2] - q[2]},
                   {}, g.w, wj};
     double* e = xi + pair_history_offset(k, g.lane0);
     // No lane in contact (the padding of short rows, pairs in the skin): no force, no
@@ -229,9 +227,10 @@ struct TangentialRows {
       return;
     }
     g.last_contact = k;
-    columns3(rows.packed + 4, kPackedWidth, ids, q + 3);
+    V qv[3];
+    columns3(rows.packed + 4, kPackedWidth, ids, qv);
     columns3(rows.spins, kSpinWidth, ids, wj);  // row n: the sentinel's 0
-    for (int m = 0; m < 3; ++m) c.dv[m] = g.p[3 + m] - q[3 + m];
+    for (int m = 0; m < 3; ++m) c.dv[m] = g.a.v[m] - qv[m];
     V hk[3] = {load(e, zero), load(e + kGrainBlock, zero), load(e + 2 * kGrainBlock, zero)};
     LaneForce<V> o;
     law(job.law, c, hk, step.update, splat(step.dt, zero), o);

@@ -67,10 +67,10 @@ template <class Model>
 }  // namespace row_loop_detail
 
 // The rows of the grains of `range` (first a whole block), block by block, to `out`. With
-// view.ahead > 0 each block first asks for the rows `ahead` slots further on
+// rows.ahead > 0 each block first asks for the rows `ahead` slots further on
 // (prefetch_ahead(), pair_kernel.hpp).
 //
-// The RowJob is built here from the caller's long-lived law, view and out, and the tail's
+// The RowJob is built here from the caller's long-lived law, rows and out, and the tail's
 // model (whose address leaves the loop, so it lives in memory) only where a range ends
 // inside a group: a struct stored just before and read back by wider loads than its
 // stores cannot take its values from the store queue; behind the previous chunk's streamed
@@ -78,16 +78,15 @@ template <class Model>
 // 100,000 grains (bench/LOG.md). range.first must be a whole block (asserted in debug
 // builds): the sums are stored at out[i - range.first].
 template <template <class> class Model, class... Extra>
-void row_loop(const ContactLaw& law, const RowsView& view, GrainRange range, const ChunkForces& out,
+void row_loop(const ContactLaw& law, const RowsView& rows, GrainRange range, const ChunkForces& out,
               Extra&... extra) {
   using namespace row_loop_detail;
   assert(range.first % kGrainBlock == 0);
-  const RowJob job{law, view, range, out};
+  const RowJob job{law, rows, range, out};
   using V = lanes::Wide;
   constexpr int W = lanes::kWidth<V>;
   static_assert(kGrainBlock % W == 0, "whole groups of lanes in a block");
   Model<V> wide{job, extra...};  // a local copy: the loop's stores cannot alias it
-  const RowsView& rows = view;
   for (int b = range.first / kGrainBlock; b < end_block(range); ++b) {
     const int i0 = b * kGrainBlock;
     if (rows.ahead > 0) prefetch_rows(rows.packed, i0 + rows.ahead, rows.n);

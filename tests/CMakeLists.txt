@@ -21,16 +21,7 @@ foreach(src IN LISTS GRANUDRAG_TEST_SOURCES)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
 
-# The kernels as a machine without AVX builds them (one lane: lanes::Wide is double), with
-# the row loop's test on them: every other test runs this machine's vector lanes, so the
-# one-lane build would otherwise go unbuilt.
-list(TRANSFORM GRANUDRAG_KERNEL_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/ OUTPUT_VARIABLE _kernels)
-add_library(granudrag_kernels_portable STATIC ${_kernels})
-set_source_files_properties(${PROJECT_SOURCE_DIR}/kernels/friction.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
-set(GRANUDRAG_PORTABLE_FLAGS -march=x86-64 -mtune=generic -Wall -Wextra -Wpedantic -Wshadow -fno-math-errno)
-target_compile_options(granudrag_kernels_portable PRIVATE ${GRANUDRAG_PORTABLE_FLAGS})
-target_include_directories(granudrag_kernels_portable PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(granudrag_kernels_portable PUBLIC OpenMP::OpenMP_CXX)
+# The row loop's test on the kernels built without AVX (granudrag_kernels_portable).
 add_executable(test_row_loop_portable test_row_loop.cpp)
 target_compile_options(test_row_loop_portable PRIVATE ${GRANUDRAG_PORTABLE_FLAGS})
 target_include_directories(test_row_loop_portable PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)

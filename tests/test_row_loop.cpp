@@ -69,6 +69,15 @@ struct Sums {
 
 const double* row_of(const Doubles& d, int width, int i) { return d.data() + std::size_t(width) * i; }
 
+// The separation d = r_i - r_j (minimum image) and relative velocity dv = v_i - v_j of the
+// packed rows of grains i and j.
+void pair_of(const Rows& r, int i, int j, double d[3], double dv[3]) {
+  const double* a = row_of(r.packed, kPackedWidth, i);
+  const double* o = row_of(r.packed, kPackedWidth, j);
+  d[0] = kCyl.min_image(a[0] - o[0]), d[1] = a[1] - o[1], d[2] = a[2] - o[2];
+  dv[0] = a[4] - o[4], dv[1] = a[5] - o[5], dv[2] = a[6] - o[6];
+}
+
 TEST(RowLoop, FrictionlessRowsAreTheSlotOrderSumOfTheLaw) {
   Rows r(11);
   Sums s(kGrains);
@@ -78,12 +87,10 @@ TEST(RowLoop, FrictionlessRowsAreTheSlotOrderSumOfTheLaw) {
   int touching = 0;
   for (int i = 0; i < kGrains; ++i) {
     const int b = i / kGrainBlock, l = i % kGrainBlock;
-    const double* a = row_of(r.packed, kPackedWidth, i);
     double ref[3] = {0, 0, 0};
     for (int k = start[b]; k < start[b + 1]; ++k) {
-      const double* o = row_of(r.packed, kPackedWidth, index[std::size_t(kGrainBlock) * k + l]);
-      const double d[3] = {kCyl.min_image(a[0] - o[0]), a[1] - o[1], a[2] - o[2]};
-      const double dv[3] = {a[4] - o[4], a[5] - o[5], a[6] - o[6]};
+      double d[3], dv[3];
+      pair_of(r, i, index[std::size_t(kGrainBlock) * k + l], d, dv);
       const double c = contact_scale(r.law, kGrainDiameter, d, dv);
       touching += c != 0.0;
       for (int m = 0; m < 3; ++m) ref[m] = lanes::fmadd(c, d[m], ref[m]);
@@ -118,16 +125,12 @@ TEST(RowLoop, FrictionalRowsAreTheSlotOrderSumOfTheLaw) {
     friction_rows(r.law, r.view(true), h, step, {0, kGrains}, s.out());
     for (int i = 0; i < kGrains; ++i) {
       const int b = i / kGrainBlock, l = i % kGrainBlock;
-      const double* a = row_of(r.packed, kPackedWidth, i);
       double f[3] = {0, 0, 0}, t[3] = {0, 0, 0};
       for (int k = start[b]; k < start[b + 1]; ++k) {
         const int j = index[std::size_t(kGrainBlock) * k + l];
-        const double* o = row_of(r.packed, kPackedWidth, j);
-        const ContactPair c{kGrainDiameter,
-                            spin_side(kGrainRadius, row_of(r.spins, kSpinWidth, i)),
-                            spin_side(kGrainRadius, row_of(r.spins, kSpinWidth, j)),
-                            {kCyl.min_image(a[0] - o[0]), a[1] - o[1], a[2] - o[2]},
-                            {a[4] - o[4], a[5] - o[5], a[6] - o[6]}};
+        ContactPair c{kGrainDiameter, spin_side(kGrainRadius, row_of(r.spins, kSpinWidth, i)),
+                      spin_side(kGrainRadius, row_of(r.spins, kSpinWidth, j)), {}, {}};
+        pair_of(r, i, j, c.d, c.dv);
         const std::size_t e = pair_history_offset(k, l);
         double xi[3] = {ref[e], ref[e + kGrainBlock], ref[e + 2 * kGrainBlock]};
         const bool now = frictional_contact(r.law, c, xi, step, {f, t, nullptr});

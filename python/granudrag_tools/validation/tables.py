@@ -214,14 +214,14 @@ def per_packing(d, name):
     return per
 
 
-def packings_table(d, name, cases=True):
+def packings_table(d, sweep, cases=True):
     """Claim 3 (i)'s criterion per force (READINGS.md: V > 3 errors and travel >= 1 d, per
     packing): each packing's V (steady window, packing's frame) with its travel over the
     run (V_run x the run's length), the whole-run lab-frame V beside it, how many move."""
     cells = []
-    for (phi, D, F), by in sorted(per_packing(d, name).items()):
+    for (phi, D, F), by in sorted(per_packing(d, sweep).items()):
         moving_n, texts, labs = 0, [], []
-        T = sweep_duration(name, F, phi, D)
+        T = sweep_duration(sweep, F, phi, D)
         for s, r in sorted(by.items()):
             V, e, Vr = float(r["V"]), float(r["V_err"]), float(r["V_run"])
             travel = Vr * T
@@ -240,16 +240,9 @@ def packings_table(d, name, cases=True):
                             "packings moving"], cells)
 
 
-def readings_plateau(d):
-    return packings_table(d, "readings_plateau", cases=False)
-
-
-def readings_plateau_compress(d):
-    return packings_table(d, "readings_plateau_compress", cases=False)
-
-
-def readings_yield(d, sweep):
-    return packings_table(d, sweep)
+# Claim 3 (i) per reading: at phi 0.635, D 1 (one case, the rows by F_ex) and above jamming.
+readings_plateau = functools.partial(packings_table, sweep="readings_plateau", cases=False)
+readings_plateau_compress = functools.partial(packings_table, sweep="readings_plateau_compress", cases=False)
 
 
 def readings_equal_distance(d):
@@ -328,7 +321,7 @@ TABLES = {"protocol": protocol, "dt": dt, "transients": transients,
           # Claims 3 (i) above jamming, 1d, 5 and 1b per reading: the same table of another
           # sweep's runs.
           **{f"readings_{claim}_{reading}": functools.partial(fn, sweep=f"readings_{claim}_{reading}")
-             for claim, fn in (("yield", readings_yield), ("collision", readings_collision),
+             for claim, fn in (("yield", packings_table), ("collision", readings_collision),
                                ("zeta", readings_zeta), ("linear", readings_linear))
              for reading in ("bumpy", "compress")}}
 
